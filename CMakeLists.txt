@@ -1,0 +1,46 @@
+cmake_minimum_required(VERSION 3.25)
+project(apex VERSION 0.1.0 LANGUAGES CXX C)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "" FORCE)
+endif()
+
+option(APEX_BUILD_TESTS "Build the GoogleTest suites" ON)
+option(APEX_BUILD_BENCH "Build the Google Benchmark programs" ON)
+option(APEX_SANITIZE "Build with address and undefined-behaviour sanitizers" OFF)
+
+# Warnings on and clean. -ffp-contract=off: no fused multiply-add contraction, so a build gives the same
+# floating-point results whatever the optimiser decides; the determinism test relies on it.
+add_compile_options(-Wall -Wextra -Wpedantic -ffp-contract=off)
+if(APEX_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(ODE REQUIRED IMPORTED_TARGET ode>=0.16)
+pkg_get_variable(ODE_PRECISION ode precision)
+if(NOT ODE_PRECISION STREQUAL "dDOUBLE")
+  message(FATAL_ERROR "ODE must be double precision, got ${ODE_PRECISION}")
+endif()
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(tomlplusplus CONFIG REQUIRED)
+find_package(CLI11 CONFIG REQUIRED)
+
+add_subdirectory(src)
+
+if(APEX_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  add_subdirectory(tests)
+endif()
+if(APEX_BUILD_BENCH)
+  find_package(benchmark REQUIRED)
+  if(EXISTS ${CMAKE_SOURCE_DIR}/bench/CMakeLists.txt)
+    add_subdirectory(bench)
+  endif()
+endif()

@@ -1,0 +1,49 @@
+# Simulation library: core + vehicle + track + physics + sim. Links ODE and Eigen only; ODE is included only
+# under physics/ (checked by tests/check_fences.sh).
+add_library(apex_sim STATIC
+  core/assert.cpp
+  vehicle/pacejka89.cpp
+  vehicle/tire.cpp
+  vehicle/engine.cpp
+  vehicle/clutch.cpp
+  vehicle/gearbox.cpp
+  vehicle/differential.cpp
+  vehicle/driveline.cpp
+  vehicle/steering.cpp
+  vehicle/aero.cpp
+  vehicle/suspension.cpp
+  track/ground.cpp
+  physics/ode_library.cpp
+  physics/ode_world.cpp
+  physics/quarter_car_rig.cpp
+  sim/simulation.cpp
+  sim/state_hash.cpp
+  sim/watchdog.cpp
+  sim/driver_model.cpp
+  sim/demo.cpp
+)
+target_include_directories(apex_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(apex_sim PUBLIC Eigen3::Eigen PRIVATE PkgConfig::ODE)
+
+# Parameter files, input scripts and telemetry: adds toml++.
+add_library(apex_io STATIC
+  io/toml_reader.cpp
+  io/car_loader.cpp
+  io/inputs_loader.cpp
+  io/telemetry_csv.cpp
+)
+target_include_directories(apex_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(apex_io PUBLIC apex_sim tomlplusplus::tomlplusplus)
+
+# The one binary. Headless verbs only link the libraries above (no SDL, GL, OpenAL).
+add_executable(apex
+  app/main.cpp
+  app/cmd_run.cpp
+  app/cmd_tire.cpp
+  app/cmd_demo.cpp
+  app/cmd_bench.cpp
+  app/paths.cpp
+  app/sim_options.cpp
+)
+target_link_libraries(apex PRIVATE apex_io CLI11::CLI11)
+target_compile_definitions(apex PRIVATE APEX_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -1,0 +1,126 @@
+// apex run: a headless run of the car on a built-in ground with timed or constant inputs, writing telemetry.
+#include <CLI/CLI.hpp>
+
+#include <atomic>
+#include <csignal>
+#include <cstdio>
+#include <memory>
+
+#include "app/commands.h"
+#include "app/sim_options.h"
+#include "core/error.h"
+#include "core/units.h"
+#include "io/car_loader.h"
+#include "io/inputs_loader.h"
+#include "io/telemetry_csv.h"
+#include "sim/watchdog.h"
+
+namespace apex {
+namespace {
+
+std::atomic<bool> g_interrupted{false};
+extern "C" void on_sigint(int) { g_interrupted = true; }
+
+struct RunOptions {
+  SimOptions sim;
+  std::string ground = "flat";
+  std::string inputs, out, gear = "1";
+  double duration = 10.0, throttle = 0.0, brake = 0.0, steer_deg = 0.0, speed_kmh = 0.0;
+  bool handbrake = false, manual = false;
+};
+
+int parse_gear(const std::string& g) {
+  if (g == "R") return kGearReverse;
+  if (g == "N") return kGearNeutral;
+  try {
+    const int n = std::stoi(g);
+    if (n >= 1 && n <= 9 && std::to_string(n) == g) return n;
+  } catch (...) {
+  }
+  throw InputError(Error{"", 0, "--gear", "expected N, R or 1..9, got \"" + g + "\""});
+}
+
+int run(const RunOptions& o) {
+  const CarParams car = load_car(o.sim.car);
+  const GroundMesh ground = make_ground(o.ground);
+  InputSchedule schedule;
+  DriverInputs constant;
+  if (!o.inputs.empty()) {
+    schedule = InputSchedule::load(o.inputs);
+  } else {
+    constant.throttle = o.throttle;
+    constant.brake = o.brake;
+    constant.steer_angle = units::deg_to_rad(o.steer_deg);
+    constant.handbrake = o.handbrake ? 1.0 : 0.0;
+    constant.automatic = !o.manual;
+    schedule = InputSchedule::constant(constant);
+  }
+  const int start_gear = parse_gear(o.gear);
+  Simulation sim(car, ground, o.sim.settings());
+  if (o.speed_kmh != 0.0) sim.set_initial_speed(units::kmh_to_m_per_s(o.speed_kmh));
+  std::unique_ptr<TelemetryCsv> csv;
+  if (!o.out.empty()) csv = std::make_unique<TelemetryCsv>(o.out);
+
+  g_interrupted = false;
+  auto old = std::signal(SIGINT, on_sigint);
+  const long steps = static_cast<long>(o.duration * o.sim.hz + 0.5);
+  int rc = 0;
+  double peak_ax = 0.0, min_ax = 0.0, peak_ay = 0.0, max_speed = 0.0;
+  for (long i = 0; i < steps; ++i) {
+    if (g_interrupted) {
+      std::fprintf(stderr, "interrupted at t = %.3f s; telemetry closed after %zu complete rows\n",
+                   sim.snapshot().time, csv ? csv->rows() : size_t{0});
+      rc = 130;
+      break;
+    }
+    DriverInputs in = schedule.at(sim.snapshot().time);
+    if (i == 0 && in.gear == kGearKeep) in.gear = start_gear;
+    const uint32_t status = sim.step(in);
+    const SimSnapshot& s = sim.snapshot();
+    if (csv) csv->write(s);
+    peak_ax = std::max(peak_ax, s.accel_body.x());
+    min_ax = std::min(min_ax, s.accel_body.x());
+    peak_ay = std::max(peak_ay, std::fabs(s.accel_body.y()));
+    max_speed = std::max(max_speed, s.speed);
+    if (status != kStepOk) {
+      std::fprintf(stderr, "apex run: watchdog stopped the run: %s\n", describe_status(status, s).c_str());
+      rc = 1;
+      break;
+    }
+  }
+  std::signal(SIGINT, old);
+  if (csv) csv->close();
+  const SimSnapshot& s = sim.snapshot();
+  std::printf("car %s on %s, %.0f Hz x %d substeps, %s\n", car.name.c_str(), o.ground.c_str(), o.sim.hz,
+              o.sim.substeps, o.sim.solver.c_str());
+  std::printf("t = %.2f s: position (%.2f, %.2f, %.3f) m, speed %.2f km/h (max %.2f), gear %d, engine %.0f rpm\n",
+              s.time, s.chassis.position.x(), s.chassis.position.y(), s.chassis.position.z(),
+              units::m_per_s_to_kmh(s.speed), units::m_per_s_to_kmh(max_speed), s.gear,
+              units::rad_per_s_to_rpm(s.engine_speed));
+  std::printf("peak accel %.2f g, peak decel %.2f g, peak lateral %.2f g\n", peak_ax / units::kStandardGravity,
+              -min_ax / units::kStandardGravity, peak_ay / units::kStandardGravity);
+  if (csv) std::printf("telemetry: %s (%zu rows)\n", o.out.c_str(), csv->rows());
+  return rc;
+}
+
+}  // namespace
+
+Command add_run_command(CLI::App& app) {
+  auto o = std::make_shared<RunOptions>();
+  CLI::App* cmd = app.add_subcommand("run", "headless run on a built-in test ground, writing telemetry CSV");
+  o->sim.add_to(*cmd);
+  cmd->add_option("--ground", o->ground, "flat, slope5, slope15, skidpad or dragstrip")->capture_default_str();
+  cmd->add_option("--inputs", o->inputs, "timed driver inputs (TOML [[keyframe]] list, docs/params.md)");
+  cmd->add_option("--duration", o->duration, "simulated time [s]")->capture_default_str()->check(CLI::Range(0.0, 1e6));
+  cmd->add_option("--out", o->out, "telemetry CSV to write");
+  cmd->add_option("--throttle", o->throttle, "constant throttle 0..1 (without --inputs)")->check(CLI::Range(0.0, 1.0));
+  cmd->add_option("--brake", o->brake, "constant brake 0..1")->check(CLI::Range(0.0, 1.0));
+  cmd->add_option("--steer-deg", o->steer_deg, "constant road-wheel steer angle [deg], positive left");
+  cmd->add_option("--gear", o->gear, "starting gear: N, R or 1..6")->capture_default_str();
+  cmd->add_flag("--handbrake", o->handbrake, "handbrake on");
+  cmd->add_flag("--manual", o->manual, "no automatic shifting");
+  cmd->add_option("--speed-kmh", o->speed_kmh, "start rolling at this speed [km/h], wheels spinning to match");
+  return [o] { return run(*o); };
+}
+
+}  // namespace apex

@@ -1,0 +1,19 @@
+// The verbs of the apex binary. Each registers its options on a CLI11 subcommand and runs when chosen.
+// Exit codes: 0 success, 1 the simulation stopped (watchdog) or a result check failed, 2 bad input.
+#pragma once
+#include <functional>
+
+namespace CLI {
+class App;
+}
+
+namespace apex {
+
+using Command = std::function<int()>;
+
+Command add_run_command(CLI::App& app);
+Command add_tire_command(CLI::App& app);
+Command add_demo_command(CLI::App& app);
+Command add_bench_command(CLI::App& app);
+
+}  // namespace apex

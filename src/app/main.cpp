@@ -1,0 +1,34 @@
+// apex: one binary, several verbs. Headless verbs link no SDL, GL or OpenAL.
+#include <CLI/CLI.hpp>
+
+#include <cstdio>
+#include <map>
+#include <string>
+
+#include "app/commands.h"
+#include "core/error.h"
+
+int main(int argc, char** argv) {
+  CLI::App app{"apex: rigid-body car driving simulator (ODE multibody, Pacejka '89 tires)"};
+  app.require_subcommand(1);
+  std::map<std::string, apex::Command> commands = {
+      {"run", apex::add_run_command(app)},
+      {"tire", apex::add_tire_command(app)},
+      {"demo", apex::add_demo_command(app)},
+      {"bench", apex::add_bench_command(app)},
+  };
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int rc = app.exit(e);
+    return rc == 0 ? 0 : 2;
+  }
+  try {
+    for (auto* sub : app.get_subcommands())
+      if (auto it = commands.find(sub->get_name()); it != commands.end()) return it->second();
+  } catch (const apex::InputError& e) {
+    std::fprintf(stderr, "%s\n", e.what());
+    return 2;
+  }
+  return 2;
+}

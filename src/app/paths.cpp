@@ -1,0 +1,16 @@
+#include "app/paths.h"
+
+#include <filesystem>
+
+namespace apex {
+
+std::string data_path(const std::string& relative) {
+  namespace fs = std::filesystem;
+  if (fs::exists(relative)) return relative;
+  const fs::path p = fs::path(APEX_SOURCE_DIR) / relative;
+  return fs::exists(p) ? p.string() : relative;
+}
+
+std::string default_car_path() { return data_path("params/cars/corvette_c5.toml"); }
+
+}  // namespace apex

@@ -1,0 +1,24 @@
+// Options every simulating verb shares: car file, step rate, substeps, solver.
+#pragma once
+#include <string>
+
+#include "sim/simulation.h"
+
+namespace CLI {
+class App;
+}
+
+namespace apex {
+
+struct SimOptions {
+  std::string car;
+  double hz = 250.0;
+  int substeps = 1;
+  std::string solver = "quick:50";
+
+  void add_to(CLI::App& cmd);
+  /// Parsed settings; throws InputError for a bad --solver.
+  SimSettings settings() const;
+};
+
+}  // namespace apex

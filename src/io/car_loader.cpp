@@ -1,0 +1,289 @@
+#include "io/car_loader.h"
+
+#include <array>
+#include <filesystem>
+
+#include "core/units.h"
+#include "io/toml_reader.h"
+
+namespace apex {
+namespace {
+
+const Range kAny = Range::any();
+const Range kPositive = Range::greater_than(0.0);
+const Range kNonNegative = Range::at_least(0.0);
+const Range kUnit = Range::closed(0.0, 1.0);
+
+// A coefficient per rpm becomes one per rad/s with the same physical meaning: x/rpm = x * (rpm per rad/s)/(rad/s).
+constexpr double kRpmPerRadPerS = units::rad_per_s_to_rpm(1.0);  // 60/(2 pi)
+
+double rpm(const TomlTable& t, std::string_view key, const Range& range) {
+  return units::rpm_to_rad_per_s(t.number(key, range));
+}
+
+std::vector<double> rpm_array(const TomlTable& t, std::string_view key, const Range& each, std::size_t min_size,
+                              Order order) {
+  std::vector<double> v = t.number_array(key, each, min_size, order);
+  for (double& x : v) x = units::rpm_to_rad_per_s(x);
+  return v;
+}
+
+// A string that must not be empty (the name, a file reference).
+std::string non_empty(const TomlTable& t, std::string_view key) {
+  std::string s = t.string(key);
+  if (t.has(key) && s.empty()) t.fail(key, "must not be empty");
+  return s;
+}
+
+void read_chassis(const TomlTable& t, CarParams& car) {
+  ChassisParams& c = car.chassis;
+  c.total_mass = t.number("total_mass_kg", kPositive);
+  c.cg_height = t.number("cg_height_m", kPositive);
+  c.front_weight_fraction = t.number("front_weight_fraction", Range::open(0.0, 1.0));
+  car.wheelbase = t.number("wheelbase_m", kPositive);
+  c.inertia_xx = t.number("roll_inertia_kg_m2", kPositive);
+  c.inertia_yy = t.number("pitch_inertia_kg_m2", kPositive);
+  c.inertia_zz = t.number("yaw_inertia_kg_m2", kPositive);
+  c.body_length = t.number("body_length_m", kPositive);
+  c.body_width = t.number("body_width_m", kPositive);
+  c.body_height = t.number("body_height_m", kPositive);
+  c.body_ground_clearance = t.number("body_ground_clearance_m", kNonNegative);
+}
+
+AxleSuspensionParams read_axle(const TomlTable& t) {
+  AxleSuspensionParams a;
+  a.track = t.number("track_m", kPositive);
+  a.spring_rate = t.number("spring_rate_N_per_m", kPositive);
+  a.damper_bump = t.number("damper_bump_N_s_per_m", kPositive);
+  a.damper_rebound = t.number("damper_rebound_N_s_per_m", kPositive);
+  a.travel_bump = t.number("travel_bump_m", kPositive);
+  a.travel_rebound = t.number("travel_rebound_m", kPositive);
+  a.bump_stop_rate = t.number("bump_stop_rate_N_per_m", kPositive);
+  a.anti_roll_rate = t.number("anti_roll_rate_N_m_per_rad", kNonNegative);
+  return a;
+}
+
+SteeringParams read_steering(const TomlTable& t) {
+  SteeringParams s;
+  s.max_steer = units::deg_to_rad(t.number("max_steer_deg", Range::left_open(0.0, 60.0)));
+  s.steering_ratio = t.number("steering_ratio", kPositive);
+  s.ackermann = t.number("ackermann", kUnit);
+  s.max_steer_torque = t.number("max_steer_torque_N_m", kPositive);
+  return s;
+}
+
+EngineParams read_engine(const TomlTable& t) {
+  EngineParams e;
+  const std::string curve = t.selector("torque_curve", {"table", "quadratic"});
+  if (curve == "table") {
+    t.forbid({"quadratic_c0_N_m", "quadratic_c1_N_m_per_rpm", "quadratic_c2_N_m_per_rpm2"},
+             R"(torque_curve = "table")");
+    e.curve = TorqueCurveKind::kTable;
+    e.table_speed = rpm_array(t, "torque_table_rpm", kNonNegative, 2, Order::kAscending);
+    e.table_torque = t.number_array("torque_table_N_m", kNonNegative, 2);
+  } else if (curve == "quadratic") {
+    t.forbid({"torque_table_rpm", "torque_table_N_m"}, R"(torque_curve = "quadratic")");
+    e.curve = TorqueCurveKind::kQuadratic;
+    // T(rpm) = c0 + c1 rpm + c2 rpm^2 with rpm = kRpmPerRadPerS * omega, rewritten in omega.
+    e.quad_c0 = t.number("quadratic_c0_N_m");
+    e.quad_c1 = t.number("quadratic_c1_N_m_per_rpm") * kRpmPerRadPerS;
+    e.quad_c2 = t.number("quadratic_c2_N_m_per_rpm2") * kRpmPerRadPerS * kRpmPerRadPerS;
+  }
+  e.idle_speed = rpm(t, "idle_rpm", kPositive);
+  e.redline_speed = rpm(t, "redline_rpm", kPositive);
+  e.limiter_hysteresis = rpm(t, "limiter_hysteresis_rpm", kNonNegative);
+  e.inertia = t.number("inertia_kg_m2", kPositive);
+  e.friction_torque = t.number("friction_N_m", kNonNegative);
+  e.friction_per_speed = t.number("friction_N_m_per_rpm", kNonNegative) * kRpmPerRadPerS;
+  e.throttle_gamma = t.number("throttle_gamma", kPositive);
+  e.idle_gain = t.number("idle_gain_per_rpm", kNonNegative) * kRpmPerRadPerS;
+  e.stall_speed = rpm(t, "stall_rpm", kNonNegative);
+  return e;
+}
+
+// Checks between keys run after finish(), when no value is a placeholder for a missing key.
+void check_engine(const TomlTable& t, const EngineParams& e) {
+  if (e.curve == TorqueCurveKind::kTable && e.table_speed.size() != e.table_torque.size()) {
+    t.fail("torque_table_rpm", "must have the same length as " + t.key_path("torque_table_N_m"));
+  }
+  if (!(e.redline_speed > e.idle_speed)) t.fail("redline_rpm", "must be greater than " + t.key_path("idle_rpm"));
+  if (!(e.stall_speed < e.idle_speed)) t.fail("stall_rpm", "must be less than " + t.key_path("idle_rpm"));
+}
+
+ClutchParams read_clutch(const TomlTable& t) {
+  ClutchParams c;
+  c.max_torque = t.number("max_torque_N_m", kPositive);
+  c.auto_launch = t.boolean("auto_launch");
+  c.launch_engage_start = rpm(t, "launch_engage_start_rpm", kNonNegative);
+  c.launch_engage_full = rpm(t, "launch_engage_full_rpm", kNonNegative);  // > start: check_clutch
+  return c;
+}
+
+void check_clutch(const TomlTable& t, const ClutchParams& c) {
+  if (!(c.launch_engage_full > c.launch_engage_start)) {
+    t.fail("launch_engage_full_rpm", "must be greater than " + t.key_path("launch_engage_start_rpm"));
+  }
+}
+
+DrivelineParams read_driveline(const TomlTable& t) {
+  DrivelineParams d;
+  d.gear_ratios = t.number_array("gear_ratios", kPositive, 1, Order::kDescending);
+  d.reverse_ratio = t.number("reverse_ratio", kPositive);
+  d.final_drive = t.number("final_drive", kPositive);
+  d.efficiency = t.number("efficiency", Range::left_open(0.0, 1.0));
+  d.shift_time = t.number("shift_time_s", kNonNegative);
+  d.layout = t.string_enum("layout", {"rear", "front"}) == "front" ? DriveLayout::kFront : DriveLayout::kRear;
+  const std::string diff = t.selector("differential", {"open", "limited_slip"});
+  if (diff == "limited_slip") {
+    d.diff = DiffKind::kLimitedSlip;
+    d.lsd_preload = t.number("lsd_preload_N_m", kNonNegative);
+    d.lsd_ramp = t.number("lsd_ramp", kNonNegative);
+  } else if (diff == "open") {
+    t.forbid({"lsd_preload_N_m", "lsd_ramp"}, R"(differential = "open")");
+    d.diff = DiffKind::kOpen;
+  }
+  const TomlTable map = t.sub("shift_map");
+  d.shift_throttle = map.number_array("throttle", kUnit, 1, Order::kAscending);
+  d.upshift_speed = rpm_array(map, "upshift_rpm", kPositive, 1, Order::kAny);
+  d.downshift_speed = rpm_array(map, "downshift_rpm", kPositive, 1, Order::kAny);
+  d.min_time_between_shifts = map.number("min_time_between_shifts_s", kNonNegative);
+  return d;
+}
+
+void check_driveline(const TomlTable& t, const DrivelineParams& d) {
+  const TomlTable map = t.sub("shift_map");
+  const std::string throttle = map.key_path("throttle");
+  if (d.upshift_speed.size() != d.shift_throttle.size()) {
+    map.fail("upshift_rpm", "must have the same length as " + throttle);
+  }
+  if (d.downshift_speed.size() != d.shift_throttle.size()) {
+    map.fail("downshift_rpm", "must have the same length as " + throttle);
+  }
+  // A downshift point at or above the upshift point would make the shifter hunt between two gears.
+  for (std::size_t i = 0; i < d.downshift_speed.size(); ++i) {
+    if (!(d.downshift_speed[i] < d.upshift_speed[i])) {
+      map.fail_element("downshift_rpm", i, "must be below " + map.key_path("upshift_rpm"));
+    }
+  }
+}
+
+BrakeParams read_brakes(const TomlTable& t) {
+  BrakeParams b;
+  b.max_torque = t.number("max_torque_N_m", kPositive);
+  b.front_bias = t.number("front_bias", kUnit);
+  b.handbrake_torque = t.number("handbrake_torque_N_m", kNonNegative);
+  return b;
+}
+
+AeroParams read_aero(const TomlTable& t) {
+  AeroParams a;
+  const std::string model = t.selector("drag_model", {"coefficient", "combined"});
+  if (model == "coefficient") {
+    t.forbid({"drag_constant_N_s2_per_m2"}, R"(drag_model = "coefficient")");
+    a.drag = DragModel::kCoefficient;
+    a.drag_coefficient = t.number("drag_coefficient", kNonNegative);
+    a.frontal_area = t.number("frontal_area_m2", kPositive);
+    a.air_density = t.number("air_density_kg_per_m3", kPositive);
+  } else if (model == "combined") {
+    t.forbid({"drag_coefficient", "frontal_area_m2", "air_density_kg_per_m3"}, R"(drag_model = "combined")");
+    a.drag = DragModel::kCombined;
+    a.drag_constant = t.number("drag_constant_N_s2_per_m2", kNonNegative);
+  }
+  a.downforce_front = t.number("downforce_front_N_s2_per_m2", kNonNegative);
+  a.downforce_rear = t.number("downforce_rear_N_s2_per_m2", kNonNegative);
+  return a;
+}
+
+ResistanceParams read_resistance(const TomlTable& t) {
+  ResistanceParams r;
+  const std::string model = t.selector("rolling_model", {"load", "linear"});
+  if (model == "linear") {
+    r.rolling = RollingModel::kLinear;
+    r.linear_coefficient = t.number("linear_coefficient_N_s_per_m", kNonNegative);
+  } else if (model == "load") {
+    t.forbid({"linear_coefficient_N_s_per_m"}, R"(rolling_model = "load")");
+    r.rolling = RollingModel::kLoad;
+  }
+  return r;
+}
+
+// A tire file named by the car: relative to the car file's directory, reported lexically normalised.
+TireParams referenced_tire(const TomlTable& tires, std::string_view key, const std::string& relative) {
+  namespace fs = std::filesystem;
+  const fs::path resolved = (fs::path(tires.file()).parent_path() / relative).lexically_normal();
+  std::error_code ec;
+  if (!fs::is_regular_file(resolved, ec)) tires.fail(key, "file not found: " + resolved.string());
+  return load_tire(resolved.string());
+}
+
+// Pacejka '89 key names in the order of Pacejka89Coefficients (shared/reference/pacejka89.md).
+constexpr std::array<const char*, 15> kLateralKeys = {"a0", "a1", "a2",   "a3",   "a4",  "a5",  "a6", "a7",
+                                                      "a8", "a9", "a10", "a111", "a112", "a12", "a13"};
+
+}  // namespace
+
+TireParams load_tire(const std::string& path) {
+  const TomlTable t = TomlTable::load(path);
+  TireParams p;
+  p.model = t.selector("model", {"pacejka89"});
+  p.combined_slip = t.string_enum("combined_slip", {"friction_ellipse", "slip_vector"}) == "friction_ellipse"
+                        ? CombinedSlip::kFrictionEllipse
+                        : CombinedSlip::kSlipVector;
+  p.friction_scale = t.number("friction_scale", kPositive);
+  p.radius = t.number("radius_m", kPositive);
+  p.width = t.number("width_m", kPositive);
+  p.mass = t.number("mass_kg", kPositive);
+  p.spin_inertia = t.number("spin_inertia_kg_m2", kPositive);
+  p.vertical_stiffness = t.number("vertical_stiffness_N_per_m", kPositive);
+  p.vertical_damping = t.number("vertical_damping_N_s_per_m", kNonNegative);
+  p.rolling_resistance = t.number("rolling_resistance_coefficient", kNonNegative);
+  p.low_speed_blend_low = t.number("low_speed_blend_low_m_per_s", kNonNegative);
+  p.low_speed_blend_high = t.number("low_speed_blend_high_m_per_s", kPositive);
+  if (p.model == "pacejka89") {
+    // Coefficients are in the formula's native units (kN, percent, degrees); the tire model converts.
+    const TomlTable c = t.sub("pacejka89");
+    for (std::size_t i = 0; i < kLateralKeys.size(); ++i) p.pacejka.a[i] = c.number(kLateralKeys[i], kAny);
+    for (std::size_t i = 0; i < p.pacejka.b.size(); ++i) p.pacejka.b[i] = c.number("b" + std::to_string(i), kAny);
+    for (std::size_t i = 0; i < p.pacejka.c.size(); ++i) p.pacejka.c[i] = c.number("c" + std::to_string(i), kAny);
+  }
+  t.finish();
+  if (!(p.low_speed_blend_high > p.low_speed_blend_low)) {
+    t.fail("low_speed_blend_high_m_per_s", "must be greater than low_speed_blend_low_m_per_s");
+  }
+  return p;
+}
+
+CarParams load_car(const std::string& path) {
+  const TomlTable root = TomlTable::load(path);
+  CarParams car;
+  car.source_file = path;
+  car.name = non_empty(root, "name");
+  read_chassis(root.sub("chassis"), car);
+  const TomlTable suspension = root.sub("suspension");
+  car.front = read_axle(suspension.sub("front"));
+  car.rear = read_axle(suspension.sub("rear"));
+  const TomlTable tires = root.sub("tires");
+  const std::string front_tire = non_empty(tires, "front");
+  const std::string rear_tire = non_empty(tires, "rear");
+  car.steering = read_steering(root.sub("steering"));
+  const TomlTable engine = root.sub("engine");
+  car.engine = read_engine(engine);
+  const TomlTable clutch = root.sub("clutch");
+  car.clutch = read_clutch(clutch);
+  const TomlTable driveline = root.sub("driveline");
+  car.driveline = read_driveline(driveline);
+  car.brakes = read_brakes(root.sub("brakes"));
+  car.aero = read_aero(root.sub("aero"));
+  car.resistance = read_resistance(root.sub("resistance"));
+  root.finish();
+
+  check_engine(engine, car.engine);
+  check_clutch(clutch, car.clutch);
+  check_driveline(driveline, car.driveline);
+  // The tire files are read last, so that a problem in the car file itself is reported first.
+  car.front_tire = referenced_tire(tires, "front", front_tire);
+  car.rear_tire = referenced_tire(tires, "rear", rear_tire);
+  return car;
+}
+
+}  // namespace apex

@@ -1,0 +1,107 @@
+#include "io/telemetry_csv.h"
+
+#include <cstring>
+
+#include "core/error.h"
+#include "core/frame.h"
+#include "core/units.h"
+#include "sim/simulation.h"
+
+namespace apex {
+namespace {
+
+constexpr size_t kFlushBytes = 1 << 16;
+
+// Per-wheel channels: name, unit.
+const char* const kWheelChannels[][2] = {
+    {"fz", "N"},       {"fx", "N"},         {"fy", "N"},         {"mz", "N_m"},
+    {"slip_ratio", ""}, {"slip_angle", "rad"}, {"travel", "m"},  {"wheel_speed", "rad_per_s"},
+    {"steer", "rad"},   {"camber", "rad"},   {"drive_torque", "N_m"}, {"brake_torque", "N_m"},
+    {"tire_blend", ""},
+};
+
+}  // namespace
+
+std::vector<std::string> TelemetryCsv::columns() {
+  std::vector<std::string> c = {
+      "time_s", "pos_x_m", "pos_y_m", "pos_z_m", "speed_m_per_s", "vel_x_m_per_s", "vel_y_m_per_s",
+      "vel_z_m_per_s", "accel_x_m_per_s2", "accel_y_m_per_s2", "accel_z_m_per_s2", "yaw_rate_rad_per_s",
+      "roll_rad", "pitch_rad", "yaw_rad"};
+  for (const auto& ch : kWheelChannels)
+    for (int w = 0; w < kNumWheels; ++w) {
+      std::string n = std::string(ch[0]) + "_" + kWheelSuffix[w];
+      if (ch[1][0]) n += std::string("_") + ch[1];
+      c.push_back(n);
+    }
+  for (const char* n : {"steer_axis_torque_fl_N_m", "steer_axis_torque_fr_N_m", "engine_rpm", "engine_torque_N_m",
+                        "engine_throttle", "gear", "clutch_engagement", "clutch_torque_N_m", "throttle", "brake",
+                        "clutch", "handbrake", "steer_input_rad", "status"})
+    c.push_back(n);
+  return c;
+}
+
+TelemetryCsv::TelemetryCsv(const std::string& path) : path_(path) {
+  f_ = std::fopen(path.c_str(), "w");
+  if (!f_) throw InputError(Error{path, 0, "", std::string("cannot open for writing: ") + std::strerror(errno)});
+  const auto c = columns();
+  for (size_t i = 0; i < c.size(); ++i) buf_ += (i ? "," : "") + c[i];
+  buf_ += '\n';
+  flush_buffer();
+}
+
+TelemetryCsv::~TelemetryCsv() { close(); }
+
+void TelemetryCsv::write(const SimSnapshot& s) {
+  char tmp[64];
+  auto put = [&](double v) {
+    std::snprintf(tmp, sizeof tmp, "%.9g,", v);
+    buf_ += tmp;
+  };
+  put(s.time);
+  put(s.chassis.position.x()); put(s.chassis.position.y()); put(s.chassis.position.z());
+  put(s.speed);
+  put(s.velocity_body.x()); put(s.velocity_body.y()); put(s.velocity_body.z());
+  put(s.accel_body.x()); put(s.accel_body.y()); put(s.accel_body.z());
+  put(s.angular_velocity_body.z());
+  put(s.roll); put(s.pitch); put(s.yaw);
+  const auto per_wheel = [&](auto get) { for (const auto& w : s.wheels) put(get(w)); };
+  per_wheel([](const WheelSnapshot& w) { return w.fz; });
+  per_wheel([](const WheelSnapshot& w) { return w.force.fx; });
+  per_wheel([](const WheelSnapshot& w) { return w.force.fy; });
+  per_wheel([](const WheelSnapshot& w) { return w.force.mz; });
+  per_wheel([](const WheelSnapshot& w) { return w.slip_ratio; });
+  per_wheel([](const WheelSnapshot& w) { return w.slip_angle; });
+  per_wheel([](const WheelSnapshot& w) { return w.travel; });
+  per_wheel([](const WheelSnapshot& w) { return w.spin; });
+  per_wheel([](const WheelSnapshot& w) { return w.steer; });
+  per_wheel([](const WheelSnapshot& w) { return w.camber; });
+  per_wheel([](const WheelSnapshot& w) { return w.drive_torque; });
+  per_wheel([](const WheelSnapshot& w) { return w.brake_torque; });
+  per_wheel([](const WheelSnapshot& w) { return w.tire_blend; });
+  put(s.steer_axis_torque[0]); put(s.steer_axis_torque[1]);
+  put(units::rad_per_s_to_rpm(s.engine_speed));
+  put(s.engine_torque); put(s.engine_throttle);
+  put(s.gear); put(s.clutch_engagement); put(s.clutch_torque);
+  put(s.inputs.throttle); put(s.inputs.brake); put(s.inputs.clutch); put(s.inputs.handbrake);
+  put(s.inputs.steer_angle);
+  std::snprintf(tmp, sizeof tmp, "%u\n", s.status);
+  buf_ += tmp;
+  ++rows_;
+  if (buf_.size() > kFlushBytes) flush_buffer();
+}
+
+void TelemetryCsv::flush_buffer() {
+  if (!f_ || buf_.empty()) return;
+  std::fwrite(buf_.data(), 1, buf_.size(), f_);
+  std::fflush(f_);
+  buf_.clear();
+}
+
+void TelemetryCsv::close() {
+  if (!f_) return;
+  flush_buffer();
+  std::fclose(f_);
+  f_ = nullptr;
+}
+
+}  // namespace apex

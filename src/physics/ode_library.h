@@ -1,0 +1,9 @@
+// dInitODE2 / dCloseODE exactly once per process (ODE segfaults in trimesh collision without dInitODE2).
+#pragma once
+
+namespace apex::physics {
+
+/// Initialises ODE on first call; ODE is closed at process exit.
+void ensure_ode_initialised();
+
+}  // namespace apex::physics

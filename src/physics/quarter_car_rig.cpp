@@ -1,0 +1,48 @@
+// Quarter-car rig: sprung mass on a Hinge-2 suspension over a hub welded to the world (no gravity, no tire).
+#include <ode/ode.h>
+
+#include "physics/ode_library.h"
+#include "physics/world.h"
+
+namespace apex {
+
+std::vector<double> quarter_car_free_response(double mass, double erp, double cfm, double h, double x0,
+                                              double duration) {
+  physics::ensure_ode_initialised();
+  dWorldID w = dWorldCreate();
+  dWorldSetGravity(w, 0, 0, 0);
+  dBodyID body = dBodyCreate(w), hub = dBodyCreate(w);
+  dMass m;
+  dMassSetBoxTotal(&m, mass, 1, 1, 1);
+  dBodySetMass(body, &m);
+  dMassSetSphereTotal(&m, 10.0, 0.3);
+  dBodySetMass(hub, &m);
+  dBodySetPosition(body, 0, 0, x0);  // displaced along the strut from the anchor at the origin
+  dBodySetPosition(hub, 0, 0, 0);
+  dJointID fix = dJointCreateFixed(w, nullptr);
+  dJointAttach(fix, hub, nullptr);
+  dJointSetFixed(fix);
+  dJointID j = dJointCreateHinge2(w, nullptr);
+  dJointAttach(j, body, hub);
+  dJointSetHinge2Anchor(j, 0, 0, x0);  // anchor on both bodies, then move the body back: spring rest at z = x0?
+  const dReal a1[3] = {0, 0, 1}, a2[3] = {0, 1, 0};
+  dJointSetHinge2Axes(j, a1, a2);
+  dJointSetHinge2Param(j, dParamLoStop, 0);
+  dJointSetHinge2Param(j, dParamHiStop, 0);
+  dJointSetHinge2Param(j, dParamSuspensionERP, erp);
+  dJointSetHinge2Param(j, dParamSuspensionCFM, cfm);
+  // The anchor was set with the body at x0, so the spring rest length puts the body at x0 above the hub; shift the
+  // body to 2*x0 so it starts displaced by x0 from rest.
+  dBodySetPosition(body, 0, 0, 2 * x0);
+  std::vector<double> x;
+  const int n = static_cast<int>(duration / h + 0.5);
+  x.reserve(n);
+  for (int s = 0; s < n; ++s) {
+    dWorldStep(w, h);
+    x.push_back(dBodyGetPosition(body)[2] - x0);
+  }
+  dWorldDestroy(w);
+  return x;
+}
+
+}  // namespace apex

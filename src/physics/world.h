@@ -1,0 +1,121 @@
+// The physics module's public face: a car (chassis + four wheels on Hinge-2 joints) on a trimesh ground, in ODE.
+// No ODE type appears here; everything ODE lives in physics/*.cpp (ARCHITECTURE convention 9).
+#pragma once
+#include <array>
+#include <memory>
+#include <vector>
+
+#include "core/frame.h"
+#include "core/math.h"
+#include "track/ground.h"
+
+namespace apex {
+
+enum class Solver { kQuickStep, kWorldStep };
+
+struct SolverSettings {
+  Solver solver = Solver::kQuickStep;
+  int iterations = 50;           ///< QuickStep iterations
+  double erp = 0.2;              ///< [-] global joint error reduction (hinge-2 alignment)
+  double cfm = 1e-9;             ///< global constraint force mixing
+};
+
+struct ChassisBuild {
+  double mass = 0.0;             ///< [kg] sprung body
+  Vec3 inertia{0, 0, 0};         ///< [kg m^2] principal moments about the CG, body axes
+  Vec3 position{0, 0, 0};        ///< [m] CG, world
+  Quat orientation = Quat::Identity();
+  Vec3 box_size{1, 1, 1};        ///< [m] collision box
+  Vec3 box_offset{0, 0, 0};      ///< [m] box centre relative to the CG, body frame
+};
+
+struct WheelBuild {
+  Vec3 position{0, 0, 0};        ///< [m] wheel centre at build time = joint anchor, world
+  double radius = 0.0, width = 0.0, mass = 0.0, spin_inertia = 0.0;
+  bool steerable = false;
+  double max_steer = 0.0;        ///< [rad] steering stops
+};
+
+struct BodyKinematics {
+  Vec3 position{0, 0, 0};        ///< [m] world
+  Quat orientation = Quat::Identity();
+  Vec3 velocity{0, 0, 0};        ///< [m/s] world
+  Vec3 angular_velocity{0, 0, 0};///< [rad/s] world
+};
+
+struct WheelKinematics {
+  BodyKinematics body;           ///< the wheel body
+  Vec3 spin_axis{0, 1, 0};       ///< world, points to the car's left (hinge-2 axis 2)
+  Vec3 strut_axis{0, 0, 1};      ///< world, hinge-2 axis 1 (steering and suspension), up
+  double steer_angle = 0.0;      ///< [rad] relative to the chassis, positive left
+  double spin_rate = 0.0;        ///< [rad/s] relative to the chassis, positive rolling forward
+  double travel = 0.0;           ///< [m] along axis 1 from the joint anchor, positive = compression
+  double travel_rate = 0.0;      ///< [m/s]
+};
+
+struct ContactPatch {
+  int contacts = 0;              ///< ODE contact points this step (0 = wheel in the air)
+  Vec3 point{0, 0, 0};           ///< [m] world, mean of the contact points
+  Vec3 normal{0, 0, 1};          ///< world, from the ground towards the wheel
+  double depth = 0.0;            ///< [m] largest penetration
+  int surface = 0;               ///< ground surface index under the patch
+  double normal_force = 0.0;     ///< [N] solved contact force of the previous step (the tire's load Fz)
+};
+
+/// ERP/CFM of the tire's radial spring as a contact softness, for the whole patch (split over its contacts).
+struct TireContact {
+  double stiffness = 0.0;        ///< [N/m]
+  double damping = 0.0;          ///< [N s/m]
+};
+
+class PhysicsWorld {
+ public:
+  PhysicsWorld(const GroundMesh& ground, const SolverSettings& solver);
+  ~PhysicsWorld();
+  PhysicsWorld(const PhysicsWorld&) = delete;
+  PhysicsWorld& operator=(const PhysicsWorld&) = delete;
+
+  void build_car(const ChassisBuild& chassis, const std::array<WheelBuild, kNumWheels>& wheels);
+  void set_solver(const SolverSettings& s);
+  /// Sets chassis and wheel velocities for a car rolling straight at v [m/s] along its heading, wheels spinning to
+  /// match (used by --speed-kmh).
+  void set_rolling_speed(double v, const std::array<double, kNumWheels>& radius);
+
+  // --- per-step commands, before collide/step ---
+  void set_suspension(int wheel, double erp, double cfm);
+  void set_steer_target(int wheel, double angle, double max_torque, double dt);
+  void set_spin_rate(int wheel, double rate, double max_torque);
+  void add_wheel_force(int wheel, const Vec3& force, const Vec3& point);
+  void add_wheel_torque(int wheel, const Vec3& torque);
+  void add_chassis_force(const Vec3& force, const Vec3& point);
+  /// Force along the strut between wheel and chassis (positive pushes the wheel down, the chassis up).
+  void add_strut_force(int wheel, double force);
+
+  /// Collision: creates the contacts for this step and fills the patches (normal force is last step's).
+  void collide(const std::array<TireContact, kNumWheels>& tires, double dt);
+  /// One rigid-body step of dt with the configured solver; afterwards the patches' normal forces are updated.
+  void step(double dt);
+
+  const ContactPatch& patch(int wheel) const;
+  WheelKinematics wheel(int wheel) const;
+  BodyKinematics chassis() const;
+  /// Torque [N m] that the steering actuator applied to the wheel about its steering axis in the last step
+  /// (positive turns the wheel left): what the rack must hold against the tires, for force feedback.
+  double steer_axis_torque(int wheel) const;
+  /// Angle [rad] between the wheel's spin axis and the plane normal to the strut axis (Hinge-2 joint error).
+  double joint_error(int wheel) const;
+  /// All body positions, orientations and velocities (for state hashes and the watchdog).
+  std::vector<double> state_vector() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+/// Quarter-car rig: a sprung mass on a Hinge-2 suspension whose hub is welded to the world, no gravity, released
+/// from x0 [m] along the strut with the given suspension ERP/CFM at step h [s]. Returns the displacement [m] after
+/// every step. Shows what the ERP/CFM conversion really does at a step size.
+std::vector<double> quarter_car_free_response(double mass, double erp, double cfm, double h, double x0,
+                                              double duration);
+
+}  // namespace apex

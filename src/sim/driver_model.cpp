@@ -1,0 +1,73 @@
+#include "sim/driver_model.h"
+
+#include <cmath>
+#include <limits>
+
+#include "sim/simulation.h"
+
+namespace apex {
+
+DriverModel::DriverModel(std::vector<Vec2> path, bool closed, double wheelbase, DriverModelSettings s)
+    : path_(std::move(path)), closed_(closed), wheelbase_(wheelbase), set_(s) {
+  if (closed_ && !path_.empty()) path_.push_back(path_.front());
+  s_.resize(path_.size(), 0.0);
+  for (size_t i = 1; i < path_.size(); ++i) s_[i] = s_[i - 1] + (path_[i] - path_[i - 1]).norm();
+  length_ = s_.empty() ? 0.0 : s_.back();
+}
+
+size_t DriverModel::nearest(const Vec2& p) const {
+  size_t best = 0;
+  double d = std::numeric_limits<double>::max();
+  for (size_t i = 0; i + 1 < path_.size(); ++i) {
+    const Vec2 a = path_[i], ab = path_[i + 1] - a;
+    const double t = clamp((p - a).dot(ab) / ab.squaredNorm(), 0.0, 1.0);
+    const double di = (a + t * ab - p).squaredNorm();
+    if (di < d) { d = di; best = i; }
+  }
+  return best;
+}
+
+double DriverModel::progress(const Vec2& p) const {
+  const size_t i = nearest(p);
+  const Vec2 a = path_[i], ab = path_[i + 1] - a;
+  const double t = clamp((p - a).dot(ab) / ab.squaredNorm(), 0.0, 1.0);
+  return s_[i] + t * ab.norm();
+}
+
+double DriverModel::lateral_deviation(const Vec2& p) const {
+  const size_t i = nearest(p);
+  const Vec2 a = path_[i], ab = (path_[i + 1] - a).normalized();
+  const Vec2 d = p - a;
+  return ab.x() * d.y() - ab.y() * d.x();
+}
+
+Vec2 DriverModel::point_at(double s) const {
+  if (closed_) s = std::fmod(std::fmod(s, length_) + length_, length_);
+  s = clamp(s, 0.0, length_);
+  const size_t i = static_cast<size_t>(std::upper_bound(s_.begin(), s_.end(), s) - s_.begin());
+  if (i == 0) return path_.front();
+  if (i >= s_.size()) return path_.back();
+  const double t = (s - s_[i - 1]) / (s_[i] - s_[i - 1]);
+  return path_[i - 1] + t * (path_[i] - path_[i - 1]);
+}
+
+DriverInputs DriverModel::update(const SimSnapshot& snap, double target_speed, double dt) {
+  DriverInputs in;
+  const double v = snap.velocity_body.x();
+  const double e = target_speed - v;
+  integ_ = clamp(integ_ + e * dt, -2.0, 1.0 / std::max(set_.speed_ki, 1e-9));
+  in.throttle = clamp(set_.speed_kp * e + set_.speed_ki * integ_, 0.0, 1.0);
+  in.brake = e < -1.0 ? clamp(set_.brake_kp * (-e - 1.0), 0.0, 1.0) : 0.0;
+  if (path_.size() >= 2) {
+    const Vec2 p(snap.chassis.position.x(), snap.chassis.position.y());
+    const double ld = std::max(set_.min_lookahead, std::fabs(v) * set_.lookahead_time);
+    const Vec2 target = point_at(progress(p) + ld);
+    const Vec2 d = target - p;
+    const double heading = snap.yaw;
+    const double alpha = std::atan2(d.y(), d.x()) - heading;
+    in.steer_angle = std::atan2(2.0 * wheelbase_ * std::sin(alpha), d.norm());
+  }
+  return in;
+}
+
+}  // namespace apex

@@ -1,0 +1,43 @@
+// A driver model for closed-loop maneuvers: PI speed controller on throttle/brake and a pure-pursuit steering
+// controller following a reference path (the skidpad circle, a centreline).
+#pragma once
+#include <vector>
+
+#include "core/math.h"
+#include "sim/driver_inputs.h"
+
+namespace apex {
+
+struct SimSnapshot;
+
+struct DriverModelSettings {
+  double speed_kp = 0.4;         ///< [1/(m/s)] throttle per m/s of speed error
+  double speed_ki = 0.15;        ///< [1/m] throttle per metre of integrated speed error
+  double brake_kp = 0.3;         ///< [1/(m/s)] brake per m/s of overspeed
+  double lookahead_time = 0.8;   ///< [s] pure-pursuit lookahead distance = max(min, v * time)
+  double min_lookahead = 6.0;    ///< [m]
+};
+
+class DriverModel {
+ public:
+  DriverModel(std::vector<Vec2> path, bool closed, double wheelbase, DriverModelSettings s = {});
+  /// Inputs that hold target_speed [m/s] along the path. Gear and shifting are left to the automatic shifter.
+  DriverInputs update(const SimSnapshot& snap, double target_speed, double dt);
+  /// Signed lateral distance [m] of the CG from the path, positive to the left of the path direction.
+  double lateral_deviation(const Vec2& p) const;
+  /// Arc length [m] along the path of the point nearest to p (from the path start).
+  double progress(const Vec2& p) const;
+  double path_length() const { return length_; }
+
+ private:
+  size_t nearest(const Vec2& p) const;
+  Vec2 point_at(double s) const;
+  std::vector<Vec2> path_;
+  std::vector<double> s_;  // arc length at each vertex
+  bool closed_;
+  double wheelbase_, length_ = 0.0;
+  DriverModelSettings set_;
+  double integ_ = 0.0;
+};
+
+}  // namespace apex

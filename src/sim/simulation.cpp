@@ -1,0 +1,277 @@
+#include "sim/simulation.h"
+
+#include <cmath>
+
+#include "core/units.h"
+#include "sim/state_hash.h"
+#include "sim/watchdog.h"
+#include "vehicle/aero.h"
+#include "vehicle/steering.h"
+#include "vehicle/suspension.h"
+
+namespace apex {
+namespace {
+
+constexpr double g0 = units::kStandardGravity;
+constexpr double kSpinMotorTorque = 1e5;  // [N m] enough to impose the driveline's spin on the wheel body
+
+// Static load [N] on one wheel from the CG position.
+double static_wheel_load(const CarParams& c, int i) {
+  const double f = c.chassis.front_weight_fraction;
+  return 0.5 * c.chassis.total_mass * g0 * (is_front(i) ? f : 1.0 - f);
+}
+
+// Wheel centre position in the vehicle frame at static ride height.
+Vec3 wheel_design_position(const CarParams& c, int i, double static_radius) {
+  const double x = is_front(i) ? c.cg_to_front_axle() : -c.cg_to_rear_axle();
+  const double y = (is_left(i) ? 0.5 : -0.5) * c.axle(i).track;
+  return {x, y, static_radius - c.chassis.cg_height};
+}
+
+}  // namespace
+
+Simulation::Simulation(const CarParams& car, const GroundMesh& ground, const SimSettings& settings)
+    : car_(car), ground_(ground), settings_(settings) {
+  world_ = std::make_unique<PhysicsWorld>(ground_, settings_.solver);
+  ground_min_z_ = 1e300;
+  for (size_t i = 2; i < ground_.vertices.size(); i += 3) ground_min_z_ = std::min(ground_min_z_, ground_.vertices[i]);
+
+  // Spawn frame: origin, +x heading, tilted with the slope grounds so the car stands on the plane.
+  const Quat q(Eigen::AngleAxisd(-std::atan(ground_.grade), Vec3::UnitY()));
+  double wheel_mass = 0.0;
+  for (int i = 0; i < kNumWheels; ++i) wheel_mass += car_.tire(i).mass;
+  double mean_sag = 0.0;
+  for (int i = 0; i < kNumWheels; ++i) {
+    tire_model_[i] = make_tire_model(car_.tire(i));
+    sprung_corner_mass_[i] = static_wheel_load(car_, i) / g0 - car_.tire(i).mass;
+    sag_[i] = sprung_corner_mass_[i] * g0 / car_.axle(i).spring_rate;
+    mean_sag += 0.25 * sag_[i];
+  }
+  // The joints are built with the springs unloaded: chassis lifted by the sag, wheels touching the ground.
+  ChassisBuild cb;
+  cb.mass = car_.chassis.total_mass - wheel_mass;
+  cb.inertia = {car_.chassis.inertia_xx, car_.chassis.inertia_yy, car_.chassis.inertia_zz};
+  cb.orientation = q;
+  cb.position = q * Vec3(0, 0, car_.chassis.cg_height + mean_sag);
+  cb.box_size = {car_.chassis.body_length, car_.chassis.body_width, car_.chassis.body_height};
+  cb.box_offset = {0, 0, car_.chassis.body_ground_clearance + 0.5 * car_.chassis.body_height - car_.chassis.cg_height};
+  std::array<WheelBuild, kNumWheels> wb;
+  for (int i = 0; i < kNumWheels; ++i) {
+    const TireParams& t = car_.tire(i);
+    Vec3 p = wheel_design_position(car_, i, t.radius);
+    p.z() += mean_sag - sag_[i];
+    wb[i].position = q * Vec3(p.x(), p.y(), p.z() + car_.chassis.cg_height);
+    wb[i].radius = t.radius;
+    wb[i].width = t.width;
+    wb[i].mass = t.mass;
+    wb[i].spin_inertia = t.spin_inertia;
+    wb[i].steerable = is_front(i);
+    wb[i].max_steer = car_.steering.max_steer * 1.5;  // stops beyond the rack's range (Ackermann inner wheel)
+  }
+  world_->build_car(cb, wb);
+  drive_.engine.speed = car_.engine.idle_speed;
+  drive_.gearbox.gear = kGearNeutral;
+  update_snapshot(DriverInputs{}, dt());
+  prev_velocity_ = snap_.chassis.velocity;
+}
+
+Simulation::~Simulation() = default;
+
+void Simulation::set_initial_speed(double v) {
+  std::array<double, kNumWheels> r{};
+  for (int i = 0; i < kNumWheels; ++i) {
+    r[i] = car_.tire(i).radius;
+    drive_.wheel_speed[i] = v / r[i];
+  }
+  world_->set_rolling_speed(v, r);
+  update_snapshot(snap_.inputs, dt());
+  prev_velocity_ = snap_.chassis.velocity;
+}
+
+uint32_t Simulation::step(const DriverInputs& in) {
+  const double h = dt() / settings_.substeps;
+  for (int s = 0; s < settings_.substeps; ++s) substep(in, h);
+  update_snapshot(in, dt());
+  snap_.time += dt();
+  snap_.status = check_state(*world_, snap_, ground_min_z_);
+  return snap_.status;
+}
+
+// The step protocol, in order: inputs -> steering and brakes -> contacts -> tire kinematics -> driveline (implicit
+// wheel spin with the tire) -> tire forces at the patches -> suspension, anti-roll bars, aero -> ODE step.
+void Simulation::substep(const DriverInputs& in, double h) {
+  PhysicsWorld& W = *world_;
+  const BodyKinematics ch = W.chassis();
+  const Vec3 ch_up = ch.orientation * Vec3::UnitZ();
+
+  // Steering (rack + Ackermann) and brakes.
+  const double mean_steer = steer_command(car_.steering, in);
+  const auto steer = wheel_steer_angles(car_.steering, car_.wheelbase, car_.front.track, mean_steer);
+  std::array<double, kNumWheels> brake{};
+  const double pedal = clamp(in.brake, 0.0, 1.0);
+  for (int i = 0; i < kNumWheels; ++i) {
+    const double share = is_front(i) ? car_.brakes.front_bias : 1.0 - car_.brakes.front_bias;
+    brake[i] = 0.5 * share * car_.brakes.max_torque * pedal;
+    if (!is_front(i)) brake[i] += car_.brakes.handbrake_torque * clamp(in.handbrake, 0.0, 1.0);
+  }
+
+  // Contacts: tire radial springs as contact softness.
+  std::array<TireContact, kNumWheels> tc;
+  for (int i = 0; i < kNumWheels; ++i) tc[i] = {car_.tire(i).vertical_stiffness, car_.tire(i).vertical_damping};
+  W.collide(tc, h);
+
+  // Tire kinematics in the patch frame: x = spin axis x normal (heading on the ground), y = normal x x.
+  std::array<WheelKinematics, kNumWheels> wk;
+  std::array<PatchKinematics, kNumWheels> pk;
+  std::array<Vec3, kNumWheels> tx, ty;
+  std::array<double, kNumWheels> pitch_spin{};
+  std::array<WheelSpinInput, kNumWheels> spin_in;
+  for (int i = 0; i < kNumWheels; ++i) {
+    wk[i] = W.wheel(i);
+    const ContactPatch& cp = W.patch(i);
+    const Vec3 n = cp.contacts > 0 ? cp.normal : ch_up;
+    tx[i] = wk[i].spin_axis.cross(n).normalized();
+    ty[i] = n.cross(tx[i]);
+    const TireParams& tp = car_.tire(i);
+    const Surface& surf = ground_.surfaces[std::min<size_t>(cp.surface, ground_.surfaces.size() - 1)];
+    PatchKinematics& k = pk[i];
+    k.fz = cp.contacts > 0 ? cp.normal_force : 0.0;
+    k.vx = wk[i].body.velocity.dot(tx[i]);
+    k.vy = wk[i].body.velocity.dot(ty[i]);
+    // Outward camber: a left wheel whose axle tilts up at its left end leans its top to the right (inward).
+    const double lean = std::asin(clamp(wk[i].spin_axis.dot(n), -1.0, 1.0));
+    k.camber = is_left(i) ? -lean : lean;
+    k.mirrored = !is_left(i);
+    k.surface_friction = surf.friction;
+    k.corner_mass = k.fz / g0;
+    k.dt = h;
+    // The tire sees the absolute spin: the driveline's relative spin plus the chassis rotation about the axle.
+    pitch_spin[i] = ch.angular_velocity.dot(wk[i].spin_axis);
+    WheelSpinInput& s = spin_in[i];
+    s.inertia = tp.spin_inertia;
+    s.radius = tp.radius;
+    const double rr = car_.resistance.rolling == RollingModel::kLoad
+                          ? tp.rolling_resistance * surf.rolling_resistance * k.fz * tp.radius
+                          : 0.0;
+    s.friction_torque = brake[i] + rr;
+    s.viscous = car_.resistance.rolling == RollingModel::kLinear
+                    ? 0.25 * car_.resistance.linear_coefficient * tp.radius * tp.radius
+                    : 0.0;
+    const TireModel* model = tire_model_[i].get();
+    const TireState state = tire_state_[i];
+    const double ps = pitch_spin[i];
+    s.fx = [model, state, k, ps](double w) { return tire_patch_forces(*model, state, k, w + ps).f.fx; };
+  }
+
+  driveline_step(car_, drive_, in, spin_in, h);
+
+  // Tire forces at the final spin, applied at the contact patch; commit the tire states.
+  for (int i = 0; i < kNumWheels; ++i) {
+    const ContactPatch& cp = W.patch(i);
+    WheelSnapshot& ws = snap_.wheels[i];
+    const TireOutput out = tire_patch_forces(*tire_model_[i], tire_state_[i], pk[i], drive_.wheel_speed[i] + pitch_spin[i]);
+    tire_state_[i] = out.next;
+    if (cp.contacts > 0 && pk[i].fz > 0.0) {
+      W.add_wheel_force(i, out.f.fx * tx[i] + out.f.fy * ty[i], cp.point);
+      W.add_wheel_torque(i, out.f.mz * cp.normal);
+    }
+    ws.fz = pk[i].fz;
+    ws.force = out.f;
+    ws.slip_ratio = out.slip_ratio;
+    ws.slip_angle = out.slip_angle;
+    ws.camber = pk[i].camber;
+    ws.tire_blend = out.blend;
+    ws.brake_torque = brake[i];
+    ws.drive_torque = drive_.drive_torque[i];
+    ws.surface = cp.surface;
+    ws.contact = cp.contacts > 0;
+  }
+
+  // Suspension: spring exact, damper matched to the step, bump/rebound by the direction of travel; past a travel
+  // limit the bump-stop rate joins the implicit spring and its preload is added explicitly (limits are measured
+  // from static ride height, the hinge-2 spring's zero is the unloaded position).
+  for (int i = 0; i < kNumWheels; ++i) {
+    const AxleSuspensionParams& a = car_.axle(i);
+    const double s = wk[i].travel;
+    double k = a.spring_rate;
+    double c = wk[i].travel_rate > 0.0 ? a.damper_bump : a.damper_rebound;
+    const double s_bump = sag_[i] + a.travel_bump, s_droop = sag_[i] - a.travel_rebound;
+    double preload = 0.0;  // explicit force along the strut, positive pushes the wheel down
+    if (s > s_bump) { k += a.bump_stop_rate; preload = -a.bump_stop_rate * s_bump; }
+    else if (s < s_droop) { k += a.bump_stop_rate; preload = -a.bump_stop_rate * s_droop; }
+    const double cm = step_matched_damping(sprung_corner_mass_[i], k, c, h);
+    const SoftConstraint sc = soft_constraint(k, cm, h);
+    W.set_suspension(i, sc.erp, sc.cfm);
+    if (preload != 0.0) W.add_strut_force(i, preload);
+  }
+  // Anti-roll bars: torque k_arb * (s_l - s_r) / t about the roll axis, as opposite forces at the two wheels.
+  for (int axle = 0; axle < 2; ++axle) {
+    const int l = 2 * axle, r = l + 1;
+    const AxleSuspensionParams& a = axle == 0 ? car_.front : car_.rear;
+    const double f = a.anti_roll_rate * (wk[l].travel - wk[r].travel) / (a.track * a.track);
+    W.add_strut_force(l, f);
+    W.add_strut_force(r, -f);
+    snap_.wheels[l].arb_force = f;
+    snap_.wheels[r].arb_force = -f;
+  }
+  // Aerodynamics at the CG (drag along the air velocity), downforce at the axles.
+  const double kd = drag_constant(car_.aero);
+  const double v = ch.velocity.norm();
+  if (v > 1e-6) W.add_chassis_force(-kd * v * ch.velocity, ch.position);
+  const Vec3 fwd = ch.orientation * Vec3::UnitX();
+  const double vx = ch.velocity.dot(fwd);
+  if (car_.aero.downforce_front > 0.0 || car_.aero.downforce_rear > 0.0) {
+    W.add_chassis_force(-car_.aero.downforce_front * vx * vx * ch_up, ch.position + car_.cg_to_front_axle() * fwd);
+    W.add_chassis_force(-car_.aero.downforce_rear * vx * vx * ch_up, ch.position - car_.cg_to_rear_axle() * fwd);
+  }
+
+  // Actuators: steering rack and the driveline's wheel spins.
+  for (int i = 0; i < kNumWheels; ++i) {
+    W.set_steer_target(i, steer[i], is_front(i) ? car_.steering.max_steer_torque : 1e5, h);
+    W.set_spin_rate(i, drive_.wheel_speed[i], kSpinMotorTorque);
+  }
+  W.step(h);
+}
+
+void Simulation::update_snapshot(const DriverInputs& in, double dt) {
+  const PhysicsWorld& W = *world_;
+  snap_.chassis = W.chassis();
+  const Mat3 R = snap_.chassis.orientation.toRotationMatrix();
+  snap_.velocity_body = R.transpose() * snap_.chassis.velocity;
+  snap_.accel_body = R.transpose() * ((snap_.chassis.velocity - prev_velocity_) / dt);
+  prev_velocity_ = snap_.chassis.velocity;
+  snap_.angular_velocity_body = R.transpose() * snap_.chassis.angular_velocity;
+  snap_.yaw = std::atan2(R(1, 0), R(0, 0));
+  snap_.pitch = std::asin(clamp(-R(2, 0), -1.0, 1.0));
+  snap_.roll = std::atan2(R(2, 1), R(2, 2));
+  snap_.speed = snap_.chassis.velocity.norm();
+  for (int i = 0; i < kNumWheels; ++i) {
+    const WheelKinematics w = W.wheel(i);
+    WheelSnapshot& ws = snap_.wheels[i];
+    ws.center = w.body.position;
+    ws.steer = w.steer_angle;
+    ws.spin = drive_.wheel_speed[i];
+    ws.travel = w.travel - sag_[i];
+  }
+  snap_.steer_axis_torque = {W.steer_axis_torque(kFrontLeft), W.steer_axis_torque(kFrontRight)};
+  snap_.engine_speed = drive_.engine.speed;
+  EngineState es = drive_.engine;
+  snap_.engine_torque = engine_torque(car_.engine, es, in.throttle);
+  snap_.engine_throttle = drive_.engine.throttle;
+  snap_.gear = drive_.gearbox.gear;
+  snap_.clutch_engagement = drive_.clutch.engagement;
+  snap_.clutch_torque = drive_.clutch_torque;
+  snap_.inputs = in;
+}
+
+uint64_t Simulation::state_hash() const {
+  StateHasher h;
+  h.add(world_->state_vector());
+  h.add(drive_.wheel_speed);
+  h.add(drive_.engine.speed);
+  h.add(static_cast<double>(drive_.gearbox.gear));
+  for (const TireState& t : tire_state_) { h.add(t.bristle_x); h.add(t.bristle_y); }
+  return h.value();
+}
+
+}  // namespace apex

@@ -1,0 +1,112 @@
+// Simulation::step(inputs): one fixed step of the car on a ground, in the order written once in simulation.cpp.
+// The app, the headless runner, tests and benchmarks all drive the car through this class and read SimSnapshot.
+#pragma once
+#include <array>
+#include <cstdint>
+#include <memory>
+#include <string>
+
+#include "core/frame.h"
+#include "core/math.h"
+#include "physics/world.h"
+#include "sim/driver_inputs.h"
+#include "track/ground.h"
+#include "vehicle/car_params.h"
+#include "vehicle/driveline.h"
+#include "vehicle/tire.h"
+
+namespace apex {
+
+struct SimSettings {
+  double rate_hz = 250.0;   ///< [Hz] fixed step rate (dt = 1 / rate_hz)
+  int substeps = 1;         ///< ODE steps per step
+  SolverSettings solver;
+};
+
+struct WheelSnapshot {
+  Vec3 center{0, 0, 0};       ///< [m] world
+  double steer = 0.0;         ///< [rad] road-wheel angle, positive left
+  double spin = 0.0;          ///< [rad/s] relative to the chassis, positive rolling forward
+  double travel = 0.0;        ///< [m] compression from static ride height
+  double fz = 0.0;            ///< [N] load
+  TireForces force;           ///< tire frame
+  double slip_ratio = 0.0;    ///< [-]
+  double slip_angle = 0.0;    ///< [rad]
+  double camber = 0.0;        ///< [rad] outward
+  double tire_blend = 1.0;    ///< [-] 0 = standstill (bristle) model, 1 = slip model
+  double drive_torque = 0.0;  ///< [N m]
+  double brake_torque = 0.0;  ///< [N m] capacity applied this step
+  double arb_force = 0.0;     ///< [N] anti-roll-bar force on this wheel, positive pushes the wheel down
+  int surface = 0;
+  bool contact = false;
+};
+
+/// Runtime conditions found during a step (never exceptions).
+enum StepStatus : uint32_t {
+  kStepOk = 0,
+  kStepNonFinite = 1u << 0,      ///< NaN or infinite state
+  kStepRunaway = 1u << 1,        ///< speed or rotation beyond physical bounds
+  kStepFellOff = 1u << 2,        ///< below the lowest point of the ground
+};
+
+struct SimSnapshot {
+  double time = 0.0;                ///< [s]
+  BodyKinematics chassis;           ///< world
+  Vec3 velocity_body{0, 0, 0};      ///< [m/s] vehicle frame
+  Vec3 accel_body{0, 0, 0};         ///< [m/s^2] vehicle frame, kinematic (gravity not included)
+  Vec3 angular_velocity_body{0, 0, 0};  ///< [rad/s] vehicle frame (z = yaw rate)
+  double roll = 0.0, pitch = 0.0, yaw = 0.0;  ///< [rad] ZYX Euler angles of the chassis
+  double speed = 0.0;               ///< [m/s] magnitude of the CG velocity
+  std::array<WheelSnapshot, kNumWheels> wheels;
+  std::array<double, 2> steer_axis_torque{};  ///< [N m] front left, front right (force feedback source)
+  double engine_speed = 0.0;        ///< [rad/s]
+  double engine_torque = 0.0;       ///< [N m]
+  double engine_throttle = 0.0;     ///< [-] effective, after idle controller and limiter
+  int gear = 0;
+  double clutch_engagement = 0.0;   ///< [-]
+  double clutch_torque = 0.0;       ///< [N m]
+  DriverInputs inputs;
+  uint32_t status = kStepOk;
+};
+
+class Simulation {
+ public:
+  /// Builds the car at rest at the ground's spawn (origin, facing +x, on the ground plane).
+  Simulation(const CarParams& car, const GroundMesh& ground, const SimSettings& settings);
+  ~Simulation();
+
+  /// Starts the car rolling at v [m/s] along its heading with wheels spinning to match.
+  void set_initial_speed(double v);
+  /// Advances one fixed step. Returns the status flags of this step (also in snapshot().status).
+  uint32_t step(const DriverInputs& in);
+
+  const SimSnapshot& snapshot() const { return snap_; }
+  const CarParams& car() const { return car_; }
+  const SimSettings& settings() const { return settings_; }
+  double dt() const { return 1.0 / settings_.rate_hz; }
+  const DrivelineState& driveline() const { return drive_; }
+  /// 64-bit hash of every body's state and the driveline state, bit-exact.
+  uint64_t state_hash() const;
+  PhysicsWorld& physics() { return *world_; }
+  const PhysicsWorld& physics() const { return *world_; }
+  /// Static suspension compression [m] of a wheel under the car's own weight (m_sprung_corner g / k).
+  double static_sag(int wheel) const { return sag_[wheel]; }
+
+ private:
+  void substep(const DriverInputs& in, double h);
+  void update_snapshot(const DriverInputs& in, double dt);
+
+  CarParams car_;
+  GroundMesh ground_;
+  SimSettings settings_;
+  std::unique_ptr<PhysicsWorld> world_;
+  std::array<std::unique_ptr<TireModel>, kNumWheels> tire_model_;
+  std::array<TireState, kNumWheels> tire_state_{};
+  std::array<double, kNumWheels> sag_{}, sprung_corner_mass_{};
+  DrivelineState drive_;
+  SimSnapshot snap_;
+  Vec3 prev_velocity_{0, 0, 0};
+  double ground_min_z_ = 0.0;
+};
+
+}  // namespace apex

@@ -1,0 +1,41 @@
+// Collision ground as plain data: triangles with a surface per triangle, the reference path a driver model can
+// follow, and the built-in test grounds (flat, slope5, slope15, skidpad, dragstrip). Tracks loaded from meshes
+// (assets/, later) produce the same struct.
+#pragma once
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "core/math.h"
+
+namespace apex {
+
+struct Surface {
+  std::string name;                ///< e.g. "asphalt"
+  double friction = 1.0;           ///< [-] multiplies the tire's grip
+  double rolling_resistance = 1.0; ///< [-] multiplies the tire's rolling-resistance coefficient
+};
+
+struct GroundMesh {
+  std::string name;
+  std::vector<double> vertices;          ///< [m] x, y, z triples, world frame (z up)
+  std::vector<uint32_t> indices;         ///< three per triangle, counter-clockwise seen from the drivable side
+  std::vector<uint16_t> triangle_surface;///< surface index per triangle
+  std::vector<Surface> surfaces;         ///< at least one
+  std::vector<Vec2> path;                ///< [m] reference line (x, y) for driver models; may be empty
+  bool path_closed = false;              ///< path is a loop (skidpad circle)
+  double grade = 0.0;                    ///< [-] rise over run along +x for the slope grounds (0 elsewhere)
+  size_t triangle_count() const { return indices.size() / 3; }
+};
+
+/// Names accepted by make_ground.
+std::vector<std::string> ground_names();
+
+/// A built-in ground. Throws InputError for an unknown name. The car spawns at the origin facing +x (uphill on
+/// the slopes); the skidpad's R = 50 m circle passes through the origin tangent to +x, centred at (0, 50).
+GroundMesh make_ground(const std::string& name);
+
+/// A flat square of side `size` [m] centred on the origin, split into cells x cells quads (2 triangles each).
+GroundMesh make_flat_grid(double size, int cells, double grade = 0.0);
+
+}  // namespace apex

@@ -1,0 +1,170 @@
+#include "vehicle/tire.h"
+
+#include <cmath>
+#include <vector>
+
+#include "core/math.h"
+#include "core/units.h"
+#include "vehicle/pacejka89.h"
+
+namespace apex {
+namespace {
+
+using units::deg_to_rad;
+using units::rad_to_deg;
+
+// Pacejka '89 in ISO signs. The raw formula gives Fy > 0 and Mz < 0 for alpha > 0; in ISO a patch sliding left
+// (alpha > 0) is pushed right and turned towards its velocity, so Fy_iso = -Fy_raw and Mz_iso = -Mz_raw. A mirrored
+// (right-side) tire sees -alpha and returns the opposite lateral outputs: Fy_R(alpha) = -Fy_L(-alpha).
+class Pacejka89Tire final : public TireModel {
+ public:
+  explicit Pacejka89Tire(const TireParams& p) : TireModel(p) {
+    // Peak slips depend on load only (camber moves the lateral peak by a few percent; ignored for normalising).
+    for (int i = 0; i < kTable; ++i) {
+      const double fz_kN = std::max(i * kStep_kN, 0.05);
+      peak_kappa_[i] = pacejka89::peak_slip_percent(p.pacejka, fz_kN) / 100.0;
+      peak_alpha_[i] = deg_to_rad(pacejka89::peak_slip_deg(p.pacejka, fz_kN, 0.0));
+    }
+  }
+
+  TireForces forces(double fz, double kappa, double alpha, double camber, bool mirrored) const override {
+    if (fz <= 0.0) return {};
+    const double fz_kN = fz / 1000.0;
+    const double s = mirrored ? -1.0 : 1.0;
+    const double scale = params_.friction_scale;
+    const double gamma_deg = rad_to_deg(camber);
+    const auto& P = params_.pacejka;
+    auto fx0 = [&](double k) { return scale * pacejka89::fx(P, fz_kN, 100.0 * k); };
+    auto fy0 = [&](double a) { return -s * scale * pacejka89::fy(P, fz_kN, rad_to_deg(s * a), gamma_deg); };
+    auto mz0 = [&](double a) { return -s * scale * pacejka89::mz(P, fz_kN, rad_to_deg(s * a), gamma_deg); };
+    const double dx = peak_fx(fz), dy = peak_fy(fz);
+
+    TireForces f;
+    if (params_.combined_slip == CombinedSlip::kFrictionEllipse) {
+      // The report's (Racer's): longitudinal first, lateral gets what the ellipse leaves.
+      f.fx = fx0(kappa);
+      const double u = clamp(f.fx / dx, -1.0, 1.0);
+      const double w = std::sqrt(1.0 - u * u);
+      f.fy = fy0(alpha) * w;
+      f.mz = mz0(alpha) * w;
+    } else {
+      // Normalised slip vector: each slip divided by its peak slip; the pure curves are evaluated at the combined
+      // slip magnitude and shared out along the slip direction, so neither direction is favoured.
+      const double kp = interp(peak_kappa_, fz_kN), ap = interp(peak_alpha_, fz_kN);
+      const double sx = kappa / kp, sy = alpha / ap;
+      const double rho = std::hypot(sx, sy);
+      if (rho < 1e-9) {
+        f = {fx0(kappa), fy0(alpha), mz0(alpha)};
+      } else {
+        const double wx = std::fabs(sx) / rho, wy = std::fabs(sy) / rho;
+        f.fx = wx * fx0(std::copysign(rho * kp, kappa));
+        const double a_eq = std::copysign(rho * ap, alpha);
+        f.fy = wy * fy0(a_eq);
+        f.mz = wy * mz0(a_eq);
+      }
+    }
+    // Offsets (Sv) can push a raw value past the peak; keep the resultant inside the friction ellipse.
+    const double e = std::hypot(f.fx / dx, f.fy / dy);
+    if (e > 1.0) { f.fx /= e; f.fy /= e; f.mz /= e; }
+    return f;
+  }
+
+  // D of the magic formula: Fz (b1 Fz + b2), Fz (a1 Fz + a2), in N for Fz in kN.
+  double peak_fx(double fz) const override {
+    const double z = std::max(fz, 0.0) / 1000.0;
+    const auto& b = params_.pacejka.b;
+    return std::max(params_.friction_scale * z * (b[1] * z + b[2]), 1e-6);
+  }
+  double peak_fy(double fz) const override {
+    const double z = std::max(fz, 0.0) / 1000.0;
+    const auto& a = params_.pacejka.a;
+    return std::max(params_.friction_scale * z * (a[1] * z + a[2]), 1e-6);
+  }
+  double slip_stiffness(double fz) const override {
+    const double h = 1e-4;
+    return (forces(fz, h, 0.0, 0.0, false).fx - forces(fz, -h, 0.0, 0.0, false).fx) / (2.0 * h);
+  }
+
+ private:
+  static constexpr int kTable = 41;
+  static constexpr double kStep_kN = 0.25;  // table covers 0..10 kN
+  double interp(const std::array<double, kTable>& t, double fz_kN) const {
+    const double x = clamp(fz_kN / kStep_kN, 0.0, kTable - 1.0001);
+    const int i = static_cast<int>(x);
+    return lerp(t[i], t[i + 1], x - i);
+  }
+  std::array<double, kTable> peak_kappa_{}, peak_alpha_{};
+};
+
+}  // namespace
+
+std::unique_ptr<TireModel> make_tire_model(const TireParams& params) {
+  return std::make_unique<Pacejka89Tire>(params);  // the loader admits only "pacejka89"
+}
+
+// Low-speed treatment (shared/reference/low-speed-stability.md). Three parts:
+//  1. Slip denominators floored at blend_low, slip ratio clamped to +-10: no 1/V singularity.
+//  2. Below blend_low the patch force comes from a damped bristle anchored to the road (cure 4): deflection
+//     delta integrates the patch sliding velocity, F = -k delta - c v, limited by the friction ellipse (then the
+//     anchor slides). A parked car on a slope holds with a static deflection F/k and no creep. k and c are sized
+//     for the step (omega_b = min(sqrt(k_tire/m), 0.5/h), critical damping) so the explicit coupling with the
+//     bodies stays stable at 30 Hz; the wheel-spin side is solved implicitly by the driveline. Smoothly blended to
+//     the steady-state model between blend_low and blend_high.
+//  3. The steady-state lateral force is limited to what stops the lateral sliding of the corner mass in half a
+//     step (|Fy| <= 0.5 m |vy| / h): the explicit coupling of F = C_alpha vy / V with the body velocity is unstable
+//     when h C_alpha / (m V) > 2 (below ~10 km/h at 60 Hz). Steady state is unchanged; only the slip angle needed
+//     for a given force grows at low speed and large steps.
+TireOutput tire_patch_forces(const TireModel& model, const TireState& state, const PatchKinematics& k,
+                             double omega) {
+  TireOutput out;
+  const TireParams& p = model.params();
+  const double v_roll = omega * p.radius;
+  const double floor_v = std::max(p.low_speed_blend_low, 0.1);
+  const double v_ref = std::max(std::fabs(k.vx), floor_v);
+  out.slip_ratio = clamp((v_roll - k.vx) / v_ref, -10.0, 10.0);
+  out.slip_angle = std::atan2(k.vy, v_ref);
+
+  if (k.fz <= 0.0 || k.dt <= 0.0) {
+    out.next = {};
+    return out;
+  }
+  const double mu = k.surface_friction;
+  TireForces ss = model.forces(k.fz, out.slip_ratio, out.slip_angle, k.camber, k.mirrored);
+  ss.fx *= mu; ss.fy *= mu; ss.mz *= mu;
+  const double m = std::max(k.corner_mass, 1.0);
+  const double fy_cap = 0.5 * m * std::fabs(k.vy) / k.dt;
+  if (std::fabs(ss.fy) > fy_cap) {
+    const double r = fy_cap / std::fabs(ss.fy);
+    ss.fy *= r; ss.mz *= r;
+  }
+
+  const double speed = std::max(std::hypot(k.vx, k.vy), std::fabs(v_roll));
+  const double w = smoothstep(p.low_speed_blend_low, p.low_speed_blend_high, speed);
+  out.blend = w;
+
+  // Bristle: patch sliding velocity relative to the road, deflection after this step.
+  const double vpx = k.vx - v_roll, vpy = k.vy;
+  const double omega_b = std::min(std::sqrt(p.vertical_stiffness / m), 0.5 / k.dt);
+  const double kb = m * omega_b * omega_b, cb = 2.0 * m * omega_b;
+  double dx = state.bristle_x + k.dt * vpx, dy = state.bristle_y + k.dt * vpy;
+  double bx = -kb * dx - cb * vpx, by = -kb * dy - cb * vpy;
+  const double ex = mu * model.peak_fx(k.fz), ey = mu * model.peak_fy(k.fz);
+  const double e = std::hypot(bx / ex, by / ey);
+  if (e > 1.0) {  // sliding: force on the ellipse, anchor follows so that the spring alone carries that force
+    bx /= e; by /= e;
+    dx = -(bx + cb * vpx) / kb;
+    dy = -(by + cb * vpy) / kb;
+    const double lim_x = ex / kb, lim_y = ey / kb;
+    dx = clamp(dx, -lim_x, lim_x);
+    dy = clamp(dy, -lim_y, lim_y);
+  }
+
+  out.f.fx = w * ss.fx + (1.0 - w) * bx;
+  out.f.fy = w * ss.fy + (1.0 - w) * by;
+  out.f.mz = w * ss.mz;
+  out.next.bristle_x = (1.0 - w) * dx;  // the anchor is released as the steady-state model takes over
+  out.next.bristle_y = (1.0 - w) * dy;
+  return out;
+}
+
+}  // namespace apex
