@@ -1,4 +1,17 @@
 include(GoogleTest)
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/test_params.cpp)
-  include(${CMAKE_CURRENT_SOURCE_DIR}/params.cmake)
-endif()
+
+# One executable per kind; CTest labels let a person run one kind: ctest -L rig
+function(apex_test name label)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE apex_io GTest::gtest_main)
+  target_compile_definitions(${name} PRIVATE APEX_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  gtest_discover_tests(${name} PROPERTIES LABELS ${label} DISCOVERY_TIMEOUT 30)
+endfunction()
+
+apex_test(test_tire unit test_tire.cpp)
+apex_test(test_quarter_car rig test_quarter_car.cpp)
+apex_test(test_vehicle_statics scenario test_vehicle_statics.cpp)
+apex_test(test_vehicle_dynamics scenario test_vehicle_dynamics.cpp)
+apex_test(test_driveline scenario test_driveline.cpp)
+apex_test(test_determinism determinism test_determinism.cpp)
+include(${CMAKE_CURRENT_SOURCE_DIR}/params.cmake)

@@ -207,30 +207,31 @@ void PhysicsWorld::collide(const std::array<TireContact, kNumWheels>& tires, dou
     p.contacts = n;
     m.n_fb[i] = n;
     if (n == 0) continue;
-    Vec3 sum_p(0, 0, 0), sum_n(0, 0, 0);
-    const double k = tires[i].stiffness / n, c = tires[i].damping / n;
-    const double erp = dt * k / (dt * k + c), cfm = 1.0 / (dt * k + c);
-    for (int j = 0; j < n; ++j) {
-      sum_p += v3(cg[j].pos);
-      sum_n += v3(cg[j].normal);
-      if (cg[j].depth > p.depth) {
-        p.depth = cg[j].depth;
-        const int tri = cg[j].side2;
-        p.surface = (tri >= 0 && tri < static_cast<int>(m.tri_surface.size())) ? m.tri_surface[tri] : 0;
-      }
-      dContact ct;
-      std::memset(&ct, 0, sizeof ct);
-      ct.geom = cg[j];
-      ct.surface.mode = dContactSoftERP | dContactSoftCFM;
-      ct.surface.mu = 0.0;
-      ct.surface.soft_erp = erp;
-      ct.surface.soft_cfm = cfm;
-      dJointID cj = dJointCreateContact(m.world, m.contacts, &ct);
-      dJointAttach(cj, m.wheel[i], nullptr);
-      dJointSetFeedback(cj, &m.contact_fb[i][j]);
-    }
-    p.point = sum_p / n;
-    p.normal = sum_n.normalized();
+    // One contact per tire: the deepest. Near a triangle edge the sphere touches both triangles and ODE returns
+    // two nearly identical points; two redundant rows made the load jump by +-40 % for a step each time a wheel
+    // crossed an edge. The tire model works with one patch anyway.
+    int deepest = 0;
+    for (int j = 1; j < n; ++j)
+      if (cg[j].depth > cg[deepest].depth) deepest = j;
+    const dContactGeom& c0 = cg[deepest];
+    p.contacts = 1;
+    m.n_fb[i] = 1;
+    p.depth = c0.depth;
+    p.point = v3(c0.pos);
+    p.normal = v3(c0.normal);
+    const int tri = c0.side2;
+    p.surface = (tri >= 0 && tri < static_cast<int>(m.tri_surface.size())) ? m.tri_surface[tri] : 0;
+    const double k = tires[i].stiffness, c = tires[i].damping;
+    dContact ct;
+    std::memset(&ct, 0, sizeof ct);
+    ct.geom = c0;
+    ct.surface.mode = dContactSoftERP | dContactSoftCFM;
+    ct.surface.mu = 0.0;
+    ct.surface.soft_erp = dt * k / (dt * k + c);
+    ct.surface.soft_cfm = 1.0 / (dt * k + c);
+    dJointID cj = dJointCreateContact(m.world, m.contacts, &ct);
+    dJointAttach(cj, m.wheel[i], nullptr);
+    dJointSetFeedback(cj, &m.contact_fb[i][0]);
   }
   // Chassis (body touching the ground when bottoming or rolled): ordinary ODE Coulomb friction.
   dContactGeom cg[kMaxChassisContacts];

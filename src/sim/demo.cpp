@@ -24,7 +24,10 @@ LaunchResult run_launch_and_brake(const CarParams& car, const SimSettings& s, do
   in.throttle = 1.0;
   const double t0 = sim.snapshot().time, x0 = sim.snapshot().chassis.position.x();
   const int shifts0 = sim.driveline().gearbox.shifts;
+  DriverModel driver;
   while (sim.snapshot().velocity_body.x() < v_target) {
+    in.throttle = 1.0;
+    driver.pedals(sim.snapshot(), in, sim.dt());
     if (sim.step(in) != kStepOk) { r.message = describe_status(sim.snapshot().status, sim.snapshot()); return r; }
     if (sim.snapshot().time - t0 > 60.0) { r.message = "did not reach the target speed in 60 s"; return r; }
   }
@@ -35,6 +38,8 @@ LaunchResult run_launch_and_brake(const CarParams& car, const SimSettings& s, do
   in.brake = 1.0;
   const double t1 = sim.snapshot().time, x1 = sim.snapshot().chassis.position.x();
   while (sim.snapshot().velocity_body.x() > 0.01) {
+    in.brake = 1.0;
+    driver.pedals(sim.snapshot(), in, sim.dt());
     if (sim.step(in) != kStepOk) { r.message = describe_status(sim.snapshot().status, sim.snapshot()); return r; }
     r.peak_decel = std::max(r.peak_decel, -sim.snapshot().accel_body.x());
     if (sim.snapshot().time - t1 > 30.0) { r.message = "did not stop in 30 s"; return r; }

@@ -17,7 +17,9 @@ struct LaunchResult {
   double peak_decel = 0.0;    ///< [m/s^2]
 };
 
-/// On the drag strip: settle, full throttle in 1st to v_target [m/s], then full brakes to rest.
+/// On the drag strip: settle, full throttle in 1st to v_target [m/s], then full brakes to rest. The pedals are
+/// those of a driver who backs off at wheelspin and lock-up (DriverModel::limit_slip): no ABS or traction control
+/// is modelled in the car.
 LaunchResult run_launch_and_brake(const CarParams& car, const SimSettings& s, double v_target);
 
 struct SkidpadResult {

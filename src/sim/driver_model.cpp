@@ -51,6 +51,23 @@ Vec2 DriverModel::point_at(double s) const {
   return path_[i - 1] + t * (path_[i] - path_[i - 1]);
 }
 
+void DriverModel::pedals(const SimSnapshot& snap, DriverInputs& in, double dt) {
+  double drive = 0.0, lock = 0.0;
+  for (const auto& w : snap.wheels) {
+    if (!w.contact || w.tire_blend < 0.5) continue;  // slip ratio means little near standstill
+    drive = std::max(drive, w.slip_ratio);
+    lock = std::max(lock, -w.slip_ratio);
+  }
+  // Each pedal follows the demand at pedal_rate, and goes back at that rate while its tires slip too much.
+  const double step = set_.pedal_rate * dt;
+  const bool spin = set_.max_drive_slip > 0.0 && drive > set_.max_drive_slip;
+  const bool locked = set_.max_brake_slip > 0.0 && lock > set_.max_brake_slip;
+  throttle_ = spin ? std::max(0.0, throttle_ - step) : throttle_ + clamp(in.throttle - throttle_, -step, step);
+  brake_ = locked ? std::max(0.0, brake_ - step) : brake_ + clamp(in.brake - brake_, -step, step);
+  in.throttle = std::min(throttle_, in.throttle);
+  in.brake = std::min(brake_, in.brake);
+}
+
 DriverInputs DriverModel::update(const SimSnapshot& snap, double target_speed, double dt) {
   DriverInputs in;
   const double v = snap.velocity_body.x();
@@ -58,6 +75,7 @@ DriverInputs DriverModel::update(const SimSnapshot& snap, double target_speed, d
   integ_ = clamp(integ_ + e * dt, -2.0, 1.0 / std::max(set_.speed_ki, 1e-9));
   in.throttle = clamp(set_.speed_kp * e + set_.speed_ki * integ_, 0.0, 1.0);
   in.brake = e < -1.0 ? clamp(set_.brake_kp * (-e - 1.0), 0.0, 1.0) : 0.0;
+  pedals(snap, in, dt);
   if (path_.size() >= 2) {
     const Vec2 p(snap.chassis.position.x(), snap.chassis.position.y());
     const double ld = std::max(set_.min_lookahead, std::fabs(v) * set_.lookahead_time);

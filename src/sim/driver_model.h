@@ -11,9 +11,14 @@ namespace apex {
 struct SimSnapshot;
 
 struct DriverModelSettings {
-  double speed_kp = 0.4;         ///< [1/(m/s)] throttle per m/s of speed error
-  double speed_ki = 0.15;        ///< [1/m] throttle per metre of integrated speed error
+  double speed_kp = 0.15;        ///< [1/(m/s)] throttle per m/s of speed error
+  double speed_ki = 0.05;        ///< [1/m] throttle per metre of integrated speed error
   double brake_kp = 0.3;         ///< [1/(m/s)] brake per m/s of overspeed
+  /// A driver feels wheelspin and lock-up: pedals are backed off when the worst tire's slip ratio goes beyond
+  /// these (about the tire's peak), proportionally over the next 0.1 of slip. 0 disables.
+  double max_drive_slip = 0.10;  ///< [-]
+  double max_brake_slip = 0.12;  ///< [-] magnitude
+  double pedal_rate = 5.0;       ///< [1/s] fastest pedal movement (full travel in 0.2 s)
   double lookahead_time = 0.8;   ///< [s] pure-pursuit lookahead distance = max(min, v * time)
   double min_lookahead = 6.0;    ///< [m]
 };
@@ -21,10 +26,16 @@ struct DriverModelSettings {
 class DriverModel {
  public:
   DriverModel(std::vector<Vec2> path, bool closed, double wheelbase, DriverModelSettings s = {});
+  /// A driver without a path (straight-line maneuvers use only pedals()).
+  DriverModel() : DriverModel({}, false, 0.0) {}
   /// Inputs that hold target_speed [m/s] along the path. Gear and shifting are left to the automatic shifter.
   DriverInputs update(const SimSnapshot& snap, double target_speed, double dt);
   /// Signed lateral distance [m] of the CG from the path, positive to the left of the path direction.
   double lateral_deviation(const Vec2& p) const;
+  /// A driver's feet: the pedals asked for in `in` are backed off when the tires slip beyond the limits, and the
+  /// pedals move at most pedal_rate per second (so the feedback does not chatter at low step rates). Used by
+  /// update and by scripted straight-line maneuvers that want a driver's pedal feel without a path.
+  void pedals(const SimSnapshot& snap, DriverInputs& in, double dt);
   /// Arc length [m] along the path of the point nearest to p (from the path start).
   double progress(const Vec2& p) const;
   double path_length() const { return length_; }
@@ -38,6 +49,7 @@ class DriverModel {
   double wheelbase_, length_ = 0.0;
   DriverModelSettings set_;
   double integ_ = 0.0;
+  double throttle_ = 0.0, brake_ = 0.0;  // pedal positions
 };
 
 }  // namespace apex

@@ -40,26 +40,27 @@ Simulation::Simulation(const CarParams& car, const GroundMesh& ground, const Sim
   const Quat q(Eigen::AngleAxisd(-std::atan(ground_.grade), Vec3::UnitY()));
   double wheel_mass = 0.0;
   for (int i = 0; i < kNumWheels; ++i) wheel_mass += car_.tire(i).mass;
-  double mean_sag = 0.0;
   for (int i = 0; i < kNumWheels; ++i) {
     tire_model_[i] = make_tire_model(car_.tire(i));
     sprung_corner_mass_[i] = static_wheel_load(car_, i) / g0 - car_.tire(i).mass;
     sag_[i] = sprung_corner_mass_[i] * g0 / car_.axle(i).spring_rate;
-    mean_sag += 0.25 * sag_[i];
   }
-  // The joints are built with the springs unloaded: chassis lifted by the sag, wheels touching the ground.
+  // The joints are built at static ride height: the hinge-2 spring's zero is the static position and the static
+  // load k * sag is an explicit preload (see substep). ODE applies the joint's lateral and longitudinal forces to
+  // the chassis at the chassis-side anchor, which sits `travel` away from the wheel centre; with the zero at the
+  // unloaded position that offset was the whole sag (0.11 m on the C5) and added a spurious pitch couple of
+  // 0.11 m x Fx, 25 % too much longitudinal load transfer. Measured from static ride it is only the dynamic travel.
   ChassisBuild cb;
   cb.mass = car_.chassis.total_mass - wheel_mass;
   cb.inertia = {car_.chassis.inertia_xx, car_.chassis.inertia_yy, car_.chassis.inertia_zz};
   cb.orientation = q;
-  cb.position = q * Vec3(0, 0, car_.chassis.cg_height + mean_sag);
+  cb.position = q * Vec3(0, 0, car_.chassis.cg_height);
   cb.box_size = {car_.chassis.body_length, car_.chassis.body_width, car_.chassis.body_height};
   cb.box_offset = {0, 0, car_.chassis.body_ground_clearance + 0.5 * car_.chassis.body_height - car_.chassis.cg_height};
   std::array<WheelBuild, kNumWheels> wb;
   for (int i = 0; i < kNumWheels; ++i) {
     const TireParams& t = car_.tire(i);
-    Vec3 p = wheel_design_position(car_, i, t.radius);
-    p.z() += mean_sag - sag_[i];
+    const Vec3 p = wheel_design_position(car_, i, t.radius);
     wb[i].position = q * Vec3(p.x(), p.y(), p.z() + car_.chassis.cg_height);
     wb[i].radius = t.radius;
     wb[i].width = t.width;
@@ -187,22 +188,23 @@ void Simulation::substep(const DriverInputs& in, double h) {
     ws.contact = cp.contacts > 0;
   }
 
-  // Suspension: spring exact, damper matched to the step, bump/rebound by the direction of travel; past a travel
-  // limit the bump-stop rate joins the implicit spring and its preload is added explicitly (limits are measured
-  // from static ride height, the hinge-2 spring's zero is the unloaded position).
+  // Suspension: spring exact, damper matched to the step, bump/rebound by the direction of travel. The spring force
+  // k (sag + s) is split into the implicit ERP/CFM part k s (s = travel from static ride height, the joint's zero)
+  // and the constant static preload k sag, added explicitly. Past a travel limit the bump-stop rate joins the
+  // implicit spring and its offset joins the explicit part.
   for (int i = 0; i < kNumWheels; ++i) {
     const AxleSuspensionParams& a = car_.axle(i);
     const double s = wk[i].travel;
     double k = a.spring_rate;
     double c = wk[i].travel_rate > 0.0 ? a.damper_bump : a.damper_rebound;
-    const double s_bump = sag_[i] + a.travel_bump, s_droop = sag_[i] - a.travel_rebound;
-    double preload = 0.0;  // explicit force along the strut, positive pushes the wheel down
-    if (s > s_bump) { k += a.bump_stop_rate; preload = -a.bump_stop_rate * s_bump; }
-    else if (s < s_droop) { k += a.bump_stop_rate; preload = -a.bump_stop_rate * s_droop; }
+    const double s_bump = a.travel_bump, s_droop = -a.travel_rebound;
+    double preload = a.spring_rate * sag_[i];  // explicit force along the strut, positive pushes the wheel down
+    if (s > s_bump) { k += a.bump_stop_rate; preload -= a.bump_stop_rate * s_bump; }
+    else if (s < s_droop) { k += a.bump_stop_rate; preload -= a.bump_stop_rate * s_droop; }
     const double cm = step_matched_damping(sprung_corner_mass_[i], k, c, h);
     const SoftConstraint sc = soft_constraint(k, cm, h);
     W.set_suspension(i, sc.erp, sc.cfm);
-    if (preload != 0.0) W.add_strut_force(i, preload);
+    W.add_strut_force(i, preload);
   }
   // Anti-roll bars: torque k_arb * (s_l - s_r) / t about the roll axis, as opposite forces at the two wheels.
   for (int axle = 0; axle < 2; ++axle) {
@@ -251,7 +253,7 @@ void Simulation::update_snapshot(const DriverInputs& in, double dt) {
     ws.center = w.body.position;
     ws.steer = w.steer_angle;
     ws.spin = drive_.wheel_speed[i];
-    ws.travel = w.travel - sag_[i];
+    ws.travel = w.travel;
   }
   snap_.steer_axis_torque = {W.steer_axis_torque(kFrontLeft), W.steer_axis_torque(kFrontRight)};
   snap_.engine_speed = drive_.engine.speed;

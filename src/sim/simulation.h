@@ -89,7 +89,8 @@ class Simulation {
   uint64_t state_hash() const;
   PhysicsWorld& physics() { return *world_; }
   const PhysicsWorld& physics() const { return *world_; }
-  /// Static suspension compression [m] of a wheel under the car's own weight (m_sprung_corner g / k).
+  /// Static suspension compression [m] of a wheel under the car's own weight (m_sprung_corner g / k): the spring
+  /// preload at static ride height, where WheelSnapshot::travel is zero.
   double static_sag(int wheel) const { return sag_[wheel]; }
 
  private:
