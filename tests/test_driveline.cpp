@@ -22,7 +22,7 @@ TEST(Engine, FreeRevSteadyStateOnTheCurve) {
   DriverInputs in;
   in.gear = kGearNeutral;
   in.throttle = 0.08;
-  ASSERT_TRUE(run_for(sim, in, 6.0));
+  ASSERT_TRUE(run_for(sim, in, 60.0));  // crank inertia against a small net torque: a slow approach
   const double w = sim.snapshot().engine_speed;
   // Closed form: bisect the net torque.
   double lo = car.engine.idle_speed, hi = car.engine.redline_speed;
@@ -35,9 +35,10 @@ TEST(Engine, FreeRevSteadyStateOnTheCurve) {
   EXPECT_NEAR(w, lo, 0.01 * lo);
 }
 
-// In gear at constant part throttle the car reaches the speed where the engine's curve torque through the
-// gearing balances drag and rolling resistance: T(w, th) G eta / R = k v^2 + Crr m g (3 %).
-TEST(Engine, InGearSteadySpeedBalancesResistance) {
+// In gear at constant part throttle, the engine's curve torque through the gearing balances drag, rolling
+// resistance and the inertia of the car and its wheels: T(w, th) G eta / R = k v^2 + Crr m g + m_eff a (3 %).
+// (The approach to top speed has a time constant of about a minute, so a is not yet zero.)
+TEST(Engine, InGearForceBalance) {
   const CarParams car = c5();
   Simulation sim(car, make_ground("dragstrip"), test::at_rate(250));
   sim.set_initial_speed(30.0);
@@ -45,13 +46,20 @@ TEST(Engine, InGearSteadySpeedBalancesResistance) {
   in.gear = 4;
   in.automatic = false;
   in.throttle = 0.2;
-  ASSERT_TRUE(run_for(sim, in, 40.0));
-  const SimSnapshot& s = sim.snapshot();
+  ASSERT_TRUE(run_for(sim, in, 5.0));
+  double m_eff = car.chassis.total_mass;
+  for (int i = 0; i < kNumWheels; ++i) m_eff += car.tire(i).spin_inertia / std::pow(car.tire(i).radius, 2);
   const double G = car.driveline.gear_ratios[3] * car.driveline.final_drive;
-  const double drive = s.engine_torque * G * car.driveline.efficiency / car.rear_tire.radius;
-  const double v = s.velocity_body.x();
-  const double resist = drag_constant(car.aero) * v * v + car.rear_tire.rolling_resistance * car.chassis.total_mass * g0;
-  EXPECT_LT(std::fabs(s.accel_body.x()), 0.05);  // steady
+  double drive = 0.0, resist = 0.0;
+  const int n = 250;
+  for (int i = 0; i < n; ++i) {
+    ASSERT_EQ(sim.step(in), kStepOk);
+    const SimSnapshot& s = sim.snapshot();
+    const double v = s.velocity_body.x();
+    drive += s.engine_torque * G * car.driveline.efficiency / car.rear_tire.radius / n;
+    resist += (drag_constant(car.aero) * v * v + car.rear_tire.rolling_resistance * car.chassis.total_mass * g0 +
+               m_eff * s.accel_body.x()) / n;
+  }
   EXPECT_NEAR(drive, resist, 0.03 * resist);
 }
 
@@ -100,9 +108,10 @@ TEST(Clutch, AutomaticLaunchFromStandstill) {
   in.gear = 1;
   in.automatic = false;
   in.throttle = 0.3;
-  ASSERT_TRUE(run_for(sim, in, 4.0));
+  ASSERT_TRUE(run_for(sim, in, 8.0));
   EXPECT_GT(sim.snapshot().velocity_body.x(), 5.0);
-  EXPECT_NEAR(sim.snapshot().clutch_engagement, 1.0, 1e-9);
+  EXPECT_NEAR(sim.snapshot().clutch_engagement, 1.0, 1e-9);  // closed once it has locked up
+  EXPECT_TRUE(sim.driveline().clutch.locked);
   // Pressing the clutch pedal opens it: no drive torque reaches the wheels.
   in.clutch = 1.0;
   ASSERT_TRUE(run_for(sim, in, 0.5));

@@ -15,8 +15,9 @@ using test::c5;
 using test::g0;
 
 // Full throttle from rest with centred steering for 400 m: a mirrored car on a mirrored ground goes straight
-// (lateral drift < 0.1 m), and once launched (past 2 s) the driven wheels' speed carries no oscillation: the
-// residual from a 0.2 s moving average stays below 1 % outside the gear shifts.
+// (lateral drift < 0.1 m), and once launched (the rear tires have hooked up: slip ratio below 0.15 for the first
+// time after the wheelspin of 1st and 2nd gear) the driven wheels' speed carries no oscillation: the residual
+// from a 0.2 s moving average stays below 1 % outside the gear shifts.
 TEST(StraightLine, FullThrottle400m) {
   const CarParams car = c5();
   Simulation sim(car, make_ground("dragstrip"), test::at_rate(250));
@@ -25,6 +26,7 @@ TEST(StraightLine, FullThrottle400m) {
   in.throttle = 1.0;
   std::vector<double> w, t;
   std::vector<int> gear;
+  double launched_at = -1.0;
   double max_dev = 0.0;
   while (sim.snapshot().chassis.position.x() < 400.0) {
     ASSERT_EQ(sim.step(in), kStepOk);
@@ -33,6 +35,8 @@ TEST(StraightLine, FullThrottle400m) {
     max_dev = std::max(max_dev, std::fabs(s.chassis.position.y()));
     w.push_back(0.5 * (s.wheels[kRearLeft].spin + s.wheels[kRearRight].spin));
     t.push_back(s.time);
+    const double slip = 0.5 * (s.wheels[kRearLeft].slip_ratio + s.wheels[kRearRight].slip_ratio);
+    if (launched_at < 0.0 && s.time > 1.0 && s.clutch_engagement == 1.0 && slip < 0.15) launched_at = s.time;
     gear.push_back(s.gear + (s.clutch_engagement < 1.0 ? 100 : 0));
     ASSERT_LT(s.time, 40.0);
   }
@@ -40,7 +44,7 @@ TEST(StraightLine, FullThrottle400m) {
   const int half = 25;  // 0.1 s at 250 Hz
   double worst = 0.0;
   for (size_t i = half; i + half < w.size(); ++i) {
-    if (t[i] < 2.0) continue;
+    if (launched_at < 0.0 || t[i] < launched_at) continue;
     bool steady = true;
     for (size_t j = i - half; j <= i + half; ++j) steady &= gear[j] == gear[i];
     if (!steady) continue;
@@ -48,6 +52,7 @@ TEST(StraightLine, FullThrottle400m) {
     for (size_t j = i - half; j <= i + half; ++j) avg += w[j] / (2 * half + 1);
     worst = std::max(worst, std::fabs(w[i] - avg) / avg);
   }
+  EXPECT_GT(launched_at, 0.0);
   EXPECT_LT(worst, 0.01);
 }
 

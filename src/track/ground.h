@@ -37,5 +37,8 @@ GroundMesh make_ground(const std::string& name);
 
 /// A flat square of side `size` [m] centred on the origin, split into cells x cells quads (2 triangles each).
 GroundMesh make_flat_grid(double size, int cells, double grade = 0.0);
+/// A flat rectangle x in [x_min, x_max], |y| <= half_width, cells_x by cells_y quads (cells_y even keeps the
+/// triangulation mirror-symmetric about y = 0).
+GroundMesh make_flat_rect(double x_min, double x_max, double half_width, int cells_x, int cells_y, double grade = 0.0);
 
 }  // namespace apex

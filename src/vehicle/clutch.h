@@ -10,10 +10,12 @@ struct ClutchState {
   double engagement = 0.0;  ///< [0..1] fraction of max torque available
   bool closed = false;      ///< auto clutch has fully engaged and is held closed
   bool locked = false;      ///< no slip in the last step (set by the driveline)
+  double reengage = 1.0;    ///< [0..1] ramp that closes the clutch again after a shift
 };
 
-/// pedal: 1 = pressed (open). shifting: gearbox mid-shift (clutch opens). Returns the capacity [N m].
+/// pedal: 1 = pressed (open). shifting: gearbox mid-shift (clutch opens, then closes again over reengage_time [s]
+/// like a driver's foot or an automated gearbox, instead of dumping the clutch). Returns the capacity [N m].
 double clutch_update(const ClutchParams& p, ClutchState& s, double pedal, double engine_speed, bool in_gear,
-                     bool shifting);
+                     bool shifting, double reengage_time, double dt);
 
 }  // namespace apex

@@ -50,9 +50,12 @@ void driveline_step(const CarParams& car, DrivelineState& s, const DriverInputs&
   gearbox_update(dp, ep, s.gearbox, in, s.engine.speed, carrier, dt);
   const double G = gearbox_ratio(dp, s.gearbox);
   const bool in_gear = s.gearbox.gear != kGearNeutral;
+  const bool shifting = s.gearbox.shift_timer > 0.0;
   const double capacity =
-      clutch_update(car.clutch, s.clutch, in.clutch, s.engine.speed, in_gear, s.gearbox.shift_timer > 0.0);
-  const double Te = engine_torque(ep, s.engine, in.throttle);
+      clutch_update(car.clutch, s.clutch, in.clutch, s.engine.speed, in_gear, shifting, dp.shift_time, dt);
+  // Torque cut while the gearbox is between gears (an automated shift, or a driver lifting): the engine does not
+  // flare to the limiter and dump that energy into the next gear.
+  const double Te = engine_torque(ep, s.engine, shifting ? 0.0 : in.throttle);
   const double Ie = ep.inertia;
   const double eta = dp.efficiency;
 
