@@ -16,6 +16,7 @@ add_library(apex_sim STATIC
   physics/ode_library.cpp
   physics/ode_world.cpp
   physics/quarter_car_rig.cpp
+  physics/bare_ode_car.cpp
   sim/simulation.cpp
   sim/state_hash.cpp
   sim/watchdog.cpp

@@ -70,6 +70,8 @@ Simulation::Simulation(const CarParams& car, const GroundMesh& ground, const Sim
     wb[i].max_steer = car_.steering.max_steer * 1.5;  // stops beyond the rack's range (Ackermann inner wheel)
   }
   world_->build_car(cb, wb);
+  chassis_build_ = cb;
+  wheel_build_ = wb;
   drive_.engine.speed = car_.engine.idle_speed;
   drive_.gearbox.gear = kGearNeutral;
   update_snapshot(DriverInputs{}, dt());

@@ -92,6 +92,9 @@ class Simulation {
   /// Static suspension compression [m] of a wheel under the car's own weight (m_sprung_corner g / k): the spring
   /// preload at static ride height, where WheelSnapshot::travel is zero.
   double static_sag(int wheel) const { return sag_[wheel]; }
+  /// The bodies as built (for baselines that rebuild the same car, e.g. the bare-ODE benchmark).
+  const ChassisBuild& chassis_build() const { return chassis_build_; }
+  const std::array<WheelBuild, kNumWheels>& wheel_builds() const { return wheel_build_; }
 
  private:
   void substep(const DriverInputs& in, double h);
@@ -107,6 +110,8 @@ class Simulation {
   DrivelineState drive_;
   SimSnapshot snap_;
   Vec3 prev_velocity_{0, 0, 0};
+  ChassisBuild chassis_build_;
+  std::array<WheelBuild, kNumWheels> wheel_build_{};
   double ground_min_z_ = 0.0;
 };
 

@@ -1,0 +1,46 @@
+// Cost of one physics step at 1 kHz on a flat 10k-triangle ground: the full apex car (Pacejka tires, implicit
+// driveline, suspension, aero) against bare ODE with the same five bodies, joints and contacts (ODE friction).
+// Target (issue 2): ours <= 1.5 x bare ODE, real-time factor >= 30 at 1 kHz on one core. Results: bench/README.md.
+#include <benchmark/benchmark.h>
+
+#include "io/car_loader.h"
+#include "sim/simulation.h"
+#include "step_cost.h"
+
+namespace {
+
+apex::CarParams car() { return apex::load_car(std::string(APEX_SOURCE_DIR) + "/params/cars/corvette_c5.toml"); }
+
+void BM_ApexStep_1kHz_Cruise(benchmark::State& state) {
+  apex::SimSettings s;
+  s.rate_hz = 1000.0;
+  apex::Simulation sim(car(), apex::bench::bench_ground(), s);
+  sim.set_initial_speed(20.0);
+  apex::DriverInputs in;
+  in.gear = 3;
+  in.throttle = 0.3;
+  for (auto _ : state) {
+    sim.step(in);
+    in.gear = apex::kGearKeep;
+  }
+  state.counters["real_time_factor"] =
+      benchmark::Counter(1e-3 * state.iterations(), benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_ApexStep_1kHz_Cruise)->Unit(benchmark::kMicrosecond);
+
+void BM_BareOdeStep_1kHz(benchmark::State& state) {
+  const apex::CarParams c = car();
+  apex::SimSettings s;
+  s.rate_hz = 1000.0;
+  apex::Simulation ref(c, apex::bench::bench_ground(), s);  // only to get the same bodies
+  apex::BareOdeCar bare(apex::bench::bench_ground(), ref.chassis_build(), ref.wheel_builds(), c.front.spring_rate,
+                        c.front.damper_bump, s.solver);
+  for (auto _ : state) bare.step(1e-3, 20.0 / c.rear_tire.radius);
+  state.counters["real_time_factor"] =
+      benchmark::Counter(1e-3 * state.iterations(), benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_BareOdeStep_1kHz)->Unit(benchmark::kMicrosecond);
+
+}  // namespace
+
+BENCHMARK_MAIN();
