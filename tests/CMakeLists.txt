@@ -15,3 +15,7 @@ apex_test(test_vehicle_dynamics scenario test_vehicle_dynamics.cpp)
 apex_test(test_driveline scenario test_driveline.cpp)
 apex_test(test_determinism determinism test_determinism.cpp)
 include(${CMAKE_CURRENT_SOURCE_DIR}/params.cmake)
+
+# Ctrl-C during `apex run` leaves a complete telemetry CSV.
+add_test(NAME Telemetry.InterruptedRunLeavesCompleteCsv COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/interrupt_test.sh $<TARGET_FILE:apex>)
+set_tests_properties(Telemetry.InterruptedRunLeavesCompleteCsv PROPERTIES LABELS scenario TIMEOUT 60)
