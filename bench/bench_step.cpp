@@ -15,7 +15,7 @@ void BM_ApexStep_1kHz_Cruise(benchmark::State& state) {
   apex::SimSettings s;
   s.rate_hz = 1000.0;
   apex::Simulation sim(car(), apex::bench::bench_ground(), s);
-  sim.set_initial_speed(20.0);
+  sim.set_initial_speed(20.0, 3);
   apex::DriverInputs in;
   in.gear = 3;
   in.throttle = 0.3;

@@ -35,32 +35,62 @@ TEST(Engine, FreeRevSteadyStateOnTheCurve) {
   EXPECT_NEAR(w, lo, 0.01 * lo);
 }
 
-// In gear at constant part throttle, the engine's curve torque through the gearing balances drag, rolling
-// resistance and the inertia of the car and its wheels: T(w, th) G eta / R = k v^2 + Crr m g + m_eff a (3 %).
-// (The approach to top speed has a time constant of about a minute, so a is not yet zero.)
-TEST(Engine, InGearForceBalance) {
+// In gear at constant throttle, the engine's net torque through the gearing balances drag, rolling resistance
+// and the inertia of the car and its wheels: F = k v^2 + Crr m g + m_eff a (3 %), with F = (T - Ie dw/dt) G eta / R
+// when the engine drives and F = (T - Ie dw/dt) G / (eta R) on overrun (engine braking: the wheels drive the
+// engine, the losses are still the gearbox's); dw/dt = G a / R with the clutch locked. (The approach to top speed
+// takes about a minute, so a is not zero.)
+double in_gear_force_error(double throttle, double v0) {
   const CarParams car = c5();
   Simulation sim(car, make_ground("dragstrip"), test::at_rate(250));
-  sim.set_initial_speed(30.0);
+  sim.set_initial_speed(v0, 4);
   DriverInputs in;
   in.gear = 4;
   in.automatic = false;
-  in.throttle = 0.2;
-  ASSERT_TRUE(run_for(sim, in, 5.0));
+  in.throttle = throttle;
+  if (!run_for(sim, in, 5.0)) return 1e9;
   double m_eff = car.chassis.total_mass;
   for (int i = 0; i < kNumWheels; ++i) m_eff += car.tire(i).spin_inertia / std::pow(car.tire(i).radius, 2);
-  const double G = car.driveline.gear_ratios[3] * car.driveline.final_drive;
+  const double G = car.driveline.gear_ratios[3] * car.driveline.final_drive, eta = car.driveline.efficiency;
   double drive = 0.0, resist = 0.0;
   const int n = 250;
   for (int i = 0; i < n; ++i) {
-    ASSERT_EQ(sim.step(in), kStepOk);
+    if (sim.step(in) != kStepOk) return 1e9;
     const SimSnapshot& s = sim.snapshot();
     const double v = s.velocity_body.x();
-    drive += s.engine_torque * G * car.driveline.efficiency / car.rear_tire.radius / n;
+    const double loss = s.engine_torque >= 0.0 ? eta : 1.0 / eta;
+    const double R = car.rear_tire.radius;
+    drive += (s.engine_torque - car.engine.inertia * G * s.accel_body.x() / R) * G * loss / R / n;
     resist += (drag_constant(car.aero) * v * v + car.rear_tire.rolling_resistance * car.chassis.total_mass * g0 +
                m_eff * s.accel_body.x()) / n;
   }
-  EXPECT_NEAR(drive, resist, 0.03 * resist);
+  EXPECT_GT(std::fabs(drive), 200.0);  // a force worth measuring
+  return (drive - resist) / std::fabs(resist);
+}
+
+TEST(Engine, InGearForceBalance) { EXPECT_NEAR(in_gear_force_error(0.2, 30.0), 0.0, 0.03); }
+TEST(Engine, EngineBrakingForceBalanceOnOverrun) { EXPECT_NEAR(in_gear_force_error(0.0, 35.0), 0.0, 0.03); }
+
+// Stall and restart: with stall_rpm set and no launch clutch, braking to rest in gear drags the engine below the
+// stall speed and it stops; pressing the clutch lets the starter bring it back to idle.
+TEST(Engine, StallsInGearAndRestartsWithClutch) {
+  CarParams car = c5();
+  car.engine.stall_speed = units::rpm_to_rad_per_s(400.0);
+  car.clutch.auto_launch = false;
+  Simulation sim(car, make_ground("dragstrip"), test::at_rate(250));
+  sim.set_initial_speed(8.0);
+  DriverInputs in;
+  in.gear = 1;
+  in.automatic = false;
+  in.brake = 1.0;
+  ASSERT_TRUE(run_for(sim, in, 4.0));
+  EXPECT_TRUE(sim.driveline().engine.stalled);
+  EXPECT_LT(sim.snapshot().engine_speed, car.engine.stall_speed);
+  EXPECT_LT(sim.snapshot().speed, 0.05);
+  in.clutch = 1.0;
+  ASSERT_TRUE(run_for(sim, in, 1.0));
+  EXPECT_FALSE(sim.driveline().engine.stalled);
+  EXPECT_NEAR(sim.snapshot().engine_speed, car.engine.idle_speed, 0.05 * car.engine.idle_speed);
 }
 
 // Automatic shifter: through a full-throttle run, a lift and part-throttle cruising near shift points, no two

@@ -55,7 +55,7 @@ TEST(LoadTransfer, SteadyBrakingAndAcceleration) {
       in.gear = kGearNeutral;
       in.brake = 0.35;  // about 0.7 g, no wheel locks
     } else {
-      sim.set_initial_speed(15.0);
+      sim.set_initial_speed(15.0, 3);
       in.gear = 3;
       in.automatic = false;
       in.throttle = 1.0;

@@ -40,7 +40,7 @@ int run(const BenchOptions& o) {
   const SimSettings s = o.sim.settings();
   const GroundMesh ground = make_flat_grid(400.0, 71);
   Simulation sim(car, ground, s);
-  sim.set_initial_speed(20.0);
+  sim.set_initial_speed(20.0, 3);
   DriverInputs in;
   in.gear = 3;
   in.throttle = 0.3;

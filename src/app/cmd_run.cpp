@@ -57,7 +57,7 @@ int run(const RunOptions& o) {
   }
   const int start_gear = parse_gear(o.gear);
   Simulation sim(car, ground, o.sim.settings());
-  if (o.speed_kmh != 0.0) sim.set_initial_speed(units::kmh_to_m_per_s(o.speed_kmh));
+  if (o.speed_kmh != 0.0) sim.set_initial_speed(units::kmh_to_m_per_s(o.speed_kmh), start_gear);
   std::unique_ptr<TelemetryCsv> csv;
   if (!o.out.empty()) csv = std::make_unique<TelemetryCsv>(o.out);
 
@@ -119,7 +119,8 @@ Command add_run_command(CLI::App& app) {
   cmd->add_option("--gear", o->gear, "starting gear: N, R or 1..6")->capture_default_str();
   cmd->add_flag("--handbrake", o->handbrake, "handbrake on");
   cmd->add_flag("--manual", o->manual, "no automatic shifting");
-  cmd->add_option("--speed-kmh", o->speed_kmh, "start rolling at this speed [km/h], wheels spinning to match");
+  cmd->add_option("--speed-kmh", o->speed_kmh,
+                 "start rolling at this speed [km/h], wheels spinning to match, in --gear with the clutch closed");
   return [o] { return run(*o); };
 }
 

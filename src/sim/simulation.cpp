@@ -80,13 +80,24 @@ Simulation::Simulation(const CarParams& car, const GroundMesh& ground, const Sim
 
 Simulation::~Simulation() = default;
 
-void Simulation::set_initial_speed(double v) {
+void Simulation::set_initial_speed(double v, int gear) {
   std::array<double, kNumWheels> r{};
   for (int i = 0; i < kNumWheels; ++i) {
     r[i] = car_.tire(i).radius;
     drive_.wheel_speed[i] = v / r[i];
   }
   world_->set_rolling_speed(v, r);
+  if (gear != kGearNeutral && gear != kGearKeep) {
+    drive_.gearbox = GearboxState{};
+    drive_.gearbox.gear = gear;
+    drive_.gearbox.target = gear;
+    const int d = car_.driveline.layout == DriveLayout::kRear ? kRearLeft : kFrontLeft;
+    const double w = std::fabs(gearbox_ratio(car_.driveline, drive_.gearbox) * drive_.wheel_speed[d]);
+    drive_.engine.speed = std::max(w, car_.engine.idle_speed);
+    drive_.clutch.closed = true;
+    drive_.clutch.locked = true;
+    drive_.clutch.engagement = 1.0;
+  }
   update_snapshot(snap_.inputs, dt());
   prev_velocity_ = snap_.chassis.velocity;
 }
@@ -259,8 +270,7 @@ void Simulation::update_snapshot(const DriverInputs& in, double dt) {
   }
   snap_.steer_axis_torque = {W.steer_axis_torque(kFrontLeft), W.steer_axis_torque(kFrontRight)};
   snap_.engine_speed = drive_.engine.speed;
-  EngineState es = drive_.engine;
-  snap_.engine_torque = engine_torque(car_.engine, es, in.throttle);
+  snap_.engine_torque = drive_.engine_torque;
   snap_.engine_throttle = drive_.engine.throttle;
   snap_.gear = drive_.gearbox.gear;
   snap_.clutch_engagement = drive_.clutch.engagement;

@@ -75,8 +75,10 @@ class Simulation {
   Simulation(const CarParams& car, const GroundMesh& ground, const SimSettings& settings);
   ~Simulation();
 
-  /// Starts the car rolling at v [m/s] along its heading with wheels spinning to match.
-  void set_initial_speed(double v);
+  /// Starts the car rolling at v [m/s] along its heading with wheels spinning to match. With a gear other than
+  /// neutral, that gear is engaged with the clutch closed and the engine turning at the matching speed (at least
+  /// idle), as in a car already driving.
+  void set_initial_speed(double v, int gear = kGearNeutral);
   /// Advances one fixed step. Returns the status flags of this step (also in snapshot().status).
   uint32_t step(const DriverInputs& in);
 

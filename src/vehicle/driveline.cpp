@@ -55,9 +55,10 @@ void driveline_step(const CarParams& car, DrivelineState& s, const DriverInputs&
       clutch_update(car.clutch, s.clutch, in.clutch, s.engine.speed, in_gear, shifting, dp.shift_time, dt);
   // Torque cut while the gearbox is between gears (an automated shift, or a driver lifting): the engine does not
   // flare to the limiter and dump that energy into the next gear.
+  engine_stall_update(ep, s.engine, !in_gear || in.clutch > 0.9);
   const double Te = engine_torque(ep, s.engine, shifting ? 0.0 : in.throttle);
+  s.engine_torque = Te;
   const double Ie = ep.inertia;
-  const double eta = dp.efficiency;
 
   std::array<double, kNumWheels> w1{}, resp{};
   s.drive_torque.fill(0.0);
@@ -69,13 +70,21 @@ void driveline_step(const CarParams& car, DrivelineState& s, const DriverInputs&
     const int i = driven[k];
     w1[i] = solve_wheel_spin(wheels[i], s.wheel_speed[i], 0.0, dt, &resp[i]);
   }
-  double Tc = 0.0;
+  double Tc = 0.0, eta = dp.efficiency;
   bool locked = false;
   if (G != 0.0 && capacity > 0.0) {
     const double wc_free = 0.5 * (w1[driven[0]] + w1[driven[1]]);
-    // Engine speed change per N m of clutch torque: -h/Ie; carrier (seen at the crank) per N m: kc.
-    const double kc = eta * G * G * 0.25 * (resp[driven[0]] + resp[driven[1]]);
-    const double need = (s.engine.speed + dt * Te / Ie - G * wc_free) / (dt / Ie + kc);
+    // Engine speed change per N m of clutch torque: -h/Ie; carrier (seen at the crank) per N m: kc. Solved for
+    // drive first; if the engine turns out to be driven (overrun), again with the overrun loss factor.
+    auto clutch_need = [&](double e) {
+      const double kc = e * G * G * 0.25 * (resp[driven[0]] + resp[driven[1]]);
+      return (s.engine.speed + dt * Te / Ie - G * wc_free) / (dt / Ie + kc);
+    };
+    double need = clutch_need(eta);
+    if (need < 0.0) {
+      eta = 1.0 / dp.efficiency;
+      need = clutch_need(eta);
+    }
     Tc = clamp(need, -capacity, capacity);
     locked = std::fabs(need) <= capacity;
   }

@@ -5,7 +5,9 @@
 // Each wheel is solved with backward Euler, the tire force linearised at the iterate (two Newton steps), and
 // brake + rolling resistance treated as Coulomb friction that can hold the wheel at rest exactly. The clutch
 // torque is the one that would lock engine and carrier at the end of the step, clamped to the capacity (slip
-// otherwise); the carrier side's compliance comes from the wheels' linearised response. The spin rates found
+// otherwise); the carrier side's compliance comes from the wheels' linearised response. Losses: the wheels get
+// eta * G * Tc when the engine drives, G * Tc / eta when they drive the engine (overrun), so that in both
+// directions the power out is eta times the power in. The spin rates found
 // here are imposed on the ODE wheel bodies by the hinge-2 spin motors (physics/), whose reaction puts the drive
 // and brake torques into the chassis.
 #pragma once
@@ -36,6 +38,7 @@ struct DrivelineState {
   GearboxState gearbox;
   std::array<double, kNumWheels> wheel_speed{};  ///< [rad/s] spin relative to the chassis, positive forward
   double clutch_torque = 0.0;                    ///< [N m] transmitted in the last step (telemetry)
+  double engine_torque = 0.0;                    ///< [N m] net crank torque in the last step (telemetry)
   std::array<double, kNumWheels> drive_torque{}; ///< [N m] at each wheel in the last step
 };
 
@@ -47,7 +50,7 @@ bool is_driven(DriveLayout layout, int wheel);
 double solve_wheel_spin(const WheelSpinInput& w, double omega0, double drive_torque, double dt,
                         double* response = nullptr);
 
-/// Advances the whole driveline by dt. carrier_reference [rad/s]: not needed; wheel spins are in the state.
+/// Advances the whole driveline by dt.
 void driveline_step(const CarParams& car, DrivelineState& s, const DriverInputs& in,
                     const std::array<WheelSpinInput, kNumWheels>& wheels, double dt);
 

@@ -29,12 +29,21 @@ double engine_torque(const EngineParams& p, EngineState& s, double pedal) {
   double th = std::pow(clamp(pedal, 0.0, 1.0), p.throttle_gamma);
   const double idle_th = clamp(p.idle_gain * (p.idle_speed - s.speed), 0.0, 1.0);
   th = std::max(th, idle_th);
-  if (s.limiter_cut) th = 0.0;
+  if (s.limiter_cut || s.stalled) th = 0.0;
   s.throttle = th;
   const double fr = engine_friction_torque(p, s.speed);
   // Friction vanishes smoothly at standstill so a stopped crank is not driven backwards.
   const double fr_eff = fr * clamp(s.speed / 10.0, 0.0, 1.0);
   return th * (engine_full_torque(p, s.speed) + fr_eff) - fr_eff;
+}
+
+void engine_stall_update(const EngineParams& p, EngineState& s, bool free_to_start) {
+  if (p.stall_speed <= 0.0) return;
+  if (!s.stalled && s.speed < p.stall_speed) s.stalled = true;
+  if (s.stalled && free_to_start) {
+    s.stalled = false;
+    s.speed = std::max(s.speed, p.idle_speed);
+  }
 }
 
 }  // namespace apex
