@@ -163,3 +163,36 @@ TEST(Brakes, FullPedalLocksTheFrontWheels) {
 
 }  // namespace
 }  // namespace apex
+
+namespace apex {
+namespace {
+
+// Sequential manual shifting: an up request moves one gear up after the shift time; a down request that would
+// over-rev the engine is refused, one that does not is taken.
+TEST(Gearbox, SequentialShiftingWithOverRevProtection) {
+  const CarParams car = test::c5();
+  Simulation sim(car, make_ground("dragstrip"), test::at_rate(250));
+  sim.set_initial_speed(30.0, 2);
+  DriverInputs in;
+  in.automatic = false;
+  in.throttle = 0.2;
+  in.shift_up = true;
+  ASSERT_EQ(sim.step(in), kStepOk);
+  in.shift_up = false;
+  ASSERT_TRUE(run_for(sim, in, car.driveline.shift_time + 0.1));
+  EXPECT_EQ(sim.snapshot().gear, 3);
+  // 30 m/s in 1st would be 30 / 0.339 * 2.66 * 3.42 = 805 rad/s, far past the 628 rad/s redline: refused.
+  in.shift_down = true;
+  ASSERT_EQ(sim.step(in), kStepOk);
+  in.shift_down = false;
+  ASSERT_TRUE(run_for(sim, in, car.driveline.shift_time + 0.1));
+  EXPECT_EQ(sim.snapshot().gear, 2);  // 3 -> 2 is fine (about 470 rad/s)
+  in.shift_down = true;
+  ASSERT_EQ(sim.step(in), kStepOk);
+  in.shift_down = false;
+  ASSERT_TRUE(run_for(sim, in, car.driveline.shift_time + 0.1));
+  EXPECT_EQ(sim.snapshot().gear, 2);  // 2 -> 1 would over-rev
+}
+
+}  // namespace
+}  // namespace apex
