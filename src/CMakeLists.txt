@@ -18,7 +18,6 @@ add_library(apex_sim STATIC
   physics/quarter_car_rig.cpp
   physics/bare_ode_car.cpp
   sim/simulation.cpp
-  sim/state_hash.cpp
   sim/watchdog.cpp
   sim/driver_model.cpp
   sim/demo.cpp

@@ -243,8 +243,14 @@ TireParams load_tire(const std::string& path) {
     // Coefficients are in the formula's native units (kN, percent, degrees); the tire model converts.
     const TomlTable c = t.sub("pacejka89");
     for (std::size_t i = 0; i < kLateralKeys.size(); ++i) p.pacejka.a[i] = c.number(kLateralKeys[i], kAny);
-    for (std::size_t i = 0; i < p.pacejka.b.size(); ++i) p.pacejka.b[i] = c.number("b" + std::to_string(i), kAny);
-    for (std::size_t i = 0; i < p.pacejka.c.size(); ++i) p.pacejka.c[i] = c.number("c" + std::to_string(i), kAny);
+    // Keys built with append, not "b" + to_string(i): GCC 12 at -O3 warns falsely on that (-Wrestrict, PR 105651).
+    const auto key = [](char prefix, std::size_t i) {
+      std::string k(1, prefix);
+      k.append(std::to_string(i));
+      return k;
+    };
+    for (std::size_t i = 0; i < p.pacejka.b.size(); ++i) p.pacejka.b[i] = c.number(key('b', i), kAny);
+    for (std::size_t i = 0; i < p.pacejka.c.size(); ++i) p.pacejka.c[i] = c.number(key('c', i), kAny);
   }
   t.finish();
   if (!(p.low_speed_blend_high > p.low_speed_blend_low)) {

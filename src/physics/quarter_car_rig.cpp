@@ -17,22 +17,21 @@ std::vector<double> quarter_car_free_response(double mass, double erp, double cf
   dBodySetMass(body, &m);
   dMassSetSphereTotal(&m, 10.0, 0.3);
   dBodySetMass(hub, &m);
-  dBodySetPosition(body, 0, 0, x0);  // displaced along the strut from the anchor at the origin
+  dBodySetPosition(body, 0, 0, x0);
   dBodySetPosition(hub, 0, 0, 0);
   dJointID fix = dJointCreateFixed(w, nullptr);
   dJointAttach(fix, hub, nullptr);
   dJointSetFixed(fix);
   dJointID j = dJointCreateHinge2(w, nullptr);
   dJointAttach(j, body, hub);
-  dJointSetHinge2Anchor(j, 0, 0, x0);  // anchor on both bodies, then move the body back: spring rest at z = x0?
+  dJointSetHinge2Anchor(j, 0, 0, x0);  // spring rest: body at x0 above the hub
   const dReal a1[3] = {0, 0, 1}, a2[3] = {0, 1, 0};
   dJointSetHinge2Axes(j, a1, a2);
   dJointSetHinge2Param(j, dParamLoStop, 0);
   dJointSetHinge2Param(j, dParamHiStop, 0);
   dJointSetHinge2Param(j, dParamSuspensionERP, erp);
   dJointSetHinge2Param(j, dParamSuspensionCFM, cfm);
-  // The anchor was set with the body at x0, so the spring rest length puts the body at x0 above the hub; shift the
-  // body to 2*x0 so it starts displaced by x0 from rest.
+  // Start displaced by x0 from rest.
   dBodySetPosition(body, 0, 0, 2 * x0);
   std::vector<double> x;
   const int n = static_cast<int>(duration / h + 0.5);
