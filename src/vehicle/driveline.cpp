@@ -13,28 +13,58 @@ bool is_driven(DriveLayout layout, int wheel) {
 }
 
 double solve_wheel_spin(const WheelSpinInput& w, double omega0, double drive_torque, double dt, double* response) {
-  // g(w1) = I (w1 - w0)/h + b w1 - T + R Fx(w1) + Tf sgn(w1) = 0, Fx linearised at the iterate wk.
-  double wk = omega0;
-  double A = w.inertia / dt + w.viscous;
-  bool held = false;
-  for (int it = 0; it < 3; ++it) {
-    const double f = w.fx(wk);
-    const double d = std::max(1e-3, 1e-4 * std::fabs(wk));
-    // Only the rising part of the curve stiffens the wheel; past the peak the slope is dropped (A >= I/h), which
-    // keeps the solve a contraction.
-    const double J = std::max(0.0, (w.fx(wk + d) - w.fx(wk - d)) / (2.0 * d));
-    A = w.inertia / dt + w.viscous + w.radius * J;
-    // Residual at w1 = 0 without friction, then the Coulomb cases.
-    const double r0 = -w.inertia * omega0 / dt - drive_torque + w.radius * (f - J * wk);
-    double w1;
-    if (std::fabs(r0) <= w.friction_torque) { w1 = 0.0; held = true; }
-    else if (r0 < 0.0) { w1 = -(r0 + w.friction_torque) / A; held = false; }
-    else { w1 = -(r0 - w.friction_torque) / A; held = false; }
-    if (std::fabs(w1 - wk) < 1e-9) { wk = w1; break; }
-    wk = w1;
+  // Backward Euler for the wheel's spin: g(w1) + Tf sgn(w1) = 0 with
+  //   g(w) = I (w - w0)/h + b w - T + R Fx(w),
+  // brakes and rolling resistance Tf being Coulomb friction (sgn(0) is anything in [-1, 1]: the wheel can be held).
+  // The tire curve saturates and falls past its peak, so plain Newton overshoots from one side of the grip region
+  // to the other (a wheel spinning down at 30 Hz then oscillated by +-25 rad/s per step). Instead: bracket the
+  // root, then Newton steps kept inside the bracket with bisection as the fallback (Numerical Recipes' rtsafe).
+  const double Ih = w.inertia / dt;
+  auto g = [&](double x) { return Ih * (x - omega0) + w.viscous * x - drive_torque + w.radius * w.fx(x); };
+  auto slope = [&](double x) {
+    const double d = std::max(1e-3, 1e-4 * std::fabs(x));
+    const double J = (w.fx(x + d) - w.fx(x - d)) / (2.0 * d);
+    return Ih + w.viscous + w.radius * J;
+  };
+  auto compliance = [&](double x) {  // d(w1)/dT on the rising part of the curve only
+    const double d = std::max(1e-3, 1e-4 * std::fabs(x));
+    const double J = std::max(0.0, (w.fx(x + d) - w.fx(x - d)) / (2.0 * d));
+    return 1.0 / (Ih + w.viscous + w.radius * J);
+  };
+  const double Tf = w.friction_torque;
+  const double g0 = g(0.0);
+  if (std::fabs(g0) <= Tf) {  // held at rest relative to the chassis by brakes / rolling resistance
+    if (response) *response = 0.0;
+    return 0.0;
   }
-  if (response) *response = held ? 0.0 : 1.0 / A;
-  return wk;
+  // The root lies where h = g + c changes sign: c = +Tf for w1 > 0 (h(0) < 0), c = -Tf for w1 < 0 (h(0) > 0).
+  const bool positive = g0 < 0.0;
+  const double c = positive ? Tf : -Tf;
+  auto h = [&](double x) { return g(x) + c; };
+  double lo = 0.0, hi = 0.0;
+  double step = std::max(1.0, 0.1 * std::fabs(omega0));
+  if (positive) {
+    hi = std::max(omega0, 0.0) + step;
+    while (h(hi) < 0.0 && step < 1e7) { step *= 2.0; hi = std::max(omega0, 0.0) + step; }
+  } else {
+    lo = std::min(omega0, 0.0) - step;
+    while (h(lo) > 0.0 && step < 1e7) { step *= 2.0; lo = std::min(omega0, 0.0) - step; }
+  }
+  // Invariant: h(lo) <= 0 <= h(hi).
+  double x = clamp(omega0, lo, hi);
+  if (x == lo || x == hi) x = 0.5 * (lo + hi);
+  for (int it = 0; it < 60; ++it) {
+    const double hx = h(x);
+    if (std::fabs(hx) < 1e-7 * (Ih + 1.0)) break;
+    (hx < 0.0 ? lo : hi) = x;
+    const double dh = slope(x);
+    double xn = dh > 0.0 ? x - hx / dh : 0.5 * (lo + hi);
+    if (!(xn > lo && xn < hi)) xn = 0.5 * (lo + hi);  // Newton left the bracket: bisect
+    if (std::fabs(xn - x) < 1e-10 * (1.0 + std::fabs(x))) { x = xn; break; }
+    x = xn;
+  }
+  if (response) *response = compliance(x);
+  return x;
 }
 
 void driveline_step(const CarParams& car, DrivelineState& s, const DriverInputs& in,
@@ -45,7 +75,11 @@ void driveline_step(const CarParams& car, DrivelineState& s, const DriverInputs&
   int nd = 0;
   for (int i = 0; i < kNumWheels; ++i)
     if (is_driven(dp.layout, i)) driven[nd++] = i;
-  const double carrier = 0.5 * (s.wheel_speed[driven[0]] + s.wheel_speed[driven[1]]);
+  // Road speed seen at the carrier: the undriven wheels' rolling speed over the driven wheels' radius.
+  double road = 0.0;
+  for (int i = 0; i < kNumWheels; ++i)
+    if (!is_driven(dp.layout, i)) road += 0.5 * s.wheel_speed[i] * wheels[i].radius;
+  const double carrier = road / wheels[driven[0]].radius;
 
   gearbox_update(dp, ep, s.gearbox, in, s.engine.speed, carrier, dt);
   const double G = gearbox_ratio(dp, s.gearbox);

@@ -63,11 +63,16 @@ void gearbox_update(const DrivelineParams& p, const EngineParams& e, GearboxStat
   const double th = clamp(in.throttle, 0.0, 1.0);
   const double up = map_at(p.shift_throttle, p.upshift_speed, th);
   const double down = map_at(p.shift_throttle, p.downshift_speed, th);
-  // Decide on the speed the engine would run at with the clutch closed (the wheels'), not on a slipping clutch.
-  const double w = std::max(engine_speed, std::fabs(gear_ratio(p, s.gear) * carrier_speed));
-  if (w > up && s.gear < n) {
+  // Decide on road speed (carrier_speed is what the driven wheels would turn at without slip), so wheelspin
+  // does not trigger an upshift that the road speed then undoes with a kickdown. The one exception: the engine
+  // sitting on the rev limiter (a slipping clutch or spinning tires) shifts up if the next gear would not be
+  // below its own downshift point.
+  const double w = std::fabs(gear_ratio(p, s.gear) * carrier_speed);
+  const bool on_limiter = engine_speed >= e.redline_speed - e.limiter_hysteresis;
+  const bool next_ok = s.gear < n && std::fabs(gear_ratio(p, s.gear + 1) * carrier_speed) > down;
+  if (s.gear < n && (w > up || (on_limiter && next_ok))) {
     start_shift(p, s, s.gear + 1);
-  } else if (s.gear > 1 && std::fabs(gear_ratio(p, s.gear) * carrier_speed) < down) {
+  } else if (s.gear > 1 && w < down) {
     const double after = std::fabs(gear_ratio(p, s.gear - 1) * carrier_speed);
     if (after < up) start_shift(p, s, s.gear - 1);
   }

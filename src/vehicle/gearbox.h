@@ -18,7 +18,8 @@ struct GearboxState {
 double gearbox_ratio(const DrivelineParams& p, const GearboxState& s);
 
 /// Advances the shift timer and handles requests: explicit gear, sequential up/down, and the automatic shifter
-/// (only between forward gears, never into an over-rev). engine_speed [rad/s], throttle [0..1].
+/// (only between forward gears, never into an over-rev). engine_speed [rad/s]; carrier_speed [rad/s]: the road
+/// speed over the driven wheels' radius (their spin without slip), from the undriven wheels.
 void gearbox_update(const DrivelineParams& p, const EngineParams& e, GearboxState& s, const DriverInputs& in,
                     double engine_speed, double carrier_speed, double dt);
 
