@@ -55,7 +55,9 @@ SkidpadResult run_skidpad_lap(const CarParams& car, const SimSettings& s, double
   if (std::fabs(radius - 50.0) > 1e-9) { r.message = "only the built-in R = 50 m skidpad exists"; return r; }
   const GroundMesh g = make_ground("skidpad");
   Simulation sim(car, g, s);
-  DriverModel driver(g.path, g.path_closed, car.wheelbase);
+  DriverModelSettings ds;
+  ds.max_throttle = 0.5;  // a steady-state test is approached gently (ISO 4138); no power-on oversteer
+  DriverModel driver(g.path, g.path_closed, car.wheelbase, ds);
   const double lap = driver.path_length();
   auto fail = [&] { r.message = describe_status(sim.snapshot().status, sim.snapshot()); return r; };
   DriverInputs in;

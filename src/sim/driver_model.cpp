@@ -72,8 +72,11 @@ DriverInputs DriverModel::update(const SimSnapshot& snap, double target_speed, d
   DriverInputs in;
   const double v = snap.velocity_body.x();
   const double e = target_speed - v;
-  integ_ = clamp(integ_ + e * dt, -2.0, 1.0 / std::max(set_.speed_ki, 1e-9));
-  in.throttle = clamp(set_.speed_kp * e + set_.speed_ki * integ_, 0.0, 1.0);
+  // PI with conditional integration (anti-windup): the integral only grows while the pedal is not pinned at a
+  // limit, so a long run-up does not leave a full-throttle integral behind when the target speed is reached.
+  const double raw = set_.speed_kp * e + set_.speed_ki * integ_;
+  if ((raw < set_.max_throttle || e < 0.0) && (raw > 0.0 || e > 0.0)) integ_ += e * dt;
+  in.throttle = clamp(set_.speed_kp * e + set_.speed_ki * integ_, 0.0, set_.max_throttle);
   in.brake = e < -1.0 ? clamp(set_.brake_kp * (-e - 1.0), 0.0, 1.0) : 0.0;
   pedals(snap, in, dt);
   if (path_.size() >= 2) {

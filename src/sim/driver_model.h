@@ -13,6 +13,7 @@ struct SimSnapshot;
 struct DriverModelSettings {
   double speed_kp = 0.15;        ///< [1/(m/s)] throttle per m/s of speed error
   double speed_ki = 0.05;        ///< [1/m] throttle per metre of integrated speed error
+  double max_throttle = 1.0;     ///< [-] the most the driver presses (a skidpad driver feeds power in gently)
   double brake_kp = 0.3;         ///< [1/(m/s)] brake per m/s of overspeed
   /// A driver feels wheelspin and lock-up: pedals are backed off when the worst tire's slip ratio goes beyond
   /// these (about the tire's peak), proportionally over the next 0.1 of slip. 0 disables.

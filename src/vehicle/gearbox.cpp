@@ -40,6 +40,10 @@ double gearbox_ratio(const DrivelineParams& p, const GearboxState& s) {
 void gearbox_update(const DrivelineParams& p, const EngineParams& e, GearboxState& s, const DriverInputs& in,
                     double engine_speed, double carrier_speed, double dt) {
   s.since_shift += dt;
+  // The shift map reads a low-passed throttle, as a transmission controller does: a driver modulating the pedal
+  // (or lifting for a moment) must not move the shift points up and down with every movement.
+  constexpr double kThrottleFilter = 0.5;  // [s]
+  s.throttle_filtered += (clamp(in.throttle, 0.0, 1.0) - s.throttle_filtered) * std::min(1.0, dt / kThrottleFilter);
   if (s.shift_timer > 0.0) {
     s.shift_timer -= dt;
     if (s.shift_timer <= 0.0) { s.shift_timer = 0.0; s.gear = s.target; }
@@ -60,7 +64,7 @@ void gearbox_update(const DrivelineParams& p, const EngineParams& e, GearboxStat
     return;
   }
   if (!in.automatic || s.gear < 1 || s.since_shift < p.min_time_between_shifts) return;
-  const double th = clamp(in.throttle, 0.0, 1.0);
+  const double th = s.throttle_filtered;
   const double up = map_at(p.shift_throttle, p.upshift_speed, th);
   const double down = map_at(p.shift_throttle, p.downshift_speed, th);
   // Decide on road speed (carrier_speed is what the driven wheels would turn at without slip), so wheelspin

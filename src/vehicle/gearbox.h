@@ -12,6 +12,7 @@ struct GearboxState {
   double shift_timer = 0.0;      ///< [s] time left in the current shift (clutch open, no gear)
   double since_shift = 1e9;      ///< [s] time since the last shift started (shifter hold-off)
   int shifts = 0;                ///< number of shifts so far (telemetry, anti-hunting tests)
+  double throttle_filtered = 0.0;  ///< [0..1] throttle as the shifter sees it (low-passed, 0.5 s)
 };
 
 /// Overall ratio engine speed / wheel (carrier) speed, signed: negative in reverse, 0 in neutral or mid-shift.
