@@ -30,8 +30,11 @@ endif()
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(tomlplusplus CONFIG REQUIRED)
 find_package(CLI11 CONFIG REQUIRED)
+find_package(assimp CONFIG REQUIRED)
+pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 
 add_subdirectory(src)
+add_subdirectory(tools)
 
 if(APEX_BUILD_TESTS)
   enable_testing()
