@@ -11,6 +11,7 @@ endif()
 
 option(APEX_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(APEX_BUILD_BENCH "Build the Google Benchmark programs" ON)
+option(APEX_BUILD_TOOLS "Build the asset generators in tools/" ON)
 option(APEX_SANITIZE "Build with address and undefined-behaviour sanitizers" OFF)
 
 # Warnings on and clean. -ffp-contract=off: no fused multiply-add contraction, so a build gives the same
@@ -34,7 +35,9 @@ find_package(assimp CONFIG REQUIRED)
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 
 add_subdirectory(src)
-add_subdirectory(tools)
+if(APEX_BUILD_TOOLS)
+  add_subdirectory(tools)
+endif()
 
 if(APEX_BUILD_TESTS)
   enable_testing()

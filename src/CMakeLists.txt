@@ -13,6 +13,8 @@ add_library(apex_sim STATIC
   vehicle/aero.cpp
   vehicle/suspension.cpp
   track/ground.cpp
+  track/ground_query.cpp
+  track/track_build.cpp
   physics/ode_library.cpp
   physics/ode_world.cpp
   physics/quarter_car_rig.cpp
@@ -21,6 +23,7 @@ add_library(apex_sim STATIC
   sim/watchdog.cpp
   sim/driver_model.cpp
   sim/demo.cpp
+  sim/lap.cpp
 )
 target_include_directories(apex_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(apex_sim PUBLIC Eigen3::Eigen PRIVATE PkgConfig::ODE)
@@ -31,9 +34,19 @@ add_library(apex_io STATIC
   io/car_loader.cpp
   io/inputs_loader.cpp
   io/telemetry_csv.cpp
+  io/surfaces_loader.cpp
+  io/track_sidecar.cpp
 )
 target_include_directories(apex_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(apex_io PUBLIC apex_sim tomlplusplus::tomlplusplus)
+
+# Mesh import (assimp) and tracks from mesh files; no GL.
+add_library(apex_assets STATIC
+  assets/mesh_import.cpp
+  assets/track_loader.cpp
+)
+target_include_directories(apex_assets PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(apex_assets PUBLIC apex_io PRIVATE assimp::assimp)
 
 # The one binary. Headless verbs only link the libraries above (no SDL, GL, OpenAL).
 add_executable(apex
@@ -42,8 +55,10 @@ add_executable(apex
   app/cmd_tire.cpp
   app/cmd_demo.cpp
   app/cmd_bench.cpp
+  app/cmd_track.cpp
+  app/track_options.cpp
   app/paths.cpp
   app/sim_options.cpp
 )
-target_link_libraries(apex PRIVATE apex_io CLI11::CLI11)
+target_link_libraries(apex PRIVATE apex_assets apex_io CLI11::CLI11)
 target_compile_definitions(apex PRIVATE APEX_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -1,4 +1,5 @@
-// apex run: a headless run of the car on a built-in ground with timed or constant inputs, writing telemetry.
+// apex run: a headless run of the car on a built-in ground or a mesh track with timed or constant inputs,
+// writing telemetry.
 #include <CLI/CLI.hpp>
 
 #include <atomic>
@@ -8,6 +9,7 @@
 
 #include "app/commands.h"
 #include "app/sim_options.h"
+#include "app/track_options.h"
 #include "core/error.h"
 #include "core/units.h"
 #include "io/car_loader.h"
@@ -23,6 +25,7 @@ extern "C" void on_sigint(int) { g_interrupted = true; }
 
 struct RunOptions {
   SimOptions sim;
+  TrackOptions track;
   std::string ground = "flat";
   std::string inputs, out, gear = "1";
   double duration = 10.0, throttle = 0.0, brake = 0.0, steer_deg = 0.0, speed_kmh = 0.0;
@@ -42,7 +45,8 @@ int parse_gear(const std::string& g) {
 
 int run(const RunOptions& o) {
   const CarParams car = load_car(o.sim.car);
-  const GroundMesh ground = make_ground(o.ground);
+  const GroundMesh ground = o.track.file.empty() ? make_ground(o.ground) : o.track.load().track.ground;
+  const std::string where = o.track.file.empty() ? o.ground : ground.name;
   InputSchedule schedule;
   DriverInputs constant;
   if (!o.inputs.empty()) {
@@ -91,7 +95,7 @@ int run(const RunOptions& o) {
   std::signal(SIGINT, old);
   if (csv) csv->close();
   const SimSnapshot& s = sim.snapshot();
-  std::printf("car %s on %s, %.0f Hz x %d substeps, %s\n", car.name.c_str(), o.ground.c_str(), o.sim.hz,
+  std::printf("car %s on %s, %.0f Hz x %d substeps, %s\n", car.name.c_str(), where.c_str(), o.sim.hz,
               o.sim.substeps, o.sim.solver.c_str());
   std::printf("t = %.2f s: position (%.2f, %.2f, %.3f) m, speed %.2f km/h (max %.2f), gear %d, engine %.0f rpm\n",
               s.time, s.chassis.position.x(), s.chassis.position.y(), s.chassis.position.z(),
@@ -107,9 +111,11 @@ int run(const RunOptions& o) {
 
 Command add_run_command(CLI::App& app) {
   auto o = std::make_shared<RunOptions>();
-  CLI::App* cmd = app.add_subcommand("run", "headless run on a built-in test ground, writing telemetry CSV");
+  CLI::App* cmd = app.add_subcommand("run", "headless run on a built-in ground or a mesh track, writing telemetry CSV");
   o->sim.add_to(*cmd);
-  cmd->add_option("--ground", o->ground, "flat, slope5, slope15, skidpad or dragstrip")->capture_default_str();
+  cmd->add_option("--ground", o->ground, "built-in ground: flat, slope5, slope15, skidpad or dragstrip")
+      ->capture_default_str();
+  o->track.add_to(*cmd);
   cmd->add_option("--inputs", o->inputs, "timed driver inputs (TOML [[keyframe]] list, docs/params.md)");
   cmd->add_option("--duration", o->duration, "simulated time [s]")->capture_default_str()->check(CLI::Range(0.0, 1e6));
   cmd->add_option("--out", o->out, "telemetry CSV to write");

@@ -15,5 +15,6 @@ Command add_run_command(CLI::App& app);
 Command add_tire_command(CLI::App& app);
 Command add_demo_command(CLI::App& app);
 Command add_bench_command(CLI::App& app);
+Command add_track_command(CLI::App& app);
 
 }  // namespace apex

@@ -16,6 +16,7 @@ int main(int argc, char** argv) {
       {"tire", apex::add_tire_command(app)},
       {"demo", apex::add_demo_command(app)},
       {"bench", apex::add_bench_command(app)},
+      {"track", apex::add_track_command(app)},
   };
   try {
     app.parse(argc, argv);

@@ -12,5 +12,7 @@ std::string data_path(const std::string& relative) {
 }
 
 std::string default_car_path() { return data_path("params/cars/corvette_c5.toml"); }
+std::string default_track_path() { return data_path("tracks/apex_park/apex_park.gltf"); }
+std::string default_surfaces_path() { return data_path("params/surfaces.toml"); }
 
 }  // namespace apex

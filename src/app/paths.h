@@ -9,5 +9,8 @@ namespace apex {
 std::string data_path(const std::string& relative);
 /// The default car file.
 std::string default_car_path();
+/// The shipped default circuit (tracks/apex_park) and surfaces file.
+std::string default_track_path();
+std::string default_surfaces_path();
 
 }  // namespace apex

@@ -194,6 +194,17 @@ struct TomlTable::Impl {
     return n ? checked_string(t, *n, t.key_path(k), line, allowed) : std::string();
   }
 
+  // A required array: nullptr (recorded missing) when absent, InputError when not an array.
+  static const toml::array* array(const TomlTable& t, std::string_view k, const char* of_what, int* line,
+                                  std::string* path) {
+    const toml::node* n = get(t, k, true, false, line);
+    if (!n) return nullptr;
+    *path = t.key_path(k);
+    const auto* arr = n->as_array();
+    if (!arr) raise(t, *line, *path, std::string("expected an array of ") + of_what + ", got " + a_type(*n));
+    return arr;
+  }
+
   struct Unknown {
     int line = 0, column = 0;
     std::string key;
@@ -293,6 +304,62 @@ std::optional<std::string> TomlTable::optional_string_enum(std::string_view key,
   const toml::node* n = Impl::get(t, k, false, false, &line);
   if (!n) return std::nullopt;
   return Impl::checked_string(t, *n, t.key_path(k), line, allowed);
+}
+
+std::vector<std::string> TomlTable::string_array(std::string_view key, std::size_t min_size) const {
+  auto [t, k] = Impl::resolve(*this, key);
+  int line = 0;
+  std::string path;
+  const toml::array* arr = Impl::array(t, k, "strings", &line, &path);
+  if (!arr) return {};
+  std::vector<std::string> out;
+  for (std::size_t i = 0; i < arr->size(); ++i) {
+    const toml::node& e = *arr->get(i);
+    out.push_back(Impl::checked_string(t, e, path + "[" + std::to_string(i) + "]", src_line(e.source()), {}));
+  }
+  if (out.size() < min_size) Impl::raise(t, line, path, "must have at least " + Impl::count(min_size, "value"));
+  return out;
+}
+
+std::vector<std::vector<double>> TomlTable::number_rows(std::string_view key, std::size_t columns, const Range& each,
+                                                        std::size_t min_rows) const {
+  auto [t, k] = Impl::resolve(*this, key);
+  int line = 0;
+  std::string path;
+  const toml::array* arr = Impl::array(t, k, "arrays", &line, &path);
+  if (!arr) return {};
+  std::vector<std::vector<double>> out;
+  for (std::size_t i = 0; i < arr->size(); ++i) {
+    const toml::node& row = *arr->get(i);
+    const std::string row_path = path + "[" + std::to_string(i) + "]";
+    const int row_line = src_line(row.source());
+    const auto* r = row.as_array();
+    if (!r || r->size() != columns) {
+      Impl::raise(t, row_line, row_path, "expected an array of " + Impl::count(columns, "number"));
+    }
+    std::vector<double> v;
+    for (std::size_t j = 0; j < columns; ++j) {
+      const toml::node& e = *r->get(j);
+      v.push_back(Impl::checked_number(t, e, row_path + "[" + std::to_string(j) + "]", row_line, each));
+    }
+    out.push_back(std::move(v));
+  }
+  if (out.size() < min_rows) Impl::raise(t, line, path, "must have at least " + Impl::count(min_rows, "row"));
+  return out;
+}
+
+std::vector<TomlTable::KeyString> TomlTable::string_map() const {
+  const Doc::Table& e = Impl::entry(*this);
+  std::vector<KeyString> out;
+  if (!e.node) return out;
+  for (auto it = e.node->begin(); it != e.node->end(); ++it) {
+    const std::string key(it->first.str());
+    const int line = entry_line(it);
+    doc_->read.insert(&it->second);
+    out.push_back({key, Impl::checked_string(*this, it->second, key_path(key), line, {}), line});
+  }
+  std::sort(out.begin(), out.end(), [](const KeyString& a, const KeyString& b) { return a.line < b.line; });
+  return out;
 }
 
 std::vector<double> TomlTable::number_array(std::string_view key, const Range& each, std::size_t min_size,

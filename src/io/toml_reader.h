@@ -71,6 +71,19 @@ class TomlTable {
   /// against `min_size` and the order against `order` (errors on the key).
   std::vector<double> number_array(std::string_view key, const Range& each = Range::any(), std::size_t min_size = 1,
                                    Order order = Order::kAny) const;
+  /// An array of strings (each element checked to be a string).
+  std::vector<std::string> string_array(std::string_view key, std::size_t min_size = 1) const;
+  /// An array of number arrays of exactly `columns` numbers each, e.g. points_m = [[x, y, z], ...]; elements are
+  /// reported as "key[i][j]".
+  std::vector<std::vector<double>> number_rows(std::string_view key, std::size_t columns,
+                                               const Range& each = Range::any(), std::size_t min_rows = 1) const;
+  /// A table whose keys are data (a name map such as [surfaces] "Material.001" = "grass"): every entry, in file
+  /// order, each value checked to be a string. Keys are taken literally (a quoted key with dots is one key).
+  struct KeyString {
+    std::string key, value;
+    int line = 0;
+  };
+  std::vector<KeyString> string_map() const;
   TomlTable sub(std::string_view key) const;  ///< a missing table gives an empty stand-in that reads nothing
   std::vector<TomlTable> table_array(std::string_view key, std::size_t min_size = 1) const;  ///< [[key]] tables
 

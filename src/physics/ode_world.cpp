@@ -86,6 +86,27 @@ void PhysicsWorld::set_solver(const SolverSettings& s) {
   dWorldSetCFM(impl_->world, s.cfm);
 }
 
+namespace {
+
+// Wheel body orientation for a chassis orientation: ODE cylinders and our wheel frames have their axis along local
+// z; rotate -90 deg about x so local z is the car's left axis.
+Quat wheel_orientation(const Quat& chassis) {
+  return chassis * Quat(Eigen::AngleAxisd(-0.5 * units::kPi, Vec3::UnitX()));
+}
+
+void set_pose(dBodyID b, const Vec3& p, const Quat& q) {
+  dBodySetPosition(b, p.x(), p.y(), p.z());
+  const dQuaternion qd = {q.w(), q.x(), q.y(), q.z()};
+  dBodySetQuaternion(b, qd);
+  dBodySetLinearVel(b, 0, 0, 0);
+  dBodySetAngularVel(b, 0, 0, 0);
+  dBodySetForce(b, 0, 0, 0);
+  dBodySetTorque(b, 0, 0, 0);
+  dBodyEnable(b);
+}
+
+}  // namespace
+
 void PhysicsWorld::build_car(const ChassisBuild& c, const std::array<WheelBuild, kNumWheels>& wheels) {
   Impl& m = *impl_;
   APEX_ASSERT(m.chassis == nullptr);
@@ -93,26 +114,21 @@ void PhysicsWorld::build_car(const ChassisBuild& c, const std::array<WheelBuild,
   dMass mass;
   dMassSetParameters(&mass, c.mass, 0, 0, 0, c.inertia.x(), c.inertia.y(), c.inertia.z(), 0, 0, 0);
   dBodySetMass(m.chassis, &mass);
-  dBodySetPosition(m.chassis, c.position.x(), c.position.y(), c.position.z());
-  const dQuaternion q = {c.orientation.w(), c.orientation.x(), c.orientation.y(), c.orientation.z()};
-  dBodySetQuaternion(m.chassis, q);
+  set_pose(m.chassis, c.position, c.orientation);
   dGeomID box = dCreateBox(m.space, c.box_size.x(), c.box_size.y(), c.box_size.z());
   dGeomSetBody(box, m.chassis);
   dGeomSetOffsetPosition(box, c.box_offset.x(), c.box_offset.y(), c.box_offset.z());
   dGeomSetData(box, reinterpret_cast<void*>(kChassisTag));
 
   const Vec3 up = c.orientation * Vec3::UnitZ(), left = c.orientation * Vec3::UnitY();
-  // ODE cylinders lie along their local z: rotate -90 deg about x so local z is the car's left axis.
-  const Quat wq = c.orientation * Quat(Eigen::AngleAxisd(-0.5 * units::kPi, Vec3::UnitX()));
-  const dQuaternion wqd = {wq.w(), wq.x(), wq.y(), wq.z()};
+  const Quat wq = wheel_orientation(c.orientation);
   for (int i = 0; i < kNumWheels; ++i) {
     const WheelBuild& w = wheels[i];
     dBodyID b = dBodyCreate(m.world);
     const double Id = w.mass * (3.0 * w.radius * w.radius + w.width * w.width) / 12.0;
     dMassSetParameters(&mass, w.mass, 0, 0, 0, Id, Id, w.spin_inertia, 0, 0, 0);
     dBodySetMass(b, &mass);
-    dBodySetPosition(b, w.position.x(), w.position.y(), w.position.z());
-    dBodySetQuaternion(b, wqd);
+    set_pose(b, w.position, wq);
     // Contact shape: a sphere of the tire radius. It gives one contact per triangle with the triangle's normal,
     // continuous across the edges of a flat or smoothly curved mesh. ODE's cylinder-trimesh collider gives 1-3
     // points that jump where the tire crosses a triangle edge; on the 25 m flat grid those jumps (left and right
@@ -138,6 +154,17 @@ void PhysicsWorld::build_car(const ChassisBuild& c, const std::array<WheelBuild,
     dJointSetFeedback(j, &m.joint_fb[i]);
     m.joint[i] = j;
   }
+}
+
+void PhysicsWorld::place_car(const ChassisBuild& c, const std::array<WheelBuild, kNumWheels>& wheels) {
+  Impl& m = *impl_;
+  APEX_ASSERT(m.chassis != nullptr);
+  // The joints hold their anchors and axes relative to the bodies, so a rigid move of the build configuration
+  // keeps them satisfied: the car is as freshly built, at rest, steering centred.
+  set_pose(m.chassis, c.position, c.orientation);
+  const Quat wq = wheel_orientation(c.orientation);
+  for (int i = 0; i < kNumWheels; ++i) set_pose(m.wheel[i], wheels[i].position, wq);
+  for (ContactPatch& p : m.patch) p = ContactPatch{};
 }
 
 void PhysicsWorld::set_rolling_speed(double v, const std::array<double, kNumWheels>& radius) {

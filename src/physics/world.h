@@ -76,6 +76,9 @@ class PhysicsWorld {
   PhysicsWorld& operator=(const PhysicsWorld&) = delete;
 
   void build_car(const ChassisBuild& chassis, const std::array<WheelBuild, kNumWheels>& wheels);
+  /// Moves the built car to a new build configuration (same car, another place): bodies at rest, steering
+  /// centred. For resets.
+  void place_car(const ChassisBuild& chassis, const std::array<WheelBuild, kNumWheels>& wheels);
   void set_solver(const SolverSettings& s);
   /// Sets chassis and wheel velocities for a car rolling straight at v [m/s] along its heading, wheels spinning to
   /// match (used by --speed-kmh).

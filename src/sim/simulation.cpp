@@ -5,6 +5,7 @@
 #include "core/units.h"
 #include "sim/state_hash.h"
 #include "sim/watchdog.h"
+#include "track/ground_query.h"
 #include "vehicle/aero.h"
 #include "vehicle/steering.h"
 #include "vehicle/suspension.h"
@@ -36,32 +37,68 @@ Simulation::Simulation(const CarParams& car, const GroundMesh& ground, const Sim
   ground_min_z_ = 1e300;
   for (size_t i = 2; i < ground_.vertices.size(); i += 3) ground_min_z_ = std::min(ground_min_z_, ground_.vertices[i]);
 
-  // Spawn frame: origin, +x heading, tilted with the slope grounds so the car stands on the plane.
-  const Quat q(Eigen::AngleAxisd(-std::atan(ground_.grade), Vec3::UnitY()));
-  double wheel_mass = 0.0;
-  for (int i = 0; i < kNumWheels; ++i) wheel_mass += car_.tire(i).mass;
   for (int i = 0; i < kNumWheels; ++i) {
     tire_model_[i] = make_tire_model(car_.tire(i));
     sprung_corner_mass_[i] = static_wheel_load(car_, i) / g0 - car_.tire(i).mass;
     sag_[i] = sprung_corner_mass_[i] * g0 / car_.axle(i).spring_rate;
   }
+  index_ = std::make_unique<GroundIndex>(ground_);
+  last_valid_ = SpawnPose{ground_.spawn_position, ground_.spawn_heading};
+  ChassisBuild cb;
+  std::array<WheelBuild, kNumWheels> wb;
+  spawn_builds(last_valid_, cb, wb);
+  world_->build_car(cb, wb);
+  chassis_build_ = cb;
+  wheel_build_ = wb;
+  drive_.engine.speed = car_.engine.idle_speed;
+  drive_.gearbox.gear = kGearNeutral;
+  update_snapshot(DriverInputs{}, dt());
+  prev_velocity_ = snap_.chassis.velocity;
+}
+
+void Simulation::spawn_builds(const SpawnPose& pose, ChassisBuild& cb, std::array<WheelBuild, kNumWheels>& wb) const {
+  // Spawn frame: on the ground below the spawn point (or just above it), heading along `pose.heading` projected
+  // onto the ground plane there, body z along the ground's normal.
+  const Vec3& sp = pose.position;
+  const auto hit = index_->below(sp.x(), sp.y(), sp.z() + 2.0);
+  const Vec3 n = hit ? hit->normal : Vec3::UnitZ();
+  Vec3 origin(sp.x(), sp.y(), hit ? hit->z : sp.z());
+  const Vec3 heading(std::cos(pose.heading), std::sin(pose.heading), 0);
+  const Vec3 fwd = (heading - n * n.dot(heading)).normalized();
+  Eigen::Matrix3d R;
+  R.col(0) = fwd;
+  R.col(1) = n.cross(fwd);
+  R.col(2) = n;
+  const Quat q(R);
+  // Uneven ground under the footprint: lift the car so that no tire starts below the ground, plus 2 cm; it then
+  // drops onto its wheels.
+  double lift = 0.0;
+  for (int i = 0; i < kNumWheels; ++i) {
+    const Vec3 p = wheel_design_position(car_, i, car_.tire(i).radius);
+    const Vec3 under = origin + q * Vec3(p.x(), p.y(), 0.0);
+    const auto h = index_->below(under.x(), under.y(), under.z() + 1.0);
+    if (h) lift = std::max(lift, (h->z - under.z()) / std::max(n.z(), 0.1) + 0.02);
+  }
+  origin += lift * n;
   // The joints are built at static ride height: the hinge-2 spring's zero is the static position and the static
   // load k * sag is an explicit preload (see substep). ODE applies the joint's lateral and longitudinal forces to
   // the chassis at the chassis-side anchor, which sits `travel` away from the wheel centre; with the zero at the
   // unloaded position that offset was the whole sag (0.11 m on the C5) and added a spurious pitch couple of
   // 0.11 m x Fx, 25 % too much longitudinal load transfer. Measured from static ride it is only the dynamic travel.
-  ChassisBuild cb;
+  double wheel_mass = 0.0;
+  for (int i = 0; i < kNumWheels; ++i) wheel_mass += car_.tire(i).mass;
+  cb = ChassisBuild{};
   cb.mass = car_.chassis.total_mass - wheel_mass;
   cb.inertia = {car_.chassis.inertia_xx, car_.chassis.inertia_yy, car_.chassis.inertia_zz};
   cb.orientation = q;
-  cb.position = q * Vec3(0, 0, car_.chassis.cg_height);
+  cb.position = origin + q * Vec3(0, 0, car_.chassis.cg_height);
   cb.box_size = {car_.chassis.body_length, car_.chassis.body_width, car_.chassis.body_height};
   cb.box_offset = {0, 0, car_.chassis.body_ground_clearance + 0.5 * car_.chassis.body_height - car_.chassis.cg_height};
-  std::array<WheelBuild, kNumWheels> wb;
   for (int i = 0; i < kNumWheels; ++i) {
     const TireParams& t = car_.tire(i);
     const Vec3 p = wheel_design_position(car_, i, t.radius);
-    wb[i].position = q * Vec3(p.x(), p.y(), p.z() + car_.chassis.cg_height);
+    wb[i] = WheelBuild{};
+    wb[i].position = origin + q * Vec3(p.x(), p.y(), p.z() + car_.chassis.cg_height);
     wb[i].radius = t.radius;
     wb[i].width = t.width;
     wb[i].mass = t.mass;
@@ -69,11 +106,18 @@ Simulation::Simulation(const CarParams& car, const GroundMesh& ground, const Sim
     wb[i].steerable = is_front(i);
     wb[i].max_steer = car_.steering.max_steer * 1.5;  // stops beyond the rack's range (Ackermann inner wheel)
   }
-  world_->build_car(cb, wb);
-  chassis_build_ = cb;
-  wheel_build_ = wb;
+}
+
+void Simulation::reset_car(const SpawnPose& pose) {
+  ChassisBuild cb;
+  std::array<WheelBuild, kNumWheels> wb;
+  spawn_builds(pose, cb, wb);
+  world_->place_car(cb, wb);
+  drive_ = DrivelineState{};
   drive_.engine.speed = car_.engine.idle_speed;
   drive_.gearbox.gear = kGearNeutral;
+  tire_state_ = {};
+  last_valid_ = pose;
   update_snapshot(DriverInputs{}, dt());
   prev_velocity_ = snap_.chassis.velocity;
 }
@@ -108,6 +152,14 @@ uint32_t Simulation::step(const DriverInputs& in) {
   update_snapshot(in, dt());
   snap_.time += dt();
   snap_.status = check_state(*world_, snap_, ground_min_z_);
+  // The last place all four tires touched the ground, for a reset after the car leaves the mesh.
+  bool grounded = snap_.status == kStepOk;
+  Vec3 contact_mean(0, 0, 0);
+  for (int i = 0; i < kNumWheels; ++i) {
+    grounded = grounded && snap_.wheels[i].contact;
+    contact_mean += 0.25 * world_->patch(i).point;
+  }
+  if (grounded) last_valid_ = SpawnPose{contact_mean, snap_.yaw};
   return snap_.status;
 }
 

@@ -11,6 +11,7 @@
 #include "physics/world.h"
 #include "sim/driver_inputs.h"
 #include "track/ground.h"
+#include "track/ground_query.h"
 #include "vehicle/car_params.h"
 #include "vehicle/driveline.h"
 #include "vehicle/tire.h"
@@ -71,14 +72,24 @@ struct SimSnapshot {
 
 class Simulation {
  public:
-  /// Builds the car at rest at the ground's spawn (origin, facing +x, on the ground plane).
+  /// Builds the car at rest at the ground's spawn (GroundMesh::spawn_position and spawn_heading), on the ground
+  /// there and aligned with its normal.
   Simulation(const CarParams& car, const GroundMesh& ground, const SimSettings& settings);
   ~Simulation();
+  Simulation(const Simulation&) = delete;  // the ground index points into ground_
+  Simulation& operator=(const Simulation&) = delete;
 
   /// Starts the car rolling at v [m/s] along its heading with wheels spinning to match. With a gear other than
   /// neutral, that gear is engaged with the clutch closed and the engine turning at the matching speed (at least
   /// idle), as in a car already driving.
   void set_initial_speed(double v, int gear = kGearNeutral);
+  /// Puts the car, at rest, in neutral with the engine idling, on the ground at `pose` (as when it was built).
+  void reset_car(const SpawnPose& pose);
+  /// The last pose (mean contact point, yaw) at which all four tires touched the ground and the state was sound:
+  /// where an interactive reset puts a car that left the mesh.
+  const SpawnPose& last_valid_pose() const { return last_valid_; }
+  const GroundIndex& ground_index() const { return *index_; }
+  const GroundMesh& ground() const { return ground_; }
   /// Advances one fixed step. Returns the status flags of this step (also in snapshot().status).
   uint32_t step(const DriverInputs& in);
 
@@ -99,6 +110,7 @@ class Simulation {
   const std::array<WheelBuild, kNumWheels>& wheel_builds() const { return wheel_build_; }
 
  private:
+  void spawn_builds(const SpawnPose& pose, ChassisBuild& cb, std::array<WheelBuild, kNumWheels>& wb) const;
   void substep(const DriverInputs& in, double h);
   void update_snapshot(const DriverInputs& in, double dt);
 
@@ -115,6 +127,8 @@ class Simulation {
   ChassisBuild chassis_build_;
   std::array<WheelBuild, kNumWheels> wheel_build_{};
   double ground_min_z_ = 0.0;
+  std::unique_ptr<GroundIndex> index_;
+  SpawnPose last_valid_;
 };
 
 }  // namespace apex

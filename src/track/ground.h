@@ -1,6 +1,6 @@
 // Collision ground as plain data: triangles with a surface per triangle, the reference path a driver model can
 // follow, and the built-in test grounds (flat, slope5, slope15, skidpad, dragstrip). Tracks loaded from meshes
-// (assets/, later) produce the same struct.
+// (assets/track_loader) produce the same struct.
 #pragma once
 #include <cstdint>
 #include <string>
@@ -10,10 +10,17 @@
 
 namespace apex {
 
+enum class SurfaceKind {
+  kRoad,     ///< the track itself (asphalt, curbs): spawn points and track limits
+  kRunoff,   ///< drivable but off the track (grass, gravel)
+  kBarrier,  ///< walls; never a spawn point
+};
+
 struct Surface {
   std::string name;                ///< e.g. "asphalt"
   double friction = 1.0;           ///< [-] multiplies the tire's grip
   double rolling_resistance = 1.0; ///< [-] multiplies the tire's rolling-resistance coefficient
+  SurfaceKind kind = SurfaceKind::kRoad;
 };
 
 struct GroundMesh {
@@ -25,6 +32,10 @@ struct GroundMesh {
   std::vector<Vec2> path;                ///< [m] reference line (x, y) for driver models; may be empty
   bool path_closed = false;              ///< path is a loop (skidpad circle)
   double grade = 0.0;                    ///< [-] rise over run along +x for the slope grounds (0 elsewhere)
+  /// Where the car starts: it is placed on the ground below (or just above) this point, aligned with the ground's
+  /// normal there, and settles onto its wheels.
+  Vec3 spawn_position{0, 0, 0};          ///< [m] world
+  double spawn_heading = 0.0;            ///< [rad] direction the car faces, counter-clockwise from +x
   size_t triangle_count() const { return indices.size() / 3; }
 };
 

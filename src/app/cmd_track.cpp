@@ -1,0 +1,102 @@
+// apex track info FILE: what the loader made of a mesh track: triangles, clean-up, bounds, surfaces, spawn,
+// gates, load time and memory, and the time for the physics engine to make it collision-ready.
+#include <CLI/CLI.hpp>
+#include <sys/resource.h>
+
+#include <chrono>
+#include <cstdio>
+#include <memory>
+
+#include "app/commands.h"
+#include "app/track_options.h"
+#include "core/units.h"
+#include "physics/world.h"
+#include "track/ground_query.h"
+
+namespace apex {
+namespace {
+
+double peak_rss_mb() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return u.ru_maxrss / 1024.0;  // Linux reports kilobytes
+}
+
+const char* kind_name(SurfaceKind k) {
+  return k == SurfaceKind::kRoad ? "road" : k == SurfaceKind::kRunoff ? "run-off" : "barrier";
+}
+
+double polyline_length(const std::vector<Vec3>& p, bool closed) {
+  double l = 0.0;
+  for (size_t i = 1; i < p.size(); ++i) l += (p[i] - p[i - 1]).norm();
+  if (closed && p.size() > 2) l += (p.front() - p.back()).norm();
+  return l;
+}
+
+int info(const TrackOptions& o) {
+  const LoadedTrack lt = o.load();
+  const Track& t = lt.track;
+  const GroundMesh& g = t.ground;
+  const auto t0 = std::chrono::steady_clock::now();
+  PhysicsWorld world(g, SolverSettings{});
+  const double build_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+
+  std::printf("track %s (%s)\n", t.name.c_str(), t.source.c_str());
+  std::printf("  up axis %s, scale %g m/unit\n", t.up_axis.c_str(), t.scale);
+  const GroundCleanReport& c = t.clean;
+  std::printf("  triangles: %zu read, %zu for collision (%zu vertices after welding %zu)\n", c.input_triangles,
+              c.output_triangles, c.output_vertices, c.welded_vertices);
+  std::printf("  clean-up: %zu non-finite and %zu degenerate removed, %zu facing down flipped, %zu walls made "
+              "two-sided\n", c.non_finite_triangles, c.degenerate_triangles, c.flipped_triangles,
+              c.two_sided_triangles);
+  Vec3 lo = Vec3::Constant(1e300), hi = Vec3::Constant(-1e300);
+  for (size_t i = 0; i + 2 < g.vertices.size(); i += 3) {
+    const Vec3 v(g.vertices[i], g.vertices[i + 1], g.vertices[i + 2]);
+    lo = lo.cwiseMin(v), hi = hi.cwiseMax(v);
+  }
+  std::printf("  bounds: x %.1f .. %.1f, y %.1f .. %.1f, z %.1f .. %.1f m\n", lo.x(), hi.x(), lo.y(), hi.y(), lo.z(),
+              hi.z());
+  std::vector<size_t> count(g.surfaces.size(), 0);
+  for (uint16_t s : g.triangle_surface) ++count[std::min<size_t>(s, count.size() - 1)];
+  std::printf("  surfaces:\n");
+  for (size_t s = 0; s < g.surfaces.size(); ++s) {
+    if (count[s] == 0) continue;
+    std::printf("    %-10s %-8s friction x%.2f, rolling resistance x%.1f: %zu triangles\n", g.surfaces[s].name.c_str(),
+                kind_name(g.surfaces[s].kind), g.surfaces[s].friction, g.surfaces[s].rolling_resistance, count[s]);
+  }
+  if (!t.unmatched_names.empty()) {
+    std::string names;
+    for (const auto& n : t.unmatched_names) names += (names.empty() ? "" : ", ") + ("\"" + n + "\"");
+    std::printf("  warning: no surface pattern matches %s; using the default surface\n", names.c_str());
+  }
+  const GroundIndex index(g);
+  const Vec3& sp = g.spawn_position;
+  std::printf("  spawn (%s): (%.2f, %.2f, %.2f) m heading %.1f deg, %.0f m of road ahead\n",
+              t.spawn_from_sidecar ? "sidecar" : o.spawn.empty() && o.area.empty() ? "chosen" : "option", sp.x(),
+              sp.y(), sp.z(), units::rad_to_deg(g.spawn_heading), road_run_length(index, sp, g.spawn_heading));
+  if (t.has_start_finish) std::printf("  start/finish gate, %zu sectors\n", t.sectors.size());
+  if (!t.centerline.empty()) {
+    std::printf("  centreline: %zu points, %.0f m%s\n", t.centerline.size(), polyline_length(t.centerline, g.path_closed),
+                g.path_closed ? " (closed)" : "");
+  }
+  for (const TestArea& a : t.areas) {
+    std::printf("  area %-10s at (%.1f, %.1f, %.1f) m heading %.0f deg\n", a.name.c_str(), a.position.x(),
+                a.position.y(), a.position.z(), units::rad_to_deg(a.heading));
+  }
+  std::printf("  load %.2f s (import, clean-up, spawn) + %.2f s collision build; peak memory %.0f MB\n",
+              lt.load_seconds, build_s, peak_rss_mb());
+  return 0;
+}
+
+}  // namespace
+
+Command add_track_command(CLI::App& app) {
+  auto o = std::make_shared<TrackOptions>();
+  CLI::App* track = app.add_subcommand("track", "mesh tracks");
+  track->require_subcommand(1);
+  CLI::App* cmd = track->add_subcommand("info", "what the loader makes of a track mesh");
+  o->add_to(*cmd, true);
+  return [o] { return info(*o); };
+}
+
+}  // namespace apex

@@ -1,0 +1,78 @@
+#include "app/track_options.h"
+
+#include <CLI/CLI.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "app/paths.h"
+#include "core/error.h"
+#include "core/units.h"
+#include "track/ground_query.h"
+
+namespace apex {
+
+void TrackOptions::add_to(CLI::App& cmd, bool positional) {
+  if (positional) {
+    cmd.add_option("file", file, "track mesh (glTF, OBJ, FBX, DAE, AC3D, 3DS, ...)")->required();
+  } else {
+    cmd.add_option("--track", file, "track mesh (glTF, OBJ, FBX, DAE, AC3D, 3DS, ...); sidecar MESH.toml if present");
+  }
+  cmd.add_option("--up", up, "the mesh's up axis, overriding sidecar and format: x, y, z, -x, -y, -z")
+      ->check(CLI::IsMember({"x", "y", "z", "-x", "-y", "-z"}));
+  cmd.add_option("--scale", scale, "metres per mesh unit, overriding sidecar and file")->check(CLI::PositiveNumber);
+  cmd.add_option("--surfaces", surfaces, "surface patterns and friction (default params/surfaces.toml)");
+  cmd.add_option("--spawn", spawn, "start here instead: x,y,z,heading_deg (world frame, z up, metres)");
+  cmd.add_option("--area", area, "start in this test area of the track's sidecar (e.g. skidpad, dragstrip)");
+}
+
+LoadedTrack TrackOptions::load(bool render_data) const {
+  TrackLoadOptions o;
+  o.up_axis = up;
+  o.scale = scale;
+  o.surfaces_file = surfaces.empty() ? default_surfaces_path() : surfaces;
+  o.render_data = render_data;
+  LoadedTrack t = load_track(file, o);
+  GroundMesh& g = t.track.ground;
+  if (!spawn.empty()) {
+    std::vector<double> v;
+    std::stringstream ss(spawn);
+    std::string item;
+    while (std::getline(ss, item, ',')) {
+      try {
+        size_t used = 0;
+        v.push_back(std::stod(item, &used));
+        if (used != item.size()) v.push_back(NAN);
+      } catch (...) {
+        v.push_back(NAN);
+      }
+    }
+    if (v.size() != 4 || !std::isfinite(v[0] + v[1] + v[2] + v[3])) {
+      throw InputError(Error{"", 0, "--spawn", "expected x,y,z,heading_deg (four numbers), got \"" + spawn + "\""});
+    }
+    g.spawn_position = {v[0], v[1], v[2]};
+    g.spawn_heading = units::deg_to_rad(v[3]);
+  } else if (!area.empty()) {
+    const auto& areas = t.track.areas;
+    const auto it = std::find_if(areas.begin(), areas.end(), [&](const TestArea& a) { return a.name == area; });
+    if (it == areas.end()) {
+      std::string names;
+      for (const TestArea& a : areas) names += (names.empty() ? "" : ", ") + a.name;
+      throw InputError(Error{"", 0, "--area", "track " + file + " has no area \"" + area + "\" (" +
+                                                  (names.empty() ? "it has none" : "it has " + names) + ")"});
+    }
+    g.spawn_position = it->position;
+    g.spawn_heading = it->heading;
+  }
+  if (!spawn.empty() || !area.empty()) {
+    const GroundIndex index(g);
+    const Vec3& p = g.spawn_position;
+    if (!index.below(p.x(), p.y(), p.z() + 2.0)) {
+      throw InputError(Error{"", 0, spawn.empty() ? "--area" : "--spawn", "no ground under that point"});
+    }
+  }
+  return t;
+}
+
+}  // namespace apex

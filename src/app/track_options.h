@@ -1,0 +1,28 @@
+// Options every verb that loads a mesh track shares: the file, its up axis and scale, the surfaces file, and a
+// spawn override (a point, or a named test area of the track's sidecar).
+#pragma once
+#include <string>
+
+#include "assets/track_loader.h"
+
+namespace CLI {
+class App;
+}
+
+namespace apex {
+
+struct TrackOptions {
+  std::string file;      ///< mesh file; "" = none (verbs decide: built-in ground or the default track)
+  std::string up;        ///< --up override
+  double scale = 0.0;    ///< --scale override [m per unit]
+  std::string surfaces;  ///< --surfaces; "" = params/surfaces.toml
+  std::string spawn;     ///< --spawn "x,y,z,heading_deg"
+  std::string area;      ///< --area NAME
+
+  /// Registers --track (unless `positional`, then FILE is the first positional argument) and the others.
+  void add_to(CLI::App& cmd, bool positional = false);
+  /// Loads `file` and applies --spawn / --area. Throws InputError.
+  LoadedTrack load(bool render_data = false) const;
+};
+
+}  // namespace apex

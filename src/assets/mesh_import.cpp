@@ -1,0 +1,200 @@
+#include "assets/mesh_import.h"
+
+#include <assimp/Importer.hpp>
+#include <assimp/material.h>
+#include <assimp/postprocess.h>
+#include <assimp/scene.h>
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <filesystem>
+
+#include "core/error.h"
+
+namespace apex {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string lower(std::string s) {
+  std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return s;
+}
+
+// Rotation taking the source's up axis to +z (right-handed, so winding is kept): world = R * source.
+aiMatrix3x3 up_rotation(const std::string& up) {
+  if (up == "z") return aiMatrix3x3(1, 0, 0, 0, 1, 0, 0, 0, 1);
+  if (up == "y") return aiMatrix3x3(1, 0, 0, 0, 0, -1, 0, 1, 0);    // (x, y, z) -> (x, -z, y)
+  if (up == "-y") return aiMatrix3x3(1, 0, 0, 0, 0, 1, 0, -1, 0);   // (x, y, z) -> (x, z, -y)
+  if (up == "x") return aiMatrix3x3(0, 0, -1, 0, 1, 0, 1, 0, 0);    // (x, y, z) -> (-z, y, x)
+  if (up == "-x") return aiMatrix3x3(0, 0, 1, 0, 1, 0, -1, 0, 0);   // (x, y, z) -> (z, y, -x)
+  return aiMatrix3x3(1, 0, 0, 0, -1, 0, 0, 0, -1);                   // "-z": (x, y, z) -> (x, -y, -z)
+}
+
+std::string texture(const aiMaterial& m, std::initializer_list<aiTextureType> types, const fs::path& dir) {
+  for (aiTextureType t : types) {
+    aiString s;
+    if (m.GetTextureCount(t) > 0 && m.GetTexture(t, 0, &s) == AI_SUCCESS && s.length > 0) {
+      const std::string name = s.C_Str();
+      if (name[0] == '*') return name;  // embedded in the file (glb): kept as assimp's reference
+      return (dir / fs::path(name)).lexically_normal().string();
+    }
+  }
+  return "";
+}
+
+MeshMaterial material(const aiMaterial& m, const fs::path& dir) {
+  MeshMaterial out;
+  aiString name;
+  if (m.Get(AI_MATKEY_NAME, name) == AI_SUCCESS) out.name = name.C_Str();
+  aiColor4D c;
+  if (m.Get(AI_MATKEY_BASE_COLOR, c) == AI_SUCCESS || m.Get(AI_MATKEY_COLOR_DIFFUSE, c) == AI_SUCCESS) {
+    out.base_color = {c.r, c.g, c.b, c.a};
+  }
+  float f = 0.0f;
+  if (m.Get(AI_MATKEY_ROUGHNESS_FACTOR, f) == AI_SUCCESS) out.roughness = f;
+  if (m.Get(AI_MATKEY_METALLIC_FACTOR, f) == AI_SUCCESS) out.metallic = f;
+  out.base_color_texture = texture(m, {aiTextureType_BASE_COLOR, aiTextureType_DIFFUSE}, dir);
+  out.normal_texture = texture(m, {aiTextureType_NORMALS, aiTextureType_NORMAL_CAMERA, aiTextureType_HEIGHT}, dir);
+  out.roughness_texture = texture(m, {aiTextureType_DIFFUSE_ROUGHNESS, aiTextureType_UNKNOWN, aiTextureType_SHININESS},
+                                  dir);
+  return out;
+}
+
+void normalize(float* v) {
+  const float n = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+  if (n > 0.0f) v[0] /= n, v[1] /= n, v[2] /= n;
+}
+
+struct Walker {
+  const aiScene& scene;
+  const aiMatrix3x3 up;
+  const float scale;
+  const bool render;
+  MeshData& out;
+
+  void node(const aiNode& n, const aiMatrix4x4& parent) {
+    const aiMatrix4x4 global = parent * n.mTransformation;
+    aiMatrix3x3 linear(global);
+    const bool mirrored = linear.Determinant() < 0.0f;
+    aiMatrix3x3 normal_matrix = linear;
+    normal_matrix.Inverse().Transpose();
+    for (unsigned k = 0; k < n.mNumMeshes; ++k) mesh(*scene.mMeshes[n.mMeshes[k]], n, global, linear, normal_matrix, mirrored);
+    for (unsigned c = 0; c < n.mNumChildren; ++c) node(*n.mChildren[c], global);
+  }
+
+  void mesh(const aiMesh& m, const aiNode& n, const aiMatrix4x4& global, const aiMatrix3x3& linear,
+            const aiMatrix3x3& normal_matrix, bool mirrored) {
+    if (!(m.mPrimitiveTypes & aiPrimitiveType_TRIANGLE) || m.mNumVertices == 0) return;
+    const uint32_t base = static_cast<uint32_t>(out.vertex_count());
+    for (unsigned i = 0; i < m.mNumVertices; ++i) {
+      const aiVector3D p = up * (global * m.mVertices[i]) * scale;
+      out.positions.insert(out.positions.end(), {p.x, p.y, p.z});
+      if (!render) continue;
+      aiVector3D nn = m.HasNormals() ? up * (normal_matrix * m.mNormals[i]) : aiVector3D(0, 0, 1);
+      float nv[3] = {nn.x, nn.y, nn.z};
+      normalize(nv);
+      out.normals.insert(out.normals.end(), nv, nv + 3);
+      if (m.HasTextureCoords(0)) {
+        out.uvs.insert(out.uvs.end(), {m.mTextureCoords[0][i].x, m.mTextureCoords[0][i].y});
+      } else {
+        out.uvs.insert(out.uvs.end(), {p.x / 4.0f, p.y / 4.0f});
+      }
+      float t[4] = {1, 0, 0, 1};
+      if (m.HasTangentsAndBitangents() && m.HasTextureCoords(0)) {
+        const aiVector3D tt = up * (linear * m.mTangents[i]), bb = up * (linear * m.mBitangents[i]);
+        t[0] = tt.x, t[1] = tt.y, t[2] = tt.z;
+        const aiVector3D nb(nv[1] * t[2] - nv[2] * t[1], nv[2] * t[0] - nv[0] * t[2], nv[0] * t[1] - nv[1] * t[0]);
+        t[3] = (nb * bb) < 0.0f ? -1.0f : 1.0f;
+      }
+      // Gram-Schmidt against the normal; a tangent lost in that (or none) falls back to +x or +y.
+      float d = t[0] * nv[0] + t[1] * nv[1] + t[2] * nv[2];
+      for (int a = 0; a < 3; ++a) t[a] -= d * nv[a];
+      if (t[0] * t[0] + t[1] * t[1] + t[2] * t[2] < 1e-12f) {
+        const float alt[3] = {std::fabs(nv[0]) < 0.9f ? 1.0f : 0.0f, std::fabs(nv[0]) < 0.9f ? 0.0f : 1.0f, 0.0f};
+        d = alt[0] * nv[0] + alt[1] * nv[1];
+        for (int a = 0; a < 3; ++a) t[a] = alt[a] - d * nv[a];
+      }
+      normalize(t);
+      out.tangents.insert(out.tangents.end(), t, t + 4);
+    }
+    MeshPart part;
+    part.node_name = n.mName.C_Str();
+    part.mesh_name = m.mName.C_Str();
+    part.material = static_cast<int>(m.mMaterialIndex);
+    part.first_index = static_cast<uint32_t>(out.indices.size());
+    for (unsigned f = 0; f < m.mNumFaces; ++f) {
+      const aiFace& face = m.mFaces[f];
+      if (face.mNumIndices != 3) continue;
+      // A mirroring node transform turns counter-clockwise into clockwise: swap to keep the front side.
+      out.indices.insert(out.indices.end(), {base + face.mIndices[0], base + face.mIndices[mirrored ? 2 : 1],
+                                             base + face.mIndices[mirrored ? 1 : 2]});
+    }
+    part.index_count = static_cast<uint32_t>(out.indices.size()) - part.first_index;
+    if (part.index_count > 0) out.parts.push_back(std::move(part));
+    if (!m.HasNormals()) out.had_normals = false;
+    if (!m.HasTextureCoords(0)) out.had_uvs = false;
+  }
+};
+
+}  // namespace
+
+std::string conventional_up_axis(const std::string& path) {
+  const std::string ext = lower(fs::path(path).extension().string());
+  if (ext == ".3ds" || ext == ".blend" || ext == ".stl" || ext == ".ply" || ext == ".ase") return "z";
+  return "y";
+}
+
+MeshData import_mesh(const std::string& path, const MeshImportOptions& options) {
+  std::error_code ec;
+  if (!fs::is_regular_file(path, ec)) throw InputError(Error{path, 0, "", "cannot open file"});
+  static const char* kAxes[] = {"x", "y", "z", "-x", "-y", "-z"};
+  if (!options.up_axis.empty() && std::find(std::begin(kAxes), std::end(kAxes), options.up_axis) == std::end(kAxes)) {
+    throw InputError(Error{path, 0, "up_axis", "must be one of x, y, z, -x, -y, -z (got \"" + options.up_axis + "\")"});
+  }
+  if (options.scale < 0.0 || !std::isfinite(options.scale)) {
+    throw InputError(Error{path, 0, "scale", "must be > 0"});
+  }
+  Assimp::Importer imp;
+  imp.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE, aiPrimitiveType_POINT | aiPrimitiveType_LINE);
+  imp.SetPropertyFloat(AI_CONFIG_PP_GSN_MAX_SMOOTHING_ANGLE, 60.0f);  // keep barrier edges and kerb steps sharp
+  unsigned flags = aiProcess_Triangulate | aiProcess_SortByPType;
+  if (options.render_data) {
+    flags |= aiProcess_JoinIdenticalVertices | aiProcess_GenSmoothNormals | aiProcess_CalcTangentSpace;
+  }
+  const aiScene* scene = imp.ReadFile(path, flags);
+  if (!scene || !scene->mRootNode || (scene->mFlags & AI_SCENE_FLAGS_INCOMPLETE)) {
+    std::string why = imp.GetErrorString();
+    if (why.empty()) why = "the file holds no complete scene";
+    throw InputError(Error{path, 0, "", "cannot import mesh: " + why});
+  }
+  MeshData out;
+  out.source = path;
+  // Up axis and unit: the option, else what the file says (FBX), else the format's convention.
+  out.up_axis = options.up_axis;
+  double scale = options.scale;
+  if (scene->mMetaData) {
+    int32_t axis = 0, sign = 1;
+    if (out.up_axis.empty() && scene->mMetaData->Get("UpAxis", axis)) {
+      scene->mMetaData->Get("UpAxisSign", sign);
+      out.up_axis = std::string(sign < 0 ? "-" : "") + "xyz"[std::clamp(axis, 0, 2)];
+    }
+    double unit = 0.0;
+    float unit_f = 0.0f;
+    if (scale == 0.0 && scene->mMetaData->Get("UnitScaleFactor", unit) && unit > 0.0) scale = unit / 100.0;
+    else if (scale == 0.0 && scene->mMetaData->Get("UnitScaleFactor", unit_f) && unit_f > 0.0f) scale = unit_f / 100.0;
+  }
+  if (out.up_axis.empty()) out.up_axis = conventional_up_axis(path);
+  if (scale == 0.0) scale = 1.0;
+  out.scale = scale;
+  const fs::path dir = fs::path(path).parent_path();
+  for (unsigned i = 0; i < scene->mNumMaterials; ++i) out.materials.push_back(material(*scene->mMaterials[i], dir));
+  if (out.materials.empty()) out.materials.push_back(MeshMaterial{"default"});
+  Walker w{*scene, up_rotation(out.up_axis), static_cast<float>(scale), options.render_data, out};
+  w.node(*scene->mRootNode, aiMatrix4x4());
+  if (out.indices.empty()) throw InputError(Error{path, 0, "", "the mesh has no triangles (nothing to drive on)"});
+  return out;
+}
+
+}  // namespace apex

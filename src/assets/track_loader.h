@@ -1,0 +1,35 @@
+// A mesh file as a Track: import (assets/mesh_import), sidecar (io/track_sidecar), surfaces by material or node
+// name (io/surfaces_loader), collision clean-up (track/track_build) and spawn (sidecar, else track/ground_query).
+#pragma once
+#include <string>
+
+#include "assets/mesh_data.h"
+#include "track/track.h"
+
+namespace apex {
+
+struct TrackLoadOptions {
+  std::string up_axis;        ///< overrides the sidecar and the format's convention ("" = no override)
+  double scale = 0.0;         ///< [m per mesh unit]; 0 = sidecar, file or 1
+  std::string surfaces_file;  ///< params/surfaces.toml by default (set by the caller)
+  std::string sidecar_file;   ///< "" = MESH.toml next to the mesh if it exists
+  bool render_data = false;   ///< keep uvs/tangents for the renderer in `mesh`
+};
+
+struct LoadedTrack {
+  Track track;
+  MeshData mesh;              ///< the imported mesh (what the renderer draws)
+  double load_seconds = 0.0;  ///< [s] import + clean-up + spawn (not the physics engine's build)
+};
+
+/// Throws InputError for every problem with the files, naming the file (and line and key for TOML).
+LoadedTrack load_track(const std::string& mesh_path, const TrackLoadOptions& options);
+
+/// Per-triangle surface indices for a mesh's parts (material name first, then node name, then sidecar overrides
+/// by exact name); names that matched nothing are appended to `unmatched` once each.
+struct SurfaceTable;
+struct TrackSidecar;
+std::vector<uint16_t> assign_surfaces(const MeshData& mesh, const SurfaceTable& table, const TrackSidecar* sidecar,
+                                      std::vector<std::string>& unmatched);
+
+}  // namespace apex

@@ -1,0 +1,135 @@
+#include "sim/lap.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "sim/driver_model.h"
+#include "sim/watchdog.h"
+
+namespace apex {
+
+SpeedProfile::SpeedProfile(const std::vector<Vec2>& path, bool closed, double lat_accel, double brake_decel,
+                           double drive_accel, double v_max)
+    : closed_(closed) {
+  const size_t n = path.size();
+  s_.assign(n, 0.0);
+  for (size_t i = 1; i < n; ++i) s_[i] = s_[i - 1] + (path[i] - path[i - 1]).norm();
+  length_ = s_.empty() ? 0.0 : s_.back() + (closed && n > 2 ? (path.front() - path.back()).norm() : 0.0);
+  // Curvature of the circle through each vertex and its neighbours 2 vertices away (less noise than adjacent),
+  // then a 5-point moving average.
+  std::vector<double> k(n, 0.0);
+  const auto at = [&](long i) { return path[closed ? (i % static_cast<long>(n) + n) % n : std::clamp<long>(i, 0, n - 1)]; };
+  for (size_t i = 0; i < n; ++i) {
+    const Vec2 a = at(static_cast<long>(i) - 2), b = at(i), c = at(i + 2);
+    const double cross = (b - a).x() * (c - a).y() - (b - a).y() * (c - a).x();
+    const double d = (b - a).norm() * (c - b).norm() * (c - a).norm();
+    k[i] = d > 1e-9 ? 2.0 * cross / d : 0.0;
+  }
+  kappa_.assign(n, 0.0);
+  for (size_t i = 0; i < n; ++i) {
+    double sum = 0.0;
+    int m = 0;
+    for (long j = static_cast<long>(i) - 2; j <= static_cast<long>(i) + 2; ++j) {
+      if (!closed && (j < 0 || j >= static_cast<long>(n))) continue;
+      sum += k[(j % static_cast<long>(n) + n) % n];
+      ++m;
+    }
+    kappa_[i] = sum / m;
+  }
+  v_.assign(n, v_max);
+  for (size_t i = 0; i < n; ++i) v_[i] = std::min(v_max, std::sqrt(lat_accel / std::max(std::fabs(kappa_[i]), 1e-6)));
+  // Braking (backward) and drive (forward) passes; twice around on a closed path so the limits carry over the
+  // start.
+  const auto ds = [&](size_t i, size_t j) {  // distance from vertex i to the next vertex j
+    return j > i ? s_[j] - s_[i] : length_ - s_[i] + s_[j];
+  };
+  const int rounds = closed ? 2 : 1;
+  for (int r = 0; r < rounds; ++r)
+    for (size_t c = n; c-- > 0;) {
+      const size_t next = c + 1 < n ? c + 1 : 0;
+      if (!closed && c + 1 >= n) continue;
+      v_[c] = std::min(v_[c], std::sqrt(v_[next] * v_[next] + 2.0 * brake_decel * ds(c, next)));
+    }
+  for (int r = 0; r < rounds; ++r)
+    for (size_t c = 0; c < n; ++c) {
+      const size_t next = c + 1 < n ? c + 1 : 0;
+      if (!closed && c + 1 >= n) continue;
+      v_[next] = std::min(v_[next], std::sqrt(v_[c] * v_[c] + 2.0 * drive_accel * ds(c, next)));
+    }
+}
+
+double SpeedProfile::at(double s) const {
+  if (v_.empty()) return 0.0;
+  if (closed_) s = std::fmod(std::fmod(s, length_) + length_, length_);
+  const auto it = std::upper_bound(s_.begin(), s_.end(), s);
+  if (it == s_.begin()) return v_.front();
+  const size_t i = static_cast<size_t>(it - s_.begin()) - 1;
+  const size_t j = i + 1 < v_.size() ? i + 1 : (closed_ ? 0 : i);
+  const double s1 = j > i ? s_[j] : length_;
+  const double f = s1 > s_[i] ? (s - s_[i]) / (s1 - s_[i]) : 0.0;
+  return v_[i] + std::clamp(f, 0.0, 1.0) * (v_[j] - v_[i]);
+}
+
+double SpeedProfile::min_speed() const { return v_.empty() ? 0.0 : *std::min_element(v_.begin(), v_.end()); }
+
+LapResult run_lap(Simulation& sim, const LapSettings& set) {
+  LapResult r;
+  const GroundMesh& g = sim.ground();
+  if (g.path.size() < 3 || !g.path_closed) {
+    r.message = "the track has no closed centreline to drive";
+    return r;
+  }
+  DriverModel driver(g.path, true, sim.car().wheelbase);
+  const SpeedProfile profile(g.path, true, set.lat_accel, set.brake_decel, set.drive_accel, set.v_max);
+  const double lap = driver.path_length();
+  const auto xy = [](const SimSnapshot& s) { return Vec2(s.chassis.position.x(), s.chassis.position.y()); };
+  double prev = driver.progress(xy(sim.snapshot())), travelled = 0.0, sum_sq = 0.0;
+  const double start = prev;
+  long n = 0;
+  while (travelled < lap) {
+    const SimSnapshot& s = sim.snapshot();
+    // Aim at the speed a little ahead so the controller's lag does not carry the car into a corner too fast.
+    const double target = profile.at(prev + std::max(s.speed, 0.0) * 0.5);
+    DriverInputs in = driver.update(s, target, sim.dt());
+    if (sim.step(in) != kStepOk) {
+      r.message = describe_status(sim.snapshot().status, sim.snapshot());
+      return r;
+    }
+    const SimSnapshot& sn = sim.snapshot();
+    const double p = driver.progress(xy(sn));
+    double d = p - prev;
+    if (d < -0.5 * lap) d += lap;
+    if (d > 0.5 * lap) d -= lap;
+    travelled += d;
+    prev = p;
+    const double dev = std::fabs(driver.lateral_deviation(xy(sn)));
+    r.max_deviation = std::max(r.max_deviation, dev);
+    sum_sq += dev * dev;
+    ++n;
+    r.max_speed = std::max(r.max_speed, sn.speed);
+    r.max_gear = std::max(r.max_gear, sn.gear);
+    bool off = false;
+    for (const WheelSnapshot& w : sn.wheels) {
+      if (!w.contact) continue;
+      const Surface& surf = g.surfaces[std::min<size_t>(w.surface, g.surfaces.size() - 1)];
+      if (surf.kind == SurfaceKind::kRoad) continue;
+      if (!off && r.off_road_steps == 0) {
+        r.off_road_surface = surf.name;
+        r.off_road_at = std::fmod(start + travelled + lap, lap);
+      }
+      off = true;
+    }
+    r.off_road_steps += off;
+    if (sn.time > set.time_limit) {
+      r.message = "no lap in " + std::to_string(static_cast<int>(set.time_limit)) + " s";
+      return r;
+    }
+  }
+  r.completed = true;
+  r.lap_time = sim.snapshot().time;
+  r.distance = travelled;
+  r.rms_deviation = n ? std::sqrt(sum_sq / n) : 0.0;
+  return r;
+}
+
+}  // namespace apex

@@ -1,0 +1,158 @@
+#include "track/ground_query.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/error.h"
+#include "core/units.h"
+
+namespace apex {
+namespace {
+
+constexpr double kMinUpNormal = 0.05;  // triangles steeper than ~87 degrees are walls, not ground
+
+Vec3 vertex(const GroundMesh& g, uint32_t i) { return {g.vertices[3 * i], g.vertices[3 * i + 1], g.vertices[3 * i + 2]}; }
+
+Vec3 triangle_normal(const GroundMesh& g, size_t t) {
+  const Vec3 a = vertex(g, g.indices[3 * t]), b = vertex(g, g.indices[3 * t + 1]), c = vertex(g, g.indices[3 * t + 2]);
+  const Vec3 n = (b - a).cross(c - a);
+  const double len = n.norm();
+  return len > 0.0 ? Vec3(n / len) : Vec3(0, 0, 0);
+}
+
+bool is_road(const GroundMesh& g, int surface) {
+  return g.surfaces[std::min<size_t>(surface, g.surfaces.size() - 1)].kind == SurfaceKind::kRoad;
+}
+
+}  // namespace
+
+GroundIndex::GroundIndex(const GroundMesh& ground) : g_(&ground) {
+  const size_t n = ground.triangle_count();
+  std::vector<uint32_t> up;
+  up.reserve(n);
+  double x_min = 1e300, x_max = -1e300, y_min = 1e300, y_max = -1e300;
+  for (size_t t = 0; t < n; ++t) {
+    if (triangle_normal(ground, t).z() <= kMinUpNormal) continue;
+    up.push_back(static_cast<uint32_t>(t));
+    for (int k = 0; k < 3; ++k) {
+      const Vec3 v = vertex(ground, ground.indices[3 * t + k]);
+      x_min = std::min(x_min, v.x()), x_max = std::max(x_max, v.x());
+      y_min = std::min(y_min, v.y()), y_max = std::max(y_max, v.y());
+    }
+  }
+  if (up.empty()) {
+    start_.assign(2, 0);
+    return;
+  }
+  // About two triangles per cell on average, and at most ~4 million cells.
+  const double w = std::max(x_max - x_min, 1e-3), h = std::max(y_max - y_min, 1e-3);
+  cell_ = std::max({std::sqrt(w * h / (0.5 * up.size())), 0.25, std::sqrt(w * h / 4e6)});
+  x0_ = x_min, y0_ = y_min;
+  nx_ = std::max(1, static_cast<int>(std::ceil(w / cell_)));
+  ny_ = std::max(1, static_cast<int>(std::ceil(h / cell_)));
+  const auto cell_range = [&](uint32_t t, int& i0, int& i1, int& j0, int& j1) {
+    double a = 1e300, b = -1e300, c = 1e300, d = -1e300;
+    for (int k = 0; k < 3; ++k) {
+      const Vec3 v = vertex(ground, ground.indices[3 * t + k]);
+      a = std::min(a, v.x()), b = std::max(b, v.x()), c = std::min(c, v.y()), d = std::max(d, v.y());
+    }
+    i0 = std::clamp(static_cast<int>((a - x0_) / cell_), 0, nx_ - 1);
+    i1 = std::clamp(static_cast<int>((b - x0_) / cell_), 0, nx_ - 1);
+    j0 = std::clamp(static_cast<int>((c - y0_) / cell_), 0, ny_ - 1);
+    j1 = std::clamp(static_cast<int>((d - y0_) / cell_), 0, ny_ - 1);
+  };
+  // Counting pass, then fill (compressed rows: start_[cell] .. start_[cell + 1]).
+  start_.assign(static_cast<size_t>(nx_) * ny_ + 1, 0);
+  int i0, i1, j0, j1;
+  for (uint32_t t : up) {
+    cell_range(t, i0, i1, j0, j1);
+    for (int j = j0; j <= j1; ++j)
+      for (int i = i0; i <= i1; ++i) ++start_[static_cast<size_t>(j) * nx_ + i + 1];
+  }
+  for (size_t c = 1; c < start_.size(); ++c) start_[c] += start_[c - 1];
+  tris_.resize(start_.back());
+  std::vector<uint32_t> fill(start_.begin(), start_.end() - 1);
+  for (uint32_t t : up) {
+    cell_range(t, i0, i1, j0, j1);
+    for (int j = j0; j <= j1; ++j)
+      for (int i = i0; i <= i1; ++i) tris_[fill[static_cast<size_t>(j) * nx_ + i]++] = t;
+  }
+}
+
+std::optional<GroundHit> GroundIndex::below(double x, double y, double z_from) const {
+  if (tris_.empty()) return std::nullopt;
+  const int i = static_cast<int>(std::floor((x - x0_) / cell_)), j = static_cast<int>(std::floor((y - y0_) / cell_));
+  if (i < 0 || j < 0 || i >= nx_ || j >= ny_) return std::nullopt;
+  const size_t c = static_cast<size_t>(j) * nx_ + i;
+  std::optional<GroundHit> best;
+  for (uint32_t k = start_[c]; k < start_[c + 1]; ++k) {
+    const uint32_t t = tris_[k];
+    const Vec3 a = vertex(*g_, g_->indices[3 * t]), b = vertex(*g_, g_->indices[3 * t + 1]),
+               d = vertex(*g_, g_->indices[3 * t + 2]);
+    // Barycentric coordinates of (x, y) in the triangle's footprint (counter-clockwise seen from above).
+    const double det = (b.x() - a.x()) * (d.y() - a.y()) - (d.x() - a.x()) * (b.y() - a.y());
+    if (det <= 0.0) continue;
+    const double u = ((x - a.x()) * (d.y() - a.y()) - (d.x() - a.x()) * (y - a.y())) / det;
+    const double v = ((b.x() - a.x()) * (y - a.y()) - (x - a.x()) * (b.y() - a.y())) / det;
+    constexpr double eps = -1e-9;
+    if (u < eps || v < eps || u + v > 1.0 - eps) continue;
+    const double z = a.z() + u * (b.z() - a.z()) + v * (d.z() - a.z());
+    if (z > z_from + 1e-9 || (best && z <= best->z)) continue;
+    best = GroundHit{z, triangle_normal(*g_, t), t, g_->triangle_surface.empty() ? 0 : g_->triangle_surface[t]};
+  }
+  return best;
+}
+
+double road_run_length(const GroundIndex& index, const Vec3& p, double heading, double step, double max_distance) {
+  const Vec2 dir(std::cos(heading), std::sin(heading));
+  double z = p.z();
+  for (double s = step; s <= max_distance; s += step) {
+    const Vec2 q = p.head<2>() + s * dir;
+    const auto hit = index.below(q.x(), q.y(), z + 0.5 * step + 0.5);  // follows grades up to ~50 %
+    if (!hit || !is_road(index.ground(), hit->surface) || hit->z < z - 0.5 * step - 0.5) return s - step;
+    z = hit->z;
+  }
+  return max_distance;
+}
+
+SpawnPose choose_spawn(const GroundIndex& index, const std::string& what) {
+  const GroundMesh& g = index.ground();
+  double x_min = 1e300, x_max = -1e300, y_min = 1e300, y_max = -1e300;
+  for (size_t i = 0; i + 2 < g.vertices.size(); i += 3) {
+    x_min = std::min(x_min, g.vertices[i]), x_max = std::max(x_max, g.vertices[i]);
+    y_min = std::min(y_min, g.vertices[i + 1]), y_max = std::max(y_max, g.vertices[i + 1]);
+  }
+  const Vec2 centre(0.5 * (x_min + x_max), 0.5 * (y_min + y_max));
+  // The road triangle (nearly level: normal within ~25 degrees of vertical) whose centroid is nearest the centre.
+  double best_d = 1e300;
+  Vec3 best{0, 0, 0};
+  for (size_t t = 0; t < g.triangle_count(); ++t) {
+    if (!is_road(g, g.triangle_surface[t]) || triangle_normal(g, t).z() < 0.9) continue;
+    const Vec3 c = (vertex(g, g.indices[3 * t]) + vertex(g, g.indices[3 * t + 1]) + vertex(g, g.indices[3 * t + 2])) / 3.0;
+    const double d = (c.head<2>() - centre).squaredNorm();
+    if (d < best_d) best_d = d, best = c;
+  }
+  if (best_d == 1e300) {
+    throw InputError(Error{what, 0, "", "no drivable road surface to spawn on (no level triangle whose material "
+                                        "maps to a road surface); map a material to asphalt in the track's "
+                                        "sidecar [surfaces] table, or give a spawn point"});
+  }
+  SpawnPose pose;
+  pose.position = best;
+  double longest = -1.0;
+  for (int k = 0; k < 72; ++k) {
+    const double h = k * units::kPi / 36.0;
+    const double run = road_run_length(index, best, h) + 0.25 * road_run_length(index, best, h + units::kPi);
+    if (run > longest + 1e-9) longest = run, pose.heading = h;
+  }
+  // Centre the car across the road at that point.
+  const double left = road_run_length(index, best, pose.heading + 0.5 * units::kPi, 0.25, 50.0);
+  const double right = road_run_length(index, best, pose.heading - 0.5 * units::kPi, 0.25, 50.0);
+  const Vec2 side(-std::sin(pose.heading), std::cos(pose.heading));
+  const Vec2 xy = best.head<2>() + 0.5 * (left - right) * side;
+  const auto hit = index.below(xy.x(), xy.y(), best.z() + 1.0);
+  pose.position = Vec3(xy.x(), xy.y(), hit ? hit->z : best.z());
+  return pose;
+}
+
+}  // namespace apex

@@ -1,0 +1,53 @@
+// Point queries on a GroundMesh without the physics engine: the height and surface of the ground under a point,
+// through a uniform 2D grid over the triangles' footprints. Used for spawning, resets and track checks; the car's
+// contacts come from the physics module's own collision.
+#pragma once
+#include <cstdint>
+#include <optional>
+#include <vector>
+
+#include "core/math.h"
+#include "track/ground.h"
+
+namespace apex {
+
+struct GroundHit {
+  double z = 0.0;             ///< [m] ground height at the query point
+  Vec3 normal{0, 0, 1};       ///< world, unit, the triangle's drivable side (z > 0)
+  uint32_t triangle = 0;
+  int surface = 0;            ///< index into GroundMesh::surfaces
+};
+
+class GroundIndex {
+ public:
+  /// Indexes the upward-facing triangles of `ground` (normal z > 0.05; walls and overhangs are left out). The
+  /// mesh must outlive the index.
+  explicit GroundIndex(const GroundMesh& ground);
+  /// The highest upward-facing triangle at (x, y) whose height is at most z_from [m] (default: the topmost).
+  std::optional<GroundHit> below(double x, double y, double z_from = 1e300) const;
+  const GroundMesh& ground() const { return *g_; }
+
+ private:
+  const GroundMesh* g_;
+  double x0_ = 0, y0_ = 0, cell_ = 1;  // grid origin and cell size [m]
+  int nx_ = 1, ny_ = 1;
+  std::vector<uint32_t> start_;        // per cell: first entry in tris_ (CSR), nx*ny + 1 entries
+  std::vector<uint32_t> tris_;
+};
+
+struct SpawnPose {
+  Vec3 position{0, 0, 0};  ///< [m] on the ground
+  double heading = 0.0;    ///< [rad] counter-clockwise from +x
+};
+
+/// A spawn for a track without one: on a road-kind triangle near the middle of the mesh's footprint, facing the
+/// direction (of 72, every 5 degrees) along which the road runs furthest without leaving road surfaces. Throws
+/// InputError when the mesh has no upward-facing road triangle; `what` names the file in the message.
+SpawnPose choose_spawn(const GroundIndex& index, const std::string& what);
+
+/// Distance [m] from p along the horizontal direction `heading` over road-kind ground, sampled every `step` [m]
+/// and stopping at `max_distance`: the room ahead of a spawn.
+double road_run_length(const GroundIndex& index, const Vec3& p, double heading, double step = 1.0,
+                       double max_distance = 2000.0);
+
+}  // namespace apex

@@ -1,0 +1,46 @@
+// A track as the simulator uses it: the collision ground plus what a sidecar TRACK.toml (or the loader's defaults)
+// says about it: spawn, start/finish and sector gates, centreline, test areas. Plain data.
+#pragma once
+#include <string>
+#include <vector>
+
+#include "core/math.h"
+#include "track/ground.h"
+#include "track/track_build.h"
+
+namespace apex {
+
+struct Gate {
+  std::string name;
+  Vec3 left{0, 0, 0};   ///< [m] world: the end on the left of the direction of travel
+  Vec3 right{0, 0, 0};  ///< [m] world
+};
+
+/// A named test area of a track (skidpad, drag strip, slopes) for scenarios.
+struct TestArea {
+  std::string name;
+  Vec3 position{0, 0, 0};  ///< [m] where the car starts
+  double heading = 0.0;    ///< [rad] counter-clockwise from +x
+  double length = 0.0;     ///< [m] strip or ramp length (0 if not applicable)
+  double radius = 0.0;     ///< [m] skidpad circle radius (0 if not applicable)
+  double grade = 0.0;      ///< [-] rise over run of a slope
+};
+
+struct Track {
+  std::string name;
+  std::string source;                ///< mesh file as given
+  GroundMesh ground;                 ///< collision triangles, surfaces, spawn, centreline as ground.path
+  bool has_start_finish = false;
+  Gate start_finish;
+  std::vector<Gate> sectors;
+  std::vector<Vec3> centerline;      ///< [m] world, 3D (ground.path is its horizontal projection)
+  double road_width = 0.0;           ///< [m] from the sidecar, 0 if unknown
+  std::vector<TestArea> areas;
+  bool spawn_from_sidecar = false;   ///< false: chosen by choose_spawn
+  GroundCleanReport clean;
+  std::vector<std::string> unmatched_names;  ///< material/node names that fell back to the default surface
+  std::string up_axis;               ///< the mesh file's up axis used ("y", "z", ...)
+  double scale = 1.0;                ///< [m per mesh unit]
+};
+
+}  // namespace apex

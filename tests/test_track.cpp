@@ -1,0 +1,247 @@
+// Mesh tracks: import of each format into the world frame, collision clean-up, surfaces from names, spawn, clear
+// errors for bad files, and a car dropped at the spawn settling on the road.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <limits>
+
+#include "assets/mesh_import.h"
+#include "assets/track_loader.h"
+#include "support.h"
+#include "track/ground_query.h"
+#include "track/track_build.h"
+#include "track_fixtures.h"
+
+namespace apex {
+namespace {
+
+using test::source_path;
+
+TrackLoadOptions options() {
+  TrackLoadOptions o;
+  o.surfaces_file = source_path("params/surfaces.toml");
+  return o;
+}
+
+std::string error_of(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "(no error)";
+}
+
+int surface_index(const GroundMesh& g, const std::string& name) {
+  for (size_t i = 0; i < g.surfaces.size(); ++i)
+    if (g.surfaces[i].name == name) return static_cast<int>(i);
+  return -1;
+}
+
+// The car settles on the road at the spawn: after 3 s at rest every tire touches, the CG is at its static height
+// above the ground (the car is built at static ride height, so within 2 cm), and nothing moves.
+void expect_settles_on_road(const GroundMesh& ground) {
+  const CarParams car = test::c5();
+  Simulation sim(car, ground, test::at_rate(250));
+  for (int i = 0; i < 750; ++i) sim.step(DriverInputs{});
+  const SimSnapshot& s = sim.snapshot();
+  const auto hit = sim.ground_index().below(s.chassis.position.x(), s.chassis.position.y());
+  ASSERT_TRUE(hit.has_value());
+  EXPECT_EQ(ground.surfaces[hit->surface].kind, SurfaceKind::kRoad);
+  EXPECT_NEAR(s.chassis.position.z() - hit->z, car.chassis.cg_height, 0.02);
+  EXPECT_LT(s.speed, 0.01);
+  for (int i = 0; i < kNumWheels; ++i) EXPECT_TRUE(s.wheels[i].contact) << "wheel " << i;
+  EXPECT_EQ(s.status, kStepOk);
+}
+
+TEST(TrackBuild, RemovesNonFiniteAndDegenerateWeldsAndOrients) {
+  RawTriangles r;
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  r.positions = {0, 0, 0, 10, 0, 0, 10, 10, 0,   // 0-2: good, counter-clockwise from above
+                 0, 0, 0, 10, 10, 0, 0, 10, 0,   // 3-5: good, shares two positions with 0-2 (welded)
+                 0, 0, 0, 0, 10, 0, 10, 10, 0,   // 6-8: the same face wound clockwise (faces down: flipped)
+                 0, 0, 0, 5, 0, 0, 10, 0, 0,     // 9-11: collinear (degenerate)
+                 nan, 0, 0, 1, 1, 1, 2, 2, 2,    // 12-14: NaN vertex
+                 0, 0, 0, 10, 0, 0, 10, 0, 3};   // 15-17: vertical wall (two-sided)
+  for (uint32_t i = 0; i < 18; ++i) r.indices.push_back(i);
+  GroundCleanReport rep;
+  const GroundMesh g = build_ground(r, "test", &rep);
+  EXPECT_EQ(rep.input_triangles, 6u);
+  EXPECT_EQ(rep.non_finite_triangles, 1u);
+  EXPECT_EQ(rep.degenerate_triangles, 1u);
+  EXPECT_EQ(rep.flipped_triangles, 1u);
+  EXPECT_EQ(rep.two_sided_triangles, 1u);
+  EXPECT_EQ(rep.output_triangles, 5u);  // 3 ground + wall + its reversed copy
+  // Distinct finite positions used: (0,0,0) (10,0,0) (10,10,0) (0,10,0) (10,0,3) = 5; the collinear triangle's
+  // (5,0,0) and the NaN triangle's vertices are dropped with their triangles.
+  EXPECT_EQ(rep.output_vertices, 5u);
+  for (size_t t = 0; t < 3; ++t) {  // every ground triangle now faces up
+    const auto v = [&](int k) {
+      const uint32_t i = g.indices[3 * t + k];
+      return Vec3(g.vertices[3 * i], g.vertices[3 * i + 1], g.vertices[3 * i + 2]);
+    };
+    EXPECT_GT((v(1) - v(0)).cross(v(2) - v(0)).z(), 0.0) << "triangle " << t;
+  }
+}
+
+TEST(TrackBuild, NothingLeftIsAClearError) {
+  RawTriangles r;
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  r.positions = {nan, 0, 0, 1, 0, 0, 0, 1, 0};
+  r.indices = {0, 1, 2};
+  EXPECT_EQ(error_of([&] { build_ground(r, "bad.obj"); }),
+            "bad.obj: every triangle has a NaN or infinite vertex (nothing to drive on)");
+}
+
+TEST(GroundQuery, HeightAndNormalOnASlope) {
+  // z = 0.15 x: the query returns the plane's height and unit normal (-0.15, 0, 1)/|.|.
+  const GroundMesh g = make_ground("slope15");
+  const GroundIndex idx(g);
+  const auto hit = idx.below(12.3, -4.5);
+  ASSERT_TRUE(hit.has_value());
+  EXPECT_NEAR(hit->z, 0.15 * 12.3, 1e-9);
+  EXPECT_NEAR(hit->normal.x(), -0.15 / std::sqrt(1 + 0.0225), 1e-12);
+  EXPECT_FALSE(idx.below(1000.0, 0.0).has_value());  // off the 400 m square
+}
+
+TEST(TrackLoad, ObjFixtureYUpSurfacesFromMaterialAndNodeNames) {
+  const LoadedTrack t = load_track(test::write_obj_track(test::temp_dir("obj")), options());
+  const GroundMesh& g = t.track.ground;
+  EXPECT_EQ(t.track.up_axis, "y");
+  EXPECT_EQ(t.track.clean.input_triangles, 4u);
+  EXPECT_EQ(g.triangle_count(), 4u);
+  // One vertex per face corner comes out of the importer (12); welding leaves the 6 distinct positions (the two
+  // quads share their edge at x = 50).
+  EXPECT_EQ(t.track.clean.welded_vertices, 6u);
+  EXPECT_EQ(t.track.clean.flipped_triangles, 0u);
+  // OBJ (x, y, z) with y up is world (x, -z, y): the 100 m road spans y in [-50, 50] at z = 0.
+  double zmax = -1e9, xmax = -1e9;
+  for (size_t i = 0; i < g.vertices.size(); i += 3) zmax = std::max(zmax, g.vertices[i + 2]), xmax = std::max(xmax, g.vertices[i]);
+  EXPECT_NEAR(zmax, 0.0, 1e-9);
+  EXPECT_NEAR(xmax, 80.0, 1e-9);
+  const int asphalt = surface_index(g, "asphalt"), grass = surface_index(g, "grass");
+  int n_asphalt = 0, n_grass = 0;
+  for (uint16_t s : g.triangle_surface) n_asphalt += s == asphalt, n_grass += s == grass;
+  EXPECT_EQ(n_asphalt, 2);  // material "asphalt"
+  EXPECT_EQ(n_grass, 2);    // material "Material.001" matches nothing; node "verge" matches grass
+  EXPECT_TRUE(t.track.unmatched_names.empty());
+  // Spawn: on the road (x < 50), with road ahead.
+  EXPECT_LT(g.spawn_position.x(), 50.0);
+  EXPECT_FALSE(t.track.spawn_from_sidecar);
+  expect_settles_on_road(g);
+}
+
+TEST(TrackLoad, GltfFixtureIsYUpWithNodeTransformsAndRenderData) {
+  const std::string dir = test::temp_dir("gltf");
+  TrackLoadOptions o = options();
+  o.render_data = true;
+  const LoadedTrack t = load_track(test::write_gltf_track(dir), o);
+  const GroundMesh& g = t.track.ground;
+  EXPECT_EQ(t.track.up_axis, "y");
+  EXPECT_EQ(g.triangle_count(), 4u);
+  EXPECT_EQ(t.track.clean.welded_vertices, 2u);  // the asphalt and grass quads share the two corners of their edge
+  Vec3 lo = Vec3::Constant(1e9), hi = Vec3::Constant(-1e9);
+  for (size_t i = 0; i < g.vertices.size(); i += 3) {
+    const Vec3 v(g.vertices[i], g.vertices[i + 1], g.vertices[i + 2]);
+    lo = lo.cwiseMin(v), hi = hi.cwiseMax(v);
+  }
+  // glTF Y = 2 is world z = 2; node translation +10 in X; glTF Z in [-100, 100] is world y in [-100, 100].
+  EXPECT_NEAR(lo.z(), 2.0, 1e-6);
+  EXPECT_NEAR(hi.z(), 2.0, 1e-6);
+  EXPECT_NEAR(lo.x(), -90.0, 1e-4);
+  EXPECT_NEAR(hi.x(), 150.0, 1e-4);
+  // Render data: per-vertex unit normals pointing up, tangents orthogonal to them, uvs.
+  const MeshData& m = t.mesh;
+  ASSERT_EQ(m.normals.size(), m.positions.size());
+  ASSERT_EQ(m.tangents.size() / 4, m.vertex_count());
+  ASSERT_EQ(m.uvs.size() / 2, m.vertex_count());
+  for (size_t v = 0; v < m.vertex_count(); ++v) {
+    EXPECT_NEAR(m.normals[3 * v + 2], 1.0, 1e-6);
+    const double dot = m.normals[3 * v] * m.tangents[4 * v] + m.normals[3 * v + 1] * m.tangents[4 * v + 1] +
+                       m.normals[3 * v + 2] * m.tangents[4 * v + 2];
+    EXPECT_NEAR(dot, 0.0, 1e-6);
+  }
+  const auto mat = std::find_if(m.materials.begin(), m.materials.end(), [](auto& x) { return x.name == "asphalt"; });
+  ASSERT_NE(mat, m.materials.end());
+  EXPECT_NEAR(mat->roughness, 0.9, 1e-6);
+  EXPECT_NEAR(mat->base_color[0], 0.2, 1e-6);
+  // The up-axis override reads the same file as z up: the quad then stands in the world's y = -2 plane... as a
+  // wall, which the clean-up makes two-sided; nothing faces up, so there is no road to spawn on.
+  TrackLoadOptions z = options();
+  z.up_axis = "z";
+  EXPECT_NE(error_of([&] { load_track(dir + "/pad.gltf", z); }).find("no drivable road surface"), std::string::npos);
+  expect_settles_on_road(g);
+}
+
+TEST(TrackLoad, InvertedNormalsAreFlippedAndTheCarStillSettles) {
+  const LoadedTrack t = load_track(test::write_gltf_track(test::temp_dir("inv"), true), options());
+  EXPECT_EQ(t.track.clean.flipped_triangles, 4u);  // every triangle faced down
+  expect_settles_on_road(t.track.ground);
+}
+
+TEST(TrackLoad, Ac3dFixtureWithLocAndObjectNames) {
+  const LoadedTrack t = load_track(test::write_ac_track(test::temp_dir("ac")), options());
+  const GroundMesh& g = t.track.ground;
+  EXPECT_EQ(g.triangle_count(), 4u);
+  double zmin = 1e9;
+  for (size_t i = 2; i < g.vertices.size(); i += 3) zmin = std::min(zmin, g.vertices[i]);
+  EXPECT_NEAR(zmin, 1.0, 1e-6);  // loc 0 1 0 with y up lifts the pad to z = 1
+  const int grass = surface_index(g, "grass");
+  int n_grass = 0;
+  for (uint16_t s : g.triangle_surface) n_grass += s == grass;
+  EXPECT_EQ(n_grass, 2);
+  expect_settles_on_road(g);
+}
+
+TEST(TrackLoad, SidecarSpawnOverridesAndUnknownKeysAreErrors) {
+  const std::string dir = test::temp_dir("sidecar");
+  const std::string mesh = test::write_gltf_track(dir, false, "side");
+  test::write_file(dir + "/side.toml",
+                   "[track]\nname = \"Side\"\n[spawn]\nposition_m = [20.0, -30.0, 2.0]\nheading_deg = 90.0\n"
+                   "[surfaces]\n\"grass\" = \"gravel\"\n");
+  const LoadedTrack t = load_track(mesh, options());
+  EXPECT_EQ(t.track.name, "Side");
+  EXPECT_TRUE(t.track.spawn_from_sidecar);
+  EXPECT_NEAR(t.track.ground.spawn_position.y(), -30.0, 1e-12);
+  EXPECT_NEAR(t.track.ground.spawn_heading, units::kPi / 2, 1e-12);
+  const int gravel = surface_index(t.track.ground, "gravel");
+  int n = 0;
+  for (uint16_t s : t.track.ground.triangle_surface) n += s == gravel;
+  EXPECT_EQ(n, 2);  // the sidecar maps material "grass" to gravel
+  test::write_file(dir + "/side.toml", "[track]\nname = \"Side\"\n[spawn]\nposition_m = [0, 0, 2]\nheadin_deg = 9\n");
+  EXPECT_EQ(error_of([&] { load_track(mesh, options()); }), dir + "/side.toml:5: spawn.headin_deg: unknown key");
+  test::write_file(dir + "/side.toml", "[surfaces]\n\"grass\" = \"lava\"\n");
+  EXPECT_EQ(error_of([&] { load_track(mesh, options()); }),
+            dir + "/side.toml:2: surfaces.grass: no surface is called \"lava\" in the surfaces file");
+}
+
+TEST(TrackLoad, BadFilesGiveClearMessages) {
+  const std::string dir = test::temp_dir("bad");
+  EXPECT_EQ(error_of([&] { load_track(dir + "/missing.obj", options()); }), dir + "/missing.obj: cannot open file");
+  test::write_file(dir + "/notes.xyz", "this is not a mesh\n");
+  EXPECT_NE(error_of([&] { load_track(dir + "/notes.xyz", options()); }).find(dir + "/notes.xyz: cannot import mesh"),
+            std::string::npos);
+  test::write_file(dir + "/lines.obj", "v 0 0 0\nv 1 0 0\nv 1 1 0\nl 1 2\nl 2 3\n");
+  const std::string lines = error_of([&] { load_track(dir + "/lines.obj", options()); });
+  EXPECT_TRUE(lines.find("no triangles") != std::string::npos || lines.find("cannot import") != std::string::npos)
+      << lines;
+  // Only grass: nothing to spawn on.
+  test::write_file(dir + "/field.obj", "o lawn\nv -50 0 -50\nv 50 0 -50\nv 50 0 50\nv -50 0 50\nf 1 4 3\nf 1 3 2\n");
+  EXPECT_EQ(error_of([&] { load_track(dir + "/field.obj", options()); }).rfind(dir + "/field.obj: no drivable road", 0),
+            0u);
+}
+
+TEST(TrackLoad, UnmatchedNamesFallBackToTheDefaultAndAreListedOnce) {
+  const std::string dir = test::temp_dir("unmatched");
+  test::write_file(dir + "/m.obj", "o Plane\nv -50 0 -50\nv 50 0 -50\nv 50 0 50\nv -50 0 50\nf 1 4 3\nf 1 3 2\n"
+                                   "o Plane.001\nv 50 0 -50\nv 80 0 -50\nv 80 0 50\nv 50 0 50\nf 5 8 7\nf 5 7 6\n");
+  const LoadedTrack t = load_track(dir + "/m.obj", options());
+  // assimp names the material "DefaultMaterial" for both objects; listed once.
+  ASSERT_EQ(t.track.unmatched_names.size(), 1u);
+  for (uint16_t s : t.track.ground.triangle_surface) EXPECT_EQ(t.track.ground.surfaces[s].name, "asphalt");
+}
+
+}  // namespace
+}  // namespace apex
