@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
 """Independent checks of a generated track (standard library only):
 
-    python3 tools/trackgen/check_track.py tracks/apex_park/apex_park.gltf [--render layout.png]
+    python3 tools/trackgen/check_track.py tracks/apex_park/apex_park.gltf \
+        [--render layout.png [--scale PX_PER_M] [--window X0 Y0 X1 Y1]]
 
 Reads the glTF + .bin back, converts to the apex world frame (x, y, z) = (X, -Z, Y) and checks: finite data,
 indices in range, unit normals, unit tangents orthogonal to the normals with w = +-1, every triangle wound
@@ -176,12 +177,15 @@ def sidecar_points(toml_path):
     return pts, spawn, areas
 
 
-def render(meshes, path, px_per_m=0.5):
-    xs = [p[0] for m in meshes.values() for p in m["P"]]
-    ys = [p[1] for m in meshes.values() for p in m["P"]]
-    x0, y1 = min(xs), max(ys)
-    W = int((max(xs) - x0) * px_per_m) + 1
-    H = int((y1 - min(ys)) * px_per_m) + 1
+def render(meshes, path, px_per_m=0.5, window=None):
+    if window:
+        x0, ylo, x1, y1 = window
+    else:
+        xs = [p[0] for m in meshes.values() for p in m["P"]]
+        ys = [p[1] for m in meshes.values() for p in m["P"]]
+        x0, ylo, x1, y1 = min(xs), min(ys), max(xs), max(ys)
+    W = int((x1 - x0) * px_per_m) + 1
+    H = int((y1 - ylo) * px_per_m) + 1
     img = bytearray(W * H * 3)
     for mat in ORDER:
         if mat not in meshes:
@@ -190,6 +194,9 @@ def render(meshes, path, px_per_m=0.5):
         P, I = meshes[mat]["P"], meshes[mat]["I"]
         for k in range(0, len(I), 3):
             t = [((P[i][0] - x0) * px_per_m, (y1 - P[i][1]) * px_per_m) for i in I[k:k + 3]]
+            if max(q[0] for q in t) < 0 or min(q[0] for q in t) > W or max(q[1] for q in t) < 0 or \
+                    min(q[1] for q in t) > H:
+                continue
             (ax, ay), (bx, by), (cx, cy) = t
             d = (bx - ax) * (cy - ay) - (cx - ax) * (by - ay)
             if abs(d) < 1e-12:
@@ -248,7 +255,11 @@ def main():
         fail("terrain pokes through a surface (%.3f m)" % low)
     print("  terrain is at least %.3f m below every surface vertex" % low)
     if "--render" in sys.argv:
-        render(meshes, sys.argv[sys.argv.index("--render") + 1])
+        # --render OUT.png [--scale PX_PER_M] [--window X0 Y0 X1 Y1]
+        a = sys.argv
+        scale = float(a[a.index("--scale") + 1]) if "--scale" in a else 0.5
+        win = [float(v) for v in a[a.index("--window") + 1:a.index("--window") + 5]] if "--window" in a else None
+        render(meshes, a[a.index("--render") + 1], scale, win)
     print("all checks passed")
 
 

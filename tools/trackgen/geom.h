@@ -43,4 +43,17 @@ inline double smoothstep(double a, double b, double x) {
   return t * t * (3.0 - 2.0 * t);
 }
 
+// C2 ramp 0 -> 1 over [a, b] (quintic smootherstep, max slope 1.875 / (b - a)), and its derivative in x.
+inline double smootherstep(double a, double b, double x) {
+  if (x <= a) return 0.0;
+  if (x >= b) return 1.0;
+  const double t = (x - a) / (b - a);
+  return t * t * t * (t * (6.0 * t - 15.0) + 10.0);
+}
+inline double smootherstep_slope(double a, double b, double x) {
+  if (x <= a || x >= b) return 0.0;
+  const double t = (x - a) / (b - a);
+  return 30.0 * t * t * (1.0 - t) * (1.0 - t) / (b - a);
+}
+
 }  // namespace trackgen

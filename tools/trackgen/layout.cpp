@@ -113,8 +113,9 @@ Layout Layout::apex_park() {
   L.sector_s_ = {0.5 * (seg_end("T3") + seg_s("T4")), 0.5 * (seg_end("T5") + seg_s("T6"))};
 
   // Elevation keys (s, z): flat main straight at z = 0, a climb through T1-T3 to a 12 m crest carrying the banked
-  // T4, a long descent down the back straight, a dip of 1.5 m at T7/T8. Between keys z follows a cubic smoothstep
-  // (zero slope at the keys), so the grade is continuous and at most 1.5 * dz / ds.
+  // T4, a long descent down the back straight, a dip of 1.5 m at T7/T8. Between keys z follows a quintic
+  // smootherstep (zero slope and zero vertical curvature at the keys), so grade and vertical curvature are
+  // continuous (no step in vertical acceleration) and the grade is at most 1.875 * dz / ds.
   L.elevation_keys_ = {{100.0, 0.0},
                        {seg_s("T1") - 150.0, 0.0},
                        {seg_end("T1") + 10.0, 1.0},
@@ -185,24 +186,23 @@ KeySpan key_span(const std::vector<std::pair<double, double>>& keys, double s, d
 
 double Layout::elevation(double s) const {
   const KeySpan k = key_span(elevation_keys_, wrap(s), length_);
-  return k.z0 + (k.z1 - k.z0) * smoothstep(k.s0, k.s1, k.s);
+  return k.z0 + (k.z1 - k.z0) * smootherstep(k.s0, k.s1, k.s);
 }
 
 double Layout::grade(double s) const {
   const KeySpan k = key_span(elevation_keys_, wrap(s), length_);
-  const double t = (k.s - k.s0) / (k.s1 - k.s0);
-  return (k.z1 - k.z0) * 6.0 * t * (1.0 - t) / (k.s1 - k.s0);
+  return (k.z1 - k.z0) * smootherstep_slope(k.s0, k.s1, k.s);
 }
 
 double Layout::bank(double s) const {
-  // Bank ramps in and out over 40 m centred on the arc ends (C1 smoothstep).
+  // Bank ramps in and out over 40 m centred on the arc ends (C2 smootherstep: roll rate continuous).
   double b = 0;
   for (const Segment& g : segs_) {
     if (g.bank_deg == 0) continue;
     const double a = g.s0, e = g.s0 + g.length;
     for (double shift : {-length_, 0.0, length_}) {
       const double x = wrap(s) + shift;
-      const double f = smoothstep(a - 20, a + 20, x) * (1.0 - smoothstep(e - 20, e + 20, x));
+      const double f = smootherstep(a - 20, a + 20, x) * (1.0 - smootherstep(e - 20, e + 20, x));
       b += (g.angle > 0 ? 1.0 : -1.0) * rad(g.bank_deg) * f;
     }
   }
