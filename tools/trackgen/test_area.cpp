@@ -19,14 +19,20 @@ std::vector<Pad> test_pads() {
       {-250, 600, -110, -90, 0, 0, {true, true, true, true}, -1},
       // Skidpad: 140 m x 140 m, centre (100, -220).
       {30, 170, -290, -150, 0, 0, {true, true, true, true}, -2},
-      // 5 % ramp, centre line y = -200: 40 m run-up, 60 m at 5 % (3 m rise), 30 m flat top.
+      // 5 % hill, centre line y = -200: 40 m run-up, 60 m up at 5 % (3 m rise), 30 m flat top, 60 m down at 5 %,
+      // 40 m run-out (so a car that drives over the top does not fall off it).
       {250, 290, -205, -195, 0, 0, {true, false, true, true}, -3},
       {290, 350, -205, -195, 0, 0.05, {false, false, true, true}, -3},
-      {350, 380, -205, -195, 3.0, 0, {false, true, true, true}, -3},
-      // 15 % ramp, centre line y = -240: 40 m run-up, 50 m at 15 % (7.5 m rise), 30 m flat top.
+      {350, 380, -205, -195, 3.0, 0, {false, false, true, true}, -3},
+      {380, 440, -205, -195, 3.0, -0.05, {false, false, true, true}, -3},
+      {440, 480, -205, -195, 0, 0, {false, true, true, true}, -3},
+      // 15 % hill, centre line y = -240: 40 m run-up, 50 m up at 15 % (7.5 m rise), 30 m flat top, 50 m down,
+      // 40 m run-out.
       {250, 290, -245, -235, 0, 0, {true, false, true, true}, -4},
       {290, 340, -245, -235, 0, 0.15, {false, false, true, true}, -4},
-      {340, 370, -245, -235, 7.5, 0, {false, true, true, true}, -4},
+      {340, 370, -245, -235, 7.5, 0, {false, false, true, true}, -4},
+      {370, 420, -245, -235, 7.5, -0.15, {false, false, true, true}, -4},
+      {420, 460, -245, -235, 0, 0, {false, true, true, true}, -4},
   };
 }
 

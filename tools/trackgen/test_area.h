@@ -1,5 +1,5 @@
-// The flat test area south of the pit straight: skidpad, drag strip, 5 % and 15 % ramps. All asphalt, with
-// concrete skirts down to the terrain round their edges.
+// The test area south of the pit straight: skidpad, drag strip, 5 % and 15 % hills (up, flat top, down). All
+// asphalt, with concrete skirts down to the terrain round their edges.
 #pragma once
 
 #include <functional>
