@@ -22,3 +22,8 @@ add_test(NAME Telemetry.InterruptedRunLeavesCompleteCsv COMMAND ${CMAKE_CURRENT_
 set_tests_properties(Telemetry.InterruptedRunLeavesCompleteCsv PROPERTIES LABELS scenario TIMEOUT 60)
 apex_test(test_track track test_track.cpp)
 apex_test(test_surfaces scenario test_surfaces.cpp)
+
+# Module fences: ODE only in physics/, assimp only in assets/, no SDL/GL/OpenAL in the simulation core.
+add_test(NAME Architecture.ModuleFences COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_fences.sh ${PROJECT_SOURCE_DIR}/src)
+set_tests_properties(Architecture.ModuleFences PROPERTIES LABELS unit)
+apex_test(test_lap scenario test_lap.cpp)

@@ -75,8 +75,10 @@ LoadedTrack load_track(const std::string& mesh_path, const TrackLoadOptions& opt
   raw.triangle_surface = assign_surfaces(out.mesh, surfaces, has_sidecar ? &sidecar : nullptr, track.unmatched_names);
   raw.surfaces = surfaces.surfaces();
   track.ground = build_ground(std::move(raw), mesh_path, &track.clean);
-  if (!options.render_data) out.mesh = MeshData{out.mesh.source, {}, {}, {}, {}, {}, {}, {}, out.mesh.up_axis,
-                                                out.mesh.scale, out.mesh.had_normals, out.mesh.had_uvs};
+  if (!options.render_data) {  // the ground holds the collision copy; free the import's
+    out.mesh.positions = {};
+    out.mesh.indices = {};
+  }
 
   track.name = has_sidecar && !sidecar.name.empty() ? sidecar.name
                                                      : std::filesystem::path(mesh_path).stem().string();

@@ -18,7 +18,7 @@ struct TrackLoadOptions {
 
 struct LoadedTrack {
   Track track;
-  MeshData mesh;              ///< the imported mesh (what the renderer draws)
+  MeshData mesh;              ///< the imported mesh (what the renderer draws); arrays empty without render_data
   double load_seconds = 0.0;  ///< [s] import + clean-up + spawn (not the physics engine's build)
 };
 

@@ -15,26 +15,23 @@ SpeedProfile::SpeedProfile(const std::vector<Vec2>& path, bool closed, double la
   s_.assign(n, 0.0);
   for (size_t i = 1; i < n; ++i) s_[i] = s_[i - 1] + (path[i] - path[i - 1]).norm();
   length_ = s_.empty() ? 0.0 : s_.back() + (closed && n > 2 ? (path.front() - path.back()).norm() : 0.0);
-  // Curvature of the circle through each vertex and its neighbours 2 vertices away (less noise than adjacent),
-  // then a 5-point moving average.
+  // Curvature of the circle through each vertex and its neighbours; the speed plans with the largest |curvature|
+  // within two vertices either side, so a short corner or a chicane is not averaged away.
   std::vector<double> k(n, 0.0);
   const auto at = [&](long i) { return path[closed ? (i % static_cast<long>(n) + n) % n : std::clamp<long>(i, 0, n - 1)]; };
   for (size_t i = 0; i < n; ++i) {
-    const Vec2 a = at(static_cast<long>(i) - 2), b = at(i), c = at(i + 2);
+    const Vec2 a = at(static_cast<long>(i) - 1), b = at(i), c = at(i + 1);
     const double cross = (b - a).x() * (c - a).y() - (b - a).y() * (c - a).x();
     const double d = (b - a).norm() * (c - b).norm() * (c - a).norm();
     k[i] = d > 1e-9 ? 2.0 * cross / d : 0.0;
   }
   kappa_.assign(n, 0.0);
   for (size_t i = 0; i < n; ++i) {
-    double sum = 0.0;
-    int m = 0;
     for (long j = static_cast<long>(i) - 2; j <= static_cast<long>(i) + 2; ++j) {
       if (!closed && (j < 0 || j >= static_cast<long>(n))) continue;
-      sum += k[(j % static_cast<long>(n) + n) % n];
-      ++m;
+      const double kj = k[(j % static_cast<long>(n) + n) % n];
+      if (std::fabs(kj) > std::fabs(kappa_[i])) kappa_[i] = kj;
     }
-    kappa_[i] = sum / m;
   }
   v_.assign(n, v_max);
   for (size_t i = 0; i < n; ++i) v_[i] = std::min(v_max, std::sqrt(lat_accel / std::max(std::fabs(kappa_[i]), 1e-6)));
@@ -79,7 +76,9 @@ LapResult run_lap(Simulation& sim, const LapSettings& set) {
     r.message = "the track has no closed centreline to drive";
     return r;
   }
-  DriverModel driver(g.path, true, sim.car().wheelbase);
+  DriverModelSettings ds;
+  ds.lookahead_time = set.lookahead_time;
+  DriverModel driver(g.path, true, sim.car().wheelbase, ds);
   const SpeedProfile profile(g.path, true, set.lat_accel, set.brake_decel, set.drive_accel, set.v_max);
   const double lap = driver.path_length();
   const auto xy = [](const SimSnapshot& s) { return Vec2(s.chassis.position.x(), s.chassis.position.y()); };
@@ -91,6 +90,12 @@ LapResult run_lap(Simulation& sim, const LapSettings& set) {
     // Aim at the speed a little ahead so the controller's lag does not carry the car into a corner too fast.
     const double target = profile.at(prev + std::max(s.speed, 0.0) * 0.5);
     DriverInputs in = driver.update(s, target, sim.dt());
+    if (s.gear == kGearNeutral) in.gear = 1;  // the automatic shifter takes it from first
+    // A driver feels the rear step out and lifts: throttle is backed off as the rear tires' slip angle goes past
+    // ~4 degrees (near their peak), fully by ~7 degrees. Without it, power oversteer out of slow corners spins the
+    // car; the speed controller alone does not know about yaw.
+    const double rear_slip = std::max(std::fabs(s.wheels[kRearLeft].slip_angle), std::fabs(s.wheels[kRearRight].slip_angle));
+    in.throttle *= std::clamp(1.0 - (rear_slip - 0.07) / 0.05, 0.0, 1.0);
     if (sim.step(in) != kStepOk) {
       r.message = describe_status(sim.snapshot().status, sim.snapshot());
       return r;

@@ -18,7 +18,7 @@ class SpeedProfile {
   double at(double s) const;  ///< [m/s] at arc length s [m] (wrapped on a closed path)
   double length() const { return length_; }
   double min_speed() const;
-  const std::vector<double>& curvature() const { return kappa_; }  ///< [1/m] per path vertex (smoothed)
+  const std::vector<double>& curvature() const { return kappa_; }  ///< [1/m] per vertex, the largest nearby
 
  private:
   std::vector<double> s_, v_, kappa_;
@@ -31,6 +31,8 @@ struct LapSettings {
   double brake_decel = 0.5 * 9.80665;  ///< [m/s^2]
   double drive_accel = 0.35 * 9.80665; ///< [m/s^2]
   double v_max = 70.0;                 ///< [m/s]
+  double lookahead_time = 0.5;         ///< [s] pure-pursuit lookahead (shorter than the driver model's default:
+                                       ///< tighter tracking on a 12 m road at speed)
   double time_limit = 600.0;           ///< [s] give up after this
 };
 

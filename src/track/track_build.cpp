@@ -2,7 +2,6 @@
 
 #include <array>
 #include <cmath>
-#include <unordered_map>
 
 #include "core/error.h"
 #include "core/math.h"
@@ -28,11 +27,15 @@ GroundMesh build_ground(RawTriangles raw, const std::string& what, GroundCleanRe
   if (raw.surfaces.empty()) raw.surfaces.push_back(Surface{"asphalt"});
   if (raw.triangle_surface.size() != nt) raw.triangle_surface.assign(nt, 0);
 
-  // Weld: one new index per distinct rounded position (non-finite vertices get none).
+  // Weld: one new index per distinct rounded position (non-finite vertices get none). Open addressing over a
+  // power-of-two table of new indices; keys are compared against the kept vertices' keys.
   constexpr uint32_t kNone = 0xffffffffu;
   std::vector<uint32_t> remap(nv, kNone);
-  std::unordered_map<std::array<int64_t, 3>, uint32_t, KeyHash> seen;
-  seen.reserve(nv);
+  size_t cap = 16;
+  while (cap < 2 * nv) cap <<= 1;
+  std::vector<uint32_t> table(cap, kNone);
+  std::vector<std::array<int64_t, 3>> keys;
+  keys.reserve(nv);
   GroundMesh g;
   g.vertices.reserve(raw.positions.size());
   size_t finite_inputs = 0;
@@ -42,9 +45,14 @@ GroundMesh build_ground(RawTriangles raw, const std::string& what, GroundCleanRe
     ++finite_inputs;
     const std::array<int64_t, 3> key{std::llround(p[0] / kWeldTolerance), std::llround(p[1] / kWeldTolerance),
                                      std::llround(p[2] / kWeldTolerance)};
-    const auto [it, inserted] = seen.emplace(key, static_cast<uint32_t>(g.vertices.size() / 3));
-    if (inserted) g.vertices.insert(g.vertices.end(), {p[0], p[1], p[2]});
-    remap[i] = it->second;
+    size_t slot = KeyHash{}(key) & (cap - 1);
+    while (table[slot] != kNone && keys[table[slot]] != key) slot = (slot + 1) & (cap - 1);
+    if (table[slot] == kNone) {
+      table[slot] = static_cast<uint32_t>(keys.size());
+      keys.push_back(key);
+      g.vertices.insert(g.vertices.end(), {p[0], p[1], p[2]});
+    }
+    remap[i] = table[slot];
   }
   const size_t finite_vertices = g.vertices.size() / 3;
   const auto pos = [&](uint32_t i) { return Vec3(g.vertices[3 * i], g.vertices[3 * i + 1], g.vertices[3 * i + 2]); };

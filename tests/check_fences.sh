@@ -1,0 +1,21 @@
+#!/usr/bin/env bash
+# Module fences (ARCHITECTURE "The shape in one picture"): ODE is included only under src/physics, assimp only
+# under src/assets, and the simulation core, io and assets include no SDL, OpenGL or OpenAL header.
+set -u
+src="${1:?usage: check_fences.sh SRC_DIR}"
+fail=0
+check() {  # pattern, allowed dir, description
+  local hits
+  hits=$(grep -rnE "$1" "$src" --include='*.h' --include='*.cpp' | grep -v "^$src/$2/" || true)
+  if [ -n "$hits" ]; then echo "fence broken: $3 outside src/$2:"; echo "$hits"; fail=1; fi
+}
+check '#include[[:space:]]*<ode/' physics "ODE"
+check '#include[[:space:]]*<assimp/' assets "assimp"
+core_dirs="core vehicle track physics sim io assets"
+for d in $core_dirs; do
+  [ -d "$src/$d" ] || continue
+  hits=$(grep -rnE '#include[[:space:]]*<(SDL|GL/|GL\b|AL/|imgui)' "$src/$d" || true)
+  if [ -n "$hits" ]; then echo "fence broken: SDL/GL/OpenAL/ImGui in src/$d:"; echo "$hits"; fail=1; fi
+done
+[ $fail -eq 0 ] && echo "fences hold"
+exit $fail
