@@ -295,7 +295,7 @@ void Simulation::substep(const DriverInputs& in, double h) {
   // Actuators: steering rack and the driveline's wheel spins.
   for (int i = 0; i < kNumWheels; ++i) {
     W.set_steer_target(i, steer[i], is_front(i) ? car_.steering.max_steer_torque : 1e5, h);
-    W.set_spin_rate(i, drive_.wheel_speed[i], kSpinMotorTorque);
+    W.set_spin_rate(i, 0.0, kSpinMotorTorque);
   }
   W.step(h);
 }
