@@ -17,10 +17,14 @@ add_library(apex_sim STATIC
   physics/ode_world.cpp
   physics/quarter_car_rig.cpp
   physics/bare_ode_car.cpp
+  physics/ode_car_build.cpp
   sim/simulation.cpp
   sim/watchdog.cpp
   sim/driver_model.cpp
   sim/demo.cpp
+  sim/study_car.cpp
+  sim/stability_metrics.cpp
+  sim/stability.cpp
 )
 target_include_directories(apex_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(apex_sim PUBLIC Eigen3::Eigen PRIVATE PkgConfig::ODE)
@@ -31,6 +35,7 @@ add_library(apex_io STATIC
   io/car_loader.cpp
   io/inputs_loader.cpp
   io/telemetry_csv.cpp
+  io/stability_thresholds.cpp
 )
 target_include_directories(apex_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(apex_io PUBLIC apex_sim tomlplusplus::tomlplusplus)
@@ -42,6 +47,7 @@ add_executable(apex
   app/cmd_tire.cpp
   app/cmd_demo.cpp
   app/cmd_bench.cpp
+  app/cmd_bench_stability.cpp
   app/paths.cpp
   app/sim_options.cpp
 )

@@ -16,23 +16,29 @@ void SimOptions::add_to(CLI::App& cmd) {
       ->capture_default_str();
 }
 
+SolverSettings parse_solver(const std::string& text, const std::string& option) {
+  SolverSettings s;
+  if (text == "world") {
+    s.solver = Solver::kWorldStep;
+  } else if (text.rfind("quick:", 0) == 0) {
+    s.solver = Solver::kQuickStep;
+    try {
+      s.iterations = std::stoi(text.substr(6));
+    } catch (...) {
+      s.iterations = 0;
+    }
+    if (s.iterations < 1) throw InputError(Error{"", 0, option, "iterations must be a positive integer"});
+  } else {
+    throw InputError(Error{"", 0, option, "expected quick:ITERATIONS or world, got \"" + text + "\""});
+  }
+  return s;
+}
+
 SimSettings SimOptions::settings() const {
   SimSettings s;
   s.rate_hz = hz;
   s.substeps = substeps;
-  if (solver == "world") {
-    s.solver.solver = Solver::kWorldStep;
-  } else if (solver.rfind("quick:", 0) == 0) {
-    s.solver.solver = Solver::kQuickStep;
-    try {
-      s.solver.iterations = std::stoi(solver.substr(6));
-    } catch (...) {
-      s.solver.iterations = 0;
-    }
-    if (s.solver.iterations < 1) throw InputError(Error{"", 0, "--solver", "iterations must be a positive integer"});
-  } else {
-    throw InputError(Error{"", 0, "--solver", "expected quick:ITERATIONS or world, got \"" + solver + "\""});
-  }
+  s.solver = parse_solver(solver);
   return s;
 }
 

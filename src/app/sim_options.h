@@ -10,6 +10,9 @@ class App;
 
 namespace apex {
 
+/// "quick:ITERATIONS" (ODE QuickStep) or "world" (dWorldStep); throws InputError naming `option` otherwise.
+SolverSettings parse_solver(const std::string& text, const std::string& option = "--solver");
+
 struct SimOptions {
   std::string car;
   double hz = 250.0;

@@ -2,10 +2,11 @@
 
 #include <ode/ode.h>
 
-#include <cstring>
+#include <algorithm>
 #include <vector>
 
 #include "core/units.h"
+#include "physics/ode_car_build.h"
 #include "physics/ode_library.h"
 
 namespace apex {
@@ -18,10 +19,11 @@ struct BareOdeCar::Impl {
   dGeomID ground = nullptr;
   std::vector<double> verts;
   std::vector<dTriIndex> tris;
-  dBodyID chassis = nullptr;
-  std::array<dBodyID, kNumWheels> wheel{};
-  std::array<dJointID, kNumWheels> joint{};
+  physics::OdeCar car;
+  std::array<double, kNumWheels> radius{}, depth{};
   double k = 0.0, c = 0.0;
+  Solver solver = Solver::kQuickStep;
+  PhysicsTiming timing;
   ~Impl() {
     dJointGroupDestroy(contacts);
     dWorldDestroy(world);
@@ -34,9 +36,11 @@ BareOdeCar::BareOdeCar(const GroundMesh& g, const ChassisBuild& cb, const std::a
                        double k, double c, const SolverSettings& solver)
     : impl_(new Impl) {
   physics::ensure_ode_initialised();
+  dRandSetSeed(1);  // QuickStep's constraint order: same seed, same run (as PhysicsWorld)
   Impl& m = *impl_;
   m.k = k;
   m.c = c;
+  m.solver = solver.solver;
   m.world = dWorldCreate();
   m.space = dSimpleSpaceCreate(nullptr);
   m.contacts = dJointGroupCreate(0);
@@ -45,75 +49,64 @@ BareOdeCar::BareOdeCar(const GroundMesh& g, const ChassisBuild& cb, const std::a
   dWorldSetERP(m.world, solver.erp);
   dWorldSetCFM(m.world, solver.cfm);
   dWorldSetContactSurfaceLayer(m.world, 0.0005);
-  m.verts = g.vertices;
-  m.tris.assign(g.indices.begin(), g.indices.end());
-  m.data = dGeomTriMeshDataCreate();
-  dGeomTriMeshDataBuildDouble(m.data, m.verts.data(), 3 * sizeof(double), static_cast<int>(m.verts.size() / 3),
-                              m.tris.data(), static_cast<int>(m.tris.size()), 3 * sizeof(dTriIndex));
-  m.ground = dCreateTriMesh(m.space, m.data, nullptr, nullptr, nullptr);
-  dMass mass;
-  m.chassis = dBodyCreate(m.world);
-  dMassSetParameters(&mass, cb.mass, 0, 0, 0, cb.inertia.x(), cb.inertia.y(), cb.inertia.z(), 0, 0, 0);
-  dBodySetMass(m.chassis, &mass);
-  dBodySetPosition(m.chassis, cb.position.x(), cb.position.y(), cb.position.z());
-  dGeomID box = dCreateBox(m.space, cb.box_size.x(), cb.box_size.y(), cb.box_size.z());
-  dGeomSetBody(box, m.chassis);
-  dGeomSetOffsetPosition(box, cb.box_offset.x(), cb.box_offset.y(), cb.box_offset.z());
-  for (int i = 0; i < kNumWheels; ++i) {
-    const WheelBuild& w = wb[i];
-    m.wheel[i] = dBodyCreate(m.world);
-    const double Id = w.mass * (3.0 * w.radius * w.radius + w.width * w.width) / 12.0;
-    dMassSetParameters(&mass, w.mass, 0, 0, 0, Id, Id, w.spin_inertia, 0, 0, 0);
-    dBodySetMass(m.wheel[i], &mass);
-    dBodySetPosition(m.wheel[i], w.position.x(), w.position.y(), w.position.z());
-    dGeomSetBody(dCreateSphere(m.space, w.radius), m.wheel[i]);
-    dJointID j = dJointCreateHinge2(m.world, nullptr);
-    dJointAttach(j, m.chassis, m.wheel[i]);
-    dJointSetHinge2Anchor(j, w.position.x(), w.position.y(), w.position.z());
-    const dReal a1[3] = {0, 0, 1}, a2[3] = {0, 1, 0};
-    dJointSetHinge2Axes(j, a1, a2);
-    dJointSetHinge2Param(j, dParamLoStop, 0);
-    dJointSetHinge2Param(j, dParamHiStop, 0);
-    m.joint[i] = j;
-  }
+  dWorldSetAutoDisableFlag(m.world, 0);
+  m.ground = physics::make_trimesh(m.space, m.data, m.verts, m.tris, g);
+  m.car = physics::build_ode_car(m.world, m.space, cb, wb);
+  for (int i = 0; i < kNumWheels; ++i) m.radius[i] = wb[i].radius;
 }
 
 BareOdeCar::~BareOdeCar() = default;
 
 void BareOdeCar::step(double h, double rear_spin) {
-  Impl& m = *impl_;
-  dJointGroupEmpty(m.contacts);
-  for (int i = 0; i < kNumWheels; ++i) {
-    dJointSetHinge2Param(m.joint[i], dParamSuspensionERP, h * m.k / (h * m.k + m.c));
-    dJointSetHinge2Param(m.joint[i], dParamSuspensionCFM, 1.0 / (h * m.k + m.c));
-    if (i >= 2) {
-      dJointSetHinge2Param(m.joint[i], dParamVel2, -rear_spin);
-      dJointSetHinge2Param(m.joint[i], dParamFMax2, 600.0);
-    }
+  BareOdeControls c;
+  for (int i = kRearLeft; i <= kRearRight; ++i) {
+    c.spin_rate[i] = rear_spin;
+    c.spin_torque[i] = kBareDriveTorque;
   }
-  dGeomID geoms[kNumWheels + 1];
-  for (int i = 0; i < kNumWheels; ++i) geoms[i] = dBodyGetFirstGeom(m.wheel[i]);
-  geoms[kNumWheels] = dBodyGetFirstGeom(m.chassis);
-  for (dGeomID g : geoms) {
-    dContactGeom cg[8];
-    const int n = dCollide(g, m.ground, 8, cg, sizeof(dContactGeom));
-    for (int j = 0; j < n; ++j) {
-      dContact ct;
-      std::memset(&ct, 0, sizeof ct);
-      ct.geom = cg[j];
-      ct.surface.mode = dContactApprox1 | dContactSoftERP | dContactSoftCFM;
-      ct.surface.mu = 1.0;
-      ct.surface.soft_erp = 0.5;
-      ct.surface.soft_cfm = 1e-5;
-      dJointAttach(dJointCreateContact(m.world, m.contacts, &ct), dGeomGetBody(g), nullptr);
-    }
-  }
-  dWorldQuickStep(m.world, h);
+  step(h, c);
 }
 
-Vec3 BareOdeCar::chassis_position() const {
-  const dReal* p = dBodyGetPosition(impl_->chassis);
-  return {p[0], p[1], p[2]};
+void BareOdeCar::step(double h, const BareOdeControls& u) {
+  Impl& m = *impl_;
+  for (int i = 0; i < kNumWheels; ++i) {
+    dJointID j = m.car.joint[i];
+    dJointSetHinge2Param(j, dParamSuspensionERP, h * m.k / (h * m.k + m.c));
+    dJointSetHinge2Param(j, dParamSuspensionCFM, 1.0 / (h * m.k + m.c));
+    if (is_front(i)) physics::drive_steer_angle(j, u.steer, u.steer_torque, h);
+    physics::drive_spin_rate(j, u.spin_rate[i], u.spin_torque[i]);
+  }
+  {
+    physics::ScopedTimer timer(m.timing.collide);
+    dJointGroupEmpty(m.contacts);
+    dGeomID geoms[kNumWheels + 1];
+    for (int i = 0; i < kNumWheels; ++i) geoms[i] = dBodyGetFirstGeom(m.car.wheel[i]);
+    geoms[kNumWheels] = dBodyGetFirstGeom(m.car.chassis);
+    for (int gi = 0; gi <= kNumWheels; ++gi) {
+      dContactGeom cg[8];
+      const int n = dCollide(geoms[gi], m.ground, 8, cg, sizeof(dContactGeom));
+      if (gi < kNumWheels) m.depth[gi] = 0.0;
+      for (int j = 0; j < n; ++j) {
+        if (gi < kNumWheels) m.depth[gi] = std::max(m.depth[gi], cg[j].depth);
+        physics::add_friction_contact(m.world, m.contacts, cg[j], dGeomGetBody(geoms[gi]), 1.0, 0.5, 1e-5);
+      }
+    }
+  }
+  physics::ScopedTimer timer(m.timing.solve);
+  if (m.solver == Solver::kWorldStep) dWorldStep(m.world, h);
+  else dWorldQuickStep(m.world, h);
 }
+
+void BareOdeCar::set_rolling_speed(double v) { physics::set_rolling_speed(impl_->car, v, impl_->radius); }
+
+Vec3 BareOdeCar::chassis_position() const { return physics::v3(dBodyGetPosition(impl_->car.chassis)); }
+BodyKinematics BareOdeCar::chassis() const { return physics::body_kinematics(impl_->car.chassis); }
+double BareOdeCar::joint_error(int i) const { return physics::hinge2_error(impl_->car.joint[i]); }
+double BareOdeCar::penetration(int i) const { return impl_->depth[i]; }
+
+double BareOdeCar::mechanical_energy() const { return physics::car_energy(impl_->car); }
+std::vector<double> BareOdeCar::state_vector() const { return physics::car_state(impl_->car); }
+
+const PhysicsTiming& BareOdeCar::timing() const { return impl_->timing; }
+void BareOdeCar::reset_timing() { impl_->timing = PhysicsTiming{}; }
 
 }  // namespace apex

@@ -6,6 +6,7 @@
 
 #include "core/assert.h"
 #include "core/units.h"
+#include "physics/ode_car_build.h"
 #include "physics/ode_library.h"
 #include "physics/world.h"
 
@@ -17,7 +18,7 @@ constexpr int kMaxChassisContacts = 16;
 constexpr intptr_t kGroundTag = -1;
 constexpr intptr_t kChassisTag = kNumWheels;
 
-Vec3 v3(const dReal* p) { return {p[0], p[1], p[2]}; }
+using physics::v3;
 
 }  // namespace
 
@@ -40,6 +41,7 @@ struct PhysicsWorld::Impl {
   std::array<ContactPatch, kNumWheels> patch{};
   std::array<std::array<dJointFeedback, kMaxWheelContacts>, kNumWheels> contact_fb{};
   std::array<int, kNumWheels> n_fb{};
+  PhysicsTiming timing;
 
   ~Impl() {
     if (contacts) dJointGroupDestroy(contacts);
@@ -67,13 +69,8 @@ PhysicsWorld::PhysicsWorld(const GroundMesh& ground, const SolverSettings& solve
   set_solver(solver);
 
   if (ground.triangle_count() == 0) throw std::invalid_argument("ground has no triangles");
-  m.verts = ground.vertices;
-  m.tris.assign(ground.indices.begin(), ground.indices.end());
   m.tri_surface = ground.triangle_surface;
-  m.tri_data = dGeomTriMeshDataCreate();
-  dGeomTriMeshDataBuildDouble(m.tri_data, m.verts.data(), 3 * sizeof(double), static_cast<int>(m.verts.size() / 3),
-                              m.tris.data(), static_cast<int>(m.tris.size()), 3 * sizeof(dTriIndex));
-  m.ground = dCreateTriMesh(m.space, m.tri_data, nullptr, nullptr, nullptr);
+  m.ground = physics::make_trimesh(m.space, m.tri_data, m.verts, m.tris, ground);
   dGeomSetData(m.ground, reinterpret_cast<void*>(kGroundTag));
 }
 
@@ -89,68 +86,21 @@ void PhysicsWorld::set_solver(const SolverSettings& s) {
 void PhysicsWorld::build_car(const ChassisBuild& c, const std::array<WheelBuild, kNumWheels>& wheels) {
   Impl& m = *impl_;
   APEX_ASSERT(m.chassis == nullptr);
-  m.chassis = dBodyCreate(m.world);
-  dMass mass;
-  dMassSetParameters(&mass, c.mass, 0, 0, 0, c.inertia.x(), c.inertia.y(), c.inertia.z(), 0, 0, 0);
-  dBodySetMass(m.chassis, &mass);
-  dBodySetPosition(m.chassis, c.position.x(), c.position.y(), c.position.z());
-  const dQuaternion q = {c.orientation.w(), c.orientation.x(), c.orientation.y(), c.orientation.z()};
-  dBodySetQuaternion(m.chassis, q);
-  dGeomID box = dCreateBox(m.space, c.box_size.x(), c.box_size.y(), c.box_size.z());
-  dGeomSetBody(box, m.chassis);
-  dGeomSetOffsetPosition(box, c.box_offset.x(), c.box_offset.y(), c.box_offset.z());
-  dGeomSetData(box, reinterpret_cast<void*>(kChassisTag));
-
-  const Vec3 up = c.orientation * Vec3::UnitZ(), left = c.orientation * Vec3::UnitY();
-  // ODE cylinders lie along their local z: rotate -90 deg about x so local z is the car's left axis.
-  const Quat wq = c.orientation * Quat(Eigen::AngleAxisd(-0.5 * units::kPi, Vec3::UnitX()));
-  const dQuaternion wqd = {wq.w(), wq.x(), wq.y(), wq.z()};
+  const physics::OdeCar car = physics::build_ode_car(m.world, m.space, c, wheels);
+  m.chassis = car.chassis;
+  m.wheel = car.wheel;
+  m.joint = car.joint;
+  dGeomSetData(dBodyGetFirstGeom(m.chassis), reinterpret_cast<void*>(kChassisTag));
   for (int i = 0; i < kNumWheels; ++i) {
-    const WheelBuild& w = wheels[i];
-    dBodyID b = dBodyCreate(m.world);
-    const double Id = w.mass * (3.0 * w.radius * w.radius + w.width * w.width) / 12.0;
-    dMassSetParameters(&mass, w.mass, 0, 0, 0, Id, Id, w.spin_inertia, 0, 0, 0);
-    dBodySetMass(b, &mass);
-    dBodySetPosition(b, w.position.x(), w.position.y(), w.position.z());
-    dBodySetQuaternion(b, wqd);
-    // Contact shape: a sphere of the tire radius. It gives one contact per triangle with the triangle's normal,
-    // continuous across the edges of a flat or smoothly curved mesh. ODE's cylinder-trimesh collider gives 1-3
-    // points that jump where the tire crosses a triangle edge; on the 25 m flat grid those jumps (left and right
-    // wheels cross edges at different times) made a car at 60 % throttle drift 0.67 m in 300 m against 0.07 m with
-    // the sphere. The tire's width lives in the tire model; the sphere reaches 0.1-0.2 m further sideways than the
-    // tread, which matters only against walls.
-    dGeomID g = dCreateSphere(m.space, w.radius);
-    dGeomSetBody(g, b);
-    dGeomSetData(g, reinterpret_cast<void*>(static_cast<intptr_t>(i)));
-    m.wheel[i] = b;
-    m.radius[i] = w.radius;
-
-    dJointID j = dJointCreateHinge2(m.world, nullptr);
-    dJointAttach(j, m.chassis, b);
-    dJointSetHinge2Anchor(j, w.position.x(), w.position.y(), w.position.z());
-    const dReal a1[3] = {up.x(), up.y(), up.z()}, a2[3] = {left.x(), left.y(), left.z()};
-    dJointSetHinge2Axes(j, a1, a2);
-    const double lim = w.steerable ? w.max_steer : 0.0;
-    dJointSetHinge2Param(j, dParamLoStop, -lim);
-    dJointSetHinge2Param(j, dParamHiStop, lim);
-    dJointSetHinge2Param(j, dParamStopERP, 0.8);
-    dJointSetHinge2Param(j, dParamStopCFM, 1e-8);
-    dJointSetFeedback(j, &m.joint_fb[i]);
-    m.joint[i] = j;
+    dGeomSetData(dBodyGetFirstGeom(m.wheel[i]), reinterpret_cast<void*>(static_cast<intptr_t>(i)));
+    m.radius[i] = wheels[i].radius;
+    dJointSetFeedback(m.joint[i], &m.joint_fb[i]);
   }
 }
 
 void PhysicsWorld::set_rolling_speed(double v, const std::array<double, kNumWheels>& radius) {
-  Impl& m = *impl_;
-  const dReal* R = dBodyGetRotation(m.chassis);
-  const Vec3 fwd(R[0], R[4], R[8]), left(R[1], R[5], R[9]);
-  const Vec3 vel = v * fwd;
-  dBodySetLinearVel(m.chassis, vel.x(), vel.y(), vel.z());
-  for (int i = 0; i < kNumWheels; ++i) {
-    dBodySetLinearVel(m.wheel[i], vel.x(), vel.y(), vel.z());
-    const Vec3 w = (v / radius[i]) * left;
-    dBodySetAngularVel(m.wheel[i], w.x(), w.y(), w.z());
-  }
+  const Impl& m = *impl_;
+  physics::set_rolling_speed({m.chassis, m.wheel, m.joint}, v, radius);
 }
 
 void PhysicsWorld::set_suspension(int i, double erp, double cfm) {
@@ -159,16 +109,11 @@ void PhysicsWorld::set_suspension(int i, double erp, double cfm) {
 }
 
 void PhysicsWorld::set_steer_target(int i, double angle, double max_torque, double dt) {
-  // Hinge-2 angle 1 is the chassis relative to the wheel: a wheel turned left by a reads -a.
-  const double current = -dJointGetHinge2Angle1(impl_->joint[i]);
-  const double rate = 0.5 * (angle - current) / dt;
-  dJointSetHinge2Param(impl_->joint[i], dParamVel, -rate);
-  dJointSetHinge2Param(impl_->joint[i], dParamFMax, max_torque);
+  physics::drive_steer_angle(impl_->joint[i], angle, max_torque, dt);
 }
 
 void PhysicsWorld::set_spin_rate(int i, double rate, double max_torque) {
-  dJointSetHinge2Param(impl_->joint[i], dParamVel2, -rate);  // same sign convention as angle 1
-  dJointSetHinge2Param(impl_->joint[i], dParamFMax2, max_torque);
+  physics::drive_spin_rate(impl_->joint[i], rate, max_torque);
 }
 
 void PhysicsWorld::add_wheel_force(int i, const Vec3& f, const Vec3& p) {
@@ -193,6 +138,7 @@ void PhysicsWorld::add_strut_force(int i, double force) {
 
 void PhysicsWorld::collide(const std::array<TireContact, kNumWheels>& tires, double dt) {
   Impl& m = *impl_;
+  physics::ScopedTimer timer(m.timing.collide);
   dJointGroupEmpty(m.contacts);
   // Wheels: normal-only contacts (mu = 0: ODE adds no friction rows); the tire model supplies the tangential
   // forces. The contact softness is the tire's radial spring, split over the contact points in parallel.
@@ -237,23 +183,16 @@ void PhysicsWorld::collide(const std::array<TireContact, kNumWheels>& tires, dou
   dContactGeom cg[kMaxChassisContacts];
   dGeomID box = dBodyGetFirstGeom(m.chassis);
   const int n = dCollide(box, m.ground, kMaxChassisContacts, cg, sizeof(dContactGeom));
-  for (int j = 0; j < n; ++j) {
-    dContact ct;
-    std::memset(&ct, 0, sizeof ct);
-    ct.geom = cg[j];
-    ct.surface.mode = dContactApprox1 | dContactSoftERP | dContactSoftCFM;
-    ct.surface.mu = 0.8;
-    ct.surface.soft_erp = 0.2;
-    ct.surface.soft_cfm = 1e-6;
-    dJointID cj = dJointCreateContact(m.world, m.contacts, &ct);
-    dJointAttach(cj, m.chassis, nullptr);
-  }
+  for (int j = 0; j < n; ++j) physics::add_friction_contact(m.world, m.contacts, cg[j], m.chassis, 0.8, 0.2, 1e-6);
 }
 
 void PhysicsWorld::step(double dt) {
   Impl& m = *impl_;
-  if (m.solver.solver == Solver::kWorldStep) dWorldStep(m.world, dt);
-  else dWorldQuickStep(m.world, dt);
+  {
+    physics::ScopedTimer timer(m.timing.solve);
+    if (m.solver.solver == Solver::kWorldStep) dWorldStep(m.world, dt);
+    else dWorldQuickStep(m.world, dt);
+  }
   for (int i = 0; i < kNumWheels; ++i) {
     double fz = 0.0;
     for (int j = 0; j < m.n_fb[i]; ++j) fz += v3(m.contact_fb[i][j].f1).dot(m.patch[i].normal);
@@ -263,20 +202,10 @@ void PhysicsWorld::step(double dt) {
 
 const ContactPatch& PhysicsWorld::patch(int i) const { return impl_->patch[i]; }
 
-static BodyKinematics body_kin(dBodyID b) {
-  BodyKinematics k;
-  k.position = v3(dBodyGetPosition(b));
-  const dReal* q = dBodyGetQuaternion(b);
-  k.orientation = Quat(q[0], q[1], q[2], q[3]);
-  k.velocity = v3(dBodyGetLinearVel(b));
-  k.angular_velocity = v3(dBodyGetAngularVel(b));
-  return k;
-}
-
 WheelKinematics PhysicsWorld::wheel(int i) const {
   const Impl& m = *impl_;
   WheelKinematics w;
-  w.body = body_kin(m.wheel[i]);
+  w.body = physics::body_kinematics(m.wheel[i]);
   dVector3 a1, a2, p1, p2;
   dJointGetHinge2Axis1(m.joint[i], a1);
   dJointGetHinge2Axis2(m.joint[i], a2);
@@ -293,7 +222,7 @@ WheelKinematics PhysicsWorld::wheel(int i) const {
   return w;
 }
 
-BodyKinematics PhysicsWorld::chassis() const { return body_kin(impl_->chassis); }
+BodyKinematics PhysicsWorld::chassis() const { return physics::body_kinematics(impl_->chassis); }
 
 double PhysicsWorld::steer_axis_torque(int i) const {
   const Impl& m = *impl_;
@@ -302,23 +231,17 @@ double PhysicsWorld::steer_axis_torque(int i) const {
   return v3(m.joint_fb[i].t2).dot(v3(a1));
 }
 
-double PhysicsWorld::joint_error(int i) const {
-  dVector3 a1, a2;
-  dJointGetHinge2Axis1(impl_->joint[i], a1);
-  dJointGetHinge2Axis2(impl_->joint[i], a2);
-  return std::asin(std::min(1.0, std::fabs(v3(a1).dot(v3(a2)))));
+double PhysicsWorld::joint_error(int i) const { return physics::hinge2_error(impl_->joint[i]); }
+
+double PhysicsWorld::mechanical_energy() const {
+  return physics::car_energy({impl_->chassis, impl_->wheel, impl_->joint});
 }
 
 std::vector<double> PhysicsWorld::state_vector() const {
-  std::vector<double> s;
-  auto add = [&](dBodyID b) {
-    for (const dReal* p : {dBodyGetPosition(b), dBodyGetLinearVel(b), dBodyGetAngularVel(b)}) s.insert(s.end(), p, p + 3);
-    const dReal* q = dBodyGetQuaternion(b);
-    s.insert(s.end(), q, q + 4);
-  };
-  add(impl_->chassis);
-  for (dBodyID w : impl_->wheel) add(w);
-  return s;
+  return physics::car_state({impl_->chassis, impl_->wheel, impl_->joint});
 }
+
+const PhysicsTiming& PhysicsWorld::timing() const { return impl_->timing; }
+void PhysicsWorld::reset_timing() { impl_->timing = PhysicsTiming{}; }
 
 }  // namespace apex

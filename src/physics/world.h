@@ -68,6 +68,12 @@ struct TireContact {
   double damping = 0.0;          ///< [N s/m]
 };
 
+/// Wall time spent in collision and in the rigid-body solver since the last reset [s] (`apex bench step`).
+struct PhysicsTiming {
+  double collide = 0.0;  ///< [s] contact generation (dCollide, contact joints)
+  double solve = 0.0;    ///< [s] dWorldStep / dWorldQuickStep
+};
+
 class PhysicsWorld {
  public:
   PhysicsWorld(const GroundMesh& ground, const SolverSettings& solver);
@@ -104,8 +110,13 @@ class PhysicsWorld {
   double steer_axis_torque(int wheel) const;
   /// Angle [rad] between the wheel's spin axis and the plane normal to the strut axis (Hinge-2 joint error).
   double joint_error(int wheel) const;
-  /// All body positions, orientations and velocities (for state hashes and the watchdog).
+  /// All body positions, orientations and velocities (for state hashes and the watchdog): per body (chassis,
+  /// then wheels fl fr rl rr) position, linear velocity, angular velocity (world), quaternion w x y z.
   std::vector<double> state_vector() const;
+  /// Kinetic plus gravitational potential energy of the five bodies [J], z = 0 as datum (spring energy excluded).
+  double mechanical_energy() const;
+  const PhysicsTiming& timing() const;
+  void reset_timing();
 
  private:
   struct Impl;

@@ -64,15 +64,11 @@ SkidpadResult run_skidpad_lap(const CarParams& car, const SimSettings& s, double
   in.gear = 1;
   if (!run_for(sim, in, 0.5)) return fail();
   // Run-in: one and a half laps to reach a steady state, then the timed lap.
-  double travelled = 0.0, prev = 0.0;
+  PathProgress progress(driver);
+  double travelled = progress.update({0.0, 0.0});  // the spawn: the circle's start
   auto advance = [&] {
     const SimSnapshot& sn = sim.snapshot();
-    const double p = driver.progress({sn.chassis.position.x(), sn.chassis.position.y()});
-    double d = p - prev;
-    if (d < -0.5 * lap) d += lap;
-    if (d > 0.5 * lap) d -= lap;
-    travelled += d;
-    prev = p;
+    travelled = progress.update({sn.chassis.position.x(), sn.chassis.position.y()});
   };
   while (travelled < 1.5 * lap) {
     in = driver.update(sim.snapshot(), v, sim.dt());

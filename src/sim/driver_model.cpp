@@ -91,4 +91,19 @@ DriverInputs DriverModel::update(const SimSnapshot& snap, double target_speed, d
   return in;
 }
 
+double PathProgress::update(const Vec2& p) {
+  const double s = driver_.progress(p), lap = driver_.path_length();
+  if (!started_) {
+    started_ = true;
+    prev_ = s;
+    return travelled_;
+  }
+  double d = s - prev_;
+  if (d < -0.5 * lap) d += lap;
+  if (d > 0.5 * lap) d -= lap;
+  travelled_ += d;
+  prev_ = s;
+  return travelled_;
+}
+
 }  // namespace apex

@@ -53,4 +53,19 @@ class DriverModel {
   double throttle_ = 0.0, brake_ = 0.0;  // pedal positions
 };
 
+/// Distance travelled along a path [m], counted through the wrap of a closed path (laps add up), from the
+/// first position given.
+class PathProgress {
+ public:
+  explicit PathProgress(const DriverModel& driver) : driver_(driver) {}
+  /// Travelled distance [m] after moving to p.
+  double update(const Vec2& p);
+  double travelled() const { return travelled_; }
+
+ private:
+  const DriverModel& driver_;
+  bool started_ = false;
+  double prev_ = 0.0, travelled_ = 0.0;
+};
+
 }  // namespace apex

@@ -30,14 +30,16 @@ Vec3 wheel_design_position(const CarParams& c, int i, double static_radius) {
 
 }  // namespace
 
-Simulation::Simulation(const CarParams& car, const GroundMesh& ground, const SimSettings& settings)
+Simulation::Simulation(const CarParams& car, const GroundMesh& ground, const SimSettings& settings,
+                       const SpawnPose& spawn)
     : car_(car), ground_(ground), settings_(settings) {
   world_ = std::make_unique<PhysicsWorld>(ground_, settings_.solver);
   ground_min_z_ = 1e300;
   for (size_t i = 2; i < ground_.vertices.size(); i += 3) ground_min_z_ = std::min(ground_min_z_, ground_.vertices[i]);
 
-  // Spawn frame: origin, +x heading, tilted with the slope grounds so the car stands on the plane.
-  const Quat q(Eigen::AngleAxisd(-std::atan(ground_.grade), Vec3::UnitY()));
+  // Spawn frame: heading about z, tilted with the slope grounds so the car stands on the plane.
+  const Quat q = Quat(Eigen::AngleAxisd(spawn.heading, Vec3::UnitZ())) *
+                 Quat(Eigen::AngleAxisd(-std::atan(ground_.grade), Vec3::UnitY()));
   double wheel_mass = 0.0;
   for (int i = 0; i < kNumWheels; ++i) wheel_mass += car_.tire(i).mass;
   for (int i = 0; i < kNumWheels; ++i) {
@@ -54,14 +56,14 @@ Simulation::Simulation(const CarParams& car, const GroundMesh& ground, const Sim
   cb.mass = car_.chassis.total_mass - wheel_mass;
   cb.inertia = {car_.chassis.inertia_xx, car_.chassis.inertia_yy, car_.chassis.inertia_zz};
   cb.orientation = q;
-  cb.position = q * Vec3(0, 0, car_.chassis.cg_height);
+  cb.position = spawn.position + q * Vec3(0, 0, car_.chassis.cg_height);
   cb.box_size = {car_.chassis.body_length, car_.chassis.body_width, car_.chassis.body_height};
   cb.box_offset = {0, 0, car_.chassis.body_ground_clearance + 0.5 * car_.chassis.body_height - car_.chassis.cg_height};
   std::array<WheelBuild, kNumWheels> wb;
   for (int i = 0; i < kNumWheels; ++i) {
     const TireParams& t = car_.tire(i);
     const Vec3 p = wheel_design_position(car_, i, t.radius);
-    wb[i].position = q * Vec3(p.x(), p.y(), p.z() + car_.chassis.cg_height);
+    wb[i].position = spawn.position + q * Vec3(p.x(), p.y(), p.z() + car_.chassis.cg_height);
     wb[i].radius = t.radius;
     wb[i].width = t.width;
     wb[i].mass = t.mass;
@@ -248,18 +250,22 @@ void Simulation::substep(const DriverInputs& in, double h) {
   W.step(h);
 }
 
+void fill_chassis_snapshot(SimSnapshot& snap, const BodyKinematics& chassis, Vec3& prev_velocity, double dt) {
+  snap.chassis = chassis;
+  const Mat3 R = snap.chassis.orientation.toRotationMatrix();
+  snap.velocity_body = R.transpose() * snap.chassis.velocity;
+  snap.accel_body = R.transpose() * ((snap.chassis.velocity - prev_velocity) / dt);
+  prev_velocity = snap.chassis.velocity;
+  snap.angular_velocity_body = R.transpose() * snap.chassis.angular_velocity;
+  snap.yaw = std::atan2(R(1, 0), R(0, 0));
+  snap.pitch = std::asin(clamp(-R(2, 0), -1.0, 1.0));
+  snap.roll = std::atan2(R(2, 1), R(2, 2));
+  snap.speed = snap.chassis.velocity.norm();
+}
+
 void Simulation::update_snapshot(const DriverInputs& in, double dt) {
   const PhysicsWorld& W = *world_;
-  snap_.chassis = W.chassis();
-  const Mat3 R = snap_.chassis.orientation.toRotationMatrix();
-  snap_.velocity_body = R.transpose() * snap_.chassis.velocity;
-  snap_.accel_body = R.transpose() * ((snap_.chassis.velocity - prev_velocity_) / dt);
-  prev_velocity_ = snap_.chassis.velocity;
-  snap_.angular_velocity_body = R.transpose() * snap_.chassis.angular_velocity;
-  snap_.yaw = std::atan2(R(1, 0), R(0, 0));
-  snap_.pitch = std::asin(clamp(-R(2, 0), -1.0, 1.0));
-  snap_.roll = std::atan2(R(2, 1), R(2, 2));
-  snap_.speed = snap_.chassis.velocity.norm();
+  fill_chassis_snapshot(snap_, W.chassis(), prev_velocity_, dt);
   for (int i = 0; i < kNumWheels; ++i) {
     const WheelKinematics w = W.wheel(i);
     WheelSnapshot& ws = snap_.wheels[i];

@@ -69,10 +69,22 @@ struct SimSnapshot {
   uint32_t status = kStepOk;
 };
 
+/// Where a car is built: the ground point under its CG and its heading.
+struct SpawnPose {
+  Vec3 position{0, 0, 0};  ///< [m] world, on the ground surface
+  double heading = 0.0;    ///< [rad] yaw of the car's x axis from world +x, counter-clockwise
+};
+
+/// Fills the chassis part of a snapshot (kinematics in the vehicle frame, Euler angles, speed) from the chassis
+/// body; accel_body is the velocity change since prev_velocity [m/s] over dt [s], and prev_velocity is updated.
+void fill_chassis_snapshot(SimSnapshot& snap, const BodyKinematics& chassis, Vec3& prev_velocity, double dt);
+
 class Simulation {
  public:
-  /// Builds the car at rest at the ground's spawn (origin, facing +x, on the ground plane).
-  Simulation(const CarParams& car, const GroundMesh& ground, const SimSettings& settings);
+  /// Builds the car at rest at the ground's spawn (origin, facing +x, on the ground plane; tilted with the slope
+  /// grounds' grade along +x), or at `spawn` (the grade tilt is applied about the car's own y axis).
+  Simulation(const CarParams& car, const GroundMesh& ground, const SimSettings& settings,
+             const SpawnPose& spawn = SpawnPose{});
   ~Simulation();
 
   /// Starts the car rolling at v [m/s] along its heading with wheels spinning to match. With a gear other than

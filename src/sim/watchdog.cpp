@@ -13,15 +13,22 @@ constexpr double kMaxRotation = 60.0;        // [rad/s] chassis; a car tumbling 
 constexpr double kMaxWheelSpin = 1500.0;     // [rad/s] wheel relative spin (~1700 km/h at the rim)
 }  // namespace
 
-uint32_t check_state(const PhysicsWorld& world, const SimSnapshot& snap, double ground_min_z) {
+uint32_t check_bodies(const std::vector<double>& state, double ground_min_z) {
+  for (double v : state)
+    if (!std::isfinite(v)) return kStepNonFinite;
   uint32_t s = kStepOk;
-  for (double v : world.state_vector())
-    if (!std::isfinite(v)) { s |= kStepNonFinite; break; }
-  if (s) return s;
-  if (snap.speed > kMaxSpeed || snap.chassis.angular_velocity.norm() > kMaxRotation) s |= kStepRunaway;
+  const Vec3 position(state[0], state[1], state[2]), velocity(state[3], state[4], state[5]),
+      rotation(state[6], state[7], state[8]);
+  if (velocity.norm() > kMaxSpeed || rotation.norm() > kMaxRotation) s |= kStepRunaway;
+  if (position.z() < ground_min_z - 5.0) s |= kStepFellOff;
+  return s;
+}
+
+uint32_t check_state(const PhysicsWorld& world, const SimSnapshot& snap, double ground_min_z) {
+  uint32_t s = check_bodies(world.state_vector(), ground_min_z);
+  if (s & kStepNonFinite) return s;
   for (const auto& w : snap.wheels)
     if (std::fabs(w.spin) > kMaxWheelSpin) s |= kStepRunaway;
-  if (snap.chassis.position.z() < ground_min_z - 5.0) s |= kStepFellOff;
   return s;
 }
 
