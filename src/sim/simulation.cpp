@@ -77,9 +77,9 @@ void Simulation::spawn_builds(const SpawnPose& pose, ChassisBuild& cb, std::arra
     const Vec3 p = wheel_design_position(car_, i, car_.tire(i).radius);
     const Vec3 under = origin + q * Vec3(p.x(), p.y(), 0.0);
     const auto h = index_->below(under.x(), under.y(), under.z() + 1.0);
-    if (h) lift = std::max(lift, (h->z - under.z()) / std::max(n.z(), 0.1) + 0.02);
+    if (h) lift = std::max(lift, (h->z - under.z()) / std::max(n.z(), 0.1));
   }
-  origin += lift * n;
+  if (lift > 1e-4) origin += (lift + 0.02) * n;  // on a plane the car is built exactly on its wheels
   // The joints are built at static ride height: the hinge-2 spring's zero is the static position and the static
   // load k * sag is an explicit preload (see substep). ODE applies the joint's lateral and longitudinal forces to
   // the chassis at the chassis-side anchor, which sits `travel` away from the wheel centre; with the zero at the
@@ -300,18 +300,22 @@ void Simulation::substep(const DriverInputs& in, double h) {
   W.step(h);
 }
 
+void fill_chassis_snapshot(SimSnapshot& snap, const BodyKinematics& chassis, Vec3& prev_velocity, double dt) {
+  snap.chassis = chassis;
+  const Mat3 R = snap.chassis.orientation.toRotationMatrix();
+  snap.velocity_body = R.transpose() * snap.chassis.velocity;
+  snap.accel_body = R.transpose() * ((snap.chassis.velocity - prev_velocity) / dt);
+  prev_velocity = snap.chassis.velocity;
+  snap.angular_velocity_body = R.transpose() * snap.chassis.angular_velocity;
+  snap.yaw = std::atan2(R(1, 0), R(0, 0));
+  snap.pitch = std::asin(clamp(-R(2, 0), -1.0, 1.0));
+  snap.roll = std::atan2(R(2, 1), R(2, 2));
+  snap.speed = snap.chassis.velocity.norm();
+}
+
 void Simulation::update_snapshot(const DriverInputs& in, double dt) {
   const PhysicsWorld& W = *world_;
-  snap_.chassis = W.chassis();
-  const Mat3 R = snap_.chassis.orientation.toRotationMatrix();
-  snap_.velocity_body = R.transpose() * snap_.chassis.velocity;
-  snap_.accel_body = R.transpose() * ((snap_.chassis.velocity - prev_velocity_) / dt);
-  prev_velocity_ = snap_.chassis.velocity;
-  snap_.angular_velocity_body = R.transpose() * snap_.chassis.angular_velocity;
-  snap_.yaw = std::atan2(R(1, 0), R(0, 0));
-  snap_.pitch = std::asin(clamp(-R(2, 0), -1.0, 1.0));
-  snap_.roll = std::atan2(R(2, 1), R(2, 2));
-  snap_.speed = snap_.chassis.velocity.norm();
+  fill_chassis_snapshot(snap_, W.chassis(), prev_velocity_, dt);
   for (int i = 0; i < kNumWheels; ++i) {
     const WheelKinematics w = W.wheel(i);
     WheelSnapshot& ws = snap_.wheels[i];

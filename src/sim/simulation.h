@@ -70,6 +70,10 @@ struct SimSnapshot {
   uint32_t status = kStepOk;
 };
 
+/// Fills the chassis part of a snapshot (kinematics in the vehicle frame, Euler angles, speed) from the chassis
+/// body; accel_body is the velocity change since prev_velocity [m/s] over dt [s], and prev_velocity is updated.
+void fill_chassis_snapshot(SimSnapshot& snap, const BodyKinematics& chassis, Vec3& prev_velocity, double dt);
+
 class Simulation {
  public:
   /// Builds the car at rest at the ground's spawn (GroundMesh::spawn_position and spawn_heading), on the ground
