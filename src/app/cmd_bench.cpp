@@ -11,7 +11,9 @@
 #include <vector>
 
 #include "app/commands.h"
+#include "app/paths.h"
 #include "app/sim_options.h"
+#include "app/track_options.h"
 #include "io/car_loader.h"
 #include "physics/bare_ode_car.h"
 
@@ -20,6 +22,7 @@ namespace {
 
 struct BenchOptions {
   SimOptions sim;
+  TrackOptions track;
   int steps = 20000;
 };
 
@@ -89,7 +92,10 @@ int run(const BenchOptions& o) {
   GroundMesh flat = make_flat_grid(400.0, 71);
   flat.name = "flat 400 m grid";
   bench_ground(o, car, flat);
-  std::printf("default track: not measured; this build has no track loader (src/assets/, issue 3)\n");
+  TrackOptions to = o.track;
+  if (to.file.empty()) to.file = default_track_path();
+  const LoadedTrack t = to.load();
+  bench_ground(o, car, t.track.ground);
   return 0;
 }
 
@@ -102,6 +108,7 @@ Command add_bench_command(CLI::App& app) {
   CLI::App* step = bench->add_subcommand("step", "microseconds per step: apex car vs bare ODE with the same bodies");
   o->sim.hz = 1000.0;  // before add_to, so --help shows this default
   o->sim.add_to(*step);
+  o->track.add_to(*step);
   step->add_option("--steps", o->steps, "steps to time for each car")->capture_default_str()->check(CLI::Range(100, 10000000));
   const Command stability = add_bench_stability_command(*bench);
   return [o, step, stability] { return step->parsed() ? run(*o) : stability(); };

@@ -16,6 +16,7 @@
 #include "app/commands.h"
 #include "app/paths.h"
 #include "app/sim_options.h"
+#include "app/track_options.h"
 #include "core/error.h"
 #include "io/car_loader.h"
 #include "io/stability_thresholds.h"
@@ -115,11 +116,15 @@ int run(const StabilityOptions& o, const std::string& command) {
   std::vector<double> rates = o.rates;
   std::sort(rates.begin(), rates.end());
   const BatteryDurations d = o.quick ? BatteryDurations::quick() : BatteryDurations{};
-  // The lap needs a track file loaded into a GroundMesh with a closed path; the loader (src/assets/) is not part
-  // of this build, so the lap row is left out.
-  const GroundMesh* track = nullptr;
-  std::printf("lap of the default track: left out; this build has no track loader (src/assets/, issue 3)%s%s\n",
-              o.track.empty() ? "" : "; --track ignored: ", o.track.c_str());
+  // The lap: the default circuit (or --track) with its closed centreline.
+  TrackOptions to;
+  to.file = o.track.empty() ? default_track_path() : o.track;
+  const LoadedTrack loaded = to.load();
+  const GroundMesh* track = &loaded.track.ground;
+  if (track->path.size() < 3 || !track->path_closed) {
+    throw InputError(Error{to.file, 0, "centerline", "the lap needs a closed centreline in the track's sidecar"});
+  }
+  std::printf("lap: %s (%s)\n", loaded.track.name.c_str(), to.file.c_str());
 
   std::vector<StudyCarKind> cars{StudyCarKind::kApex};
   if (o.bare) cars.push_back(StudyCarKind::kBareOde);
@@ -181,7 +186,7 @@ Command add_bench_stability_command(CLI::App& bench) {
       ->delimiter(',')->capture_default_str();
   cmd->add_option("--substeps", o->substeps, "ODE steps per physics step, comma separated")
       ->delimiter(',')->capture_default_str()->check(CLI::Range(1, 1000));
-  cmd->add_option("--track", o->track, "track file for the lap (needs the track loader)");
+  cmd->add_option("--track", o->track, "track mesh for the lap (default tracks/apex_park; needs a closed centreline)");
   cmd->add_option("--out", o->out, "directory for the CSV files");
   cmd->add_flag("--quick", o->quick, "short durations (the CTest battery)");
   cmd->add_flag("!--no-bare", o->bare, "leave out the bare-ODE baseline");
