@@ -118,16 +118,17 @@ TEST(StabilityThresholdsFile, ShippedLoadsAndTyposAreErrors) {
   }
 }
 
-// Quick battery (short durations) on the apex car: stable by every criterion of the shipped thresholds at 120 Hz
-// without substeps and at 30 Hz with 4 substeps (the verdicts measured when this test was written, see
-// bench/README.md); a regression in any scenario fails here, with the failing criteria named.
+// Quick battery (short durations) on the apex car: stable by every criterion of the shipped thresholds at 60 Hz
+// and at 30 Hz, both without substeps (the full battery's verdict is 30 Hz for every solver, see bench/README.md;
+// the bar is 60 Hz without substeps); a regression in any scenario fails here, with the failing criteria
+// named.
 TEST(StabilityBattery, QuickBatteryKeepsTheVerdict) {
   const CarParams car = test::c5();
   const StabilityThresholds th = load_stability_thresholds(test::source_path("bench/stability_thresholds.toml"));
   const BatteryDurations d = BatteryDurations::quick();
   const BatteryResult ref = run_battery(StudyCarKind::kApex, car, reference_config(), d, nullptr, Battery::kManeuversOnly);
   ASSERT_EQ(ref.status, 0u) << ref.exploded_in;
-  for (const auto& [hz, sub] : {std::pair{120.0, 1}, std::pair{30.0, 4}}) {
+  for (const auto& [hz, sub] : {std::pair{60.0, 1}, std::pair{30.0, 1}}) {
     StabilityConfig c;
     c.rate_hz = hz;
     c.substeps = sub;
