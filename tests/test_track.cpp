@@ -233,6 +233,20 @@ TEST(TrackLoad, BadFilesGiveClearMessages) {
             0u);
 }
 
+TEST(TrackLoad, NanVerticesInAFileAreRemovedAndCounted) {
+  // An OBJ whose third vertex is "nan": the two triangles that use it are dropped and counted; the rest of the
+  // road still loads and the car settles on it.
+  const std::string dir = test::temp_dir("nan");
+  test::write_file(dir + "/nan.obj", "o road\nv -50 0 -50\nv 50 0 -50\nv nan 0 50\nv -50 0 50\n"
+                                     "v -50 0 60\nv 50 0 60\nv 50 0 -60\nf 1 4 3\nf 1 3 2\nf 1 5 6\nf 1 6 7\n");
+  const LoadedTrack t = load_track(dir + "/nan.obj", options());
+  EXPECT_EQ(t.track.clean.input_triangles, 4u);
+  EXPECT_EQ(t.track.clean.non_finite_triangles, 2u);
+  EXPECT_EQ(t.track.ground.triangle_count(), 2u);
+  for (double v : t.track.ground.vertices) EXPECT_TRUE(std::isfinite(v));
+  expect_settles_on_road(t.track.ground);
+}
+
 TEST(TrackLoad, UnmatchedNamesFallBackToTheDefaultAndAreListedOnce) {
   const std::string dir = test::temp_dir("unmatched");
   test::write_file(dir + "/m.obj", "o Plane\nv -50 0 -50\nv 50 0 -50\nv 50 0 50\nv -50 0 50\nf 1 4 3\nf 1 3 2\n"

@@ -64,11 +64,6 @@ int info(const TrackOptions& o) {
     std::printf("    %-10s %-8s friction x%.2f, rolling resistance x%.1f: %zu triangles\n", g.surfaces[s].name.c_str(),
                 kind_name(g.surfaces[s].kind), g.surfaces[s].friction, g.surfaces[s].rolling_resistance, count[s]);
   }
-  if (!t.unmatched_names.empty()) {
-    std::string names;
-    for (const auto& n : t.unmatched_names) names += (names.empty() ? "" : ", ") + ("\"" + n + "\"");
-    std::printf("  warning: no surface pattern matches %s; using the default surface\n", names.c_str());
-  }
   const GroundIndex index(g);
   const Vec3& sp = g.spawn_position;
   std::printf("  spawn (%s): (%.2f, %.2f, %.2f) m heading %.1f deg, %.0f m of road ahead\n",

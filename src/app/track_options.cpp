@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <sstream>
 
 #include "app/paths.h"
@@ -34,6 +35,12 @@ LoadedTrack TrackOptions::load(bool render_data) const {
   o.surfaces_file = surfaces.empty() ? default_surfaces_path() : surfaces;
   o.render_data = render_data;
   LoadedTrack t = load_track(file, o);
+  if (!t.track.unmatched_names.empty()) {
+    std::string names;
+    for (const auto& n : t.track.unmatched_names) names += (names.empty() ? "\"" : ", \"") + n + "\"";
+    std::fprintf(stderr, "apex: warning: %s: no surface pattern matches %s; using the default surface (%s)\n",
+                 file.c_str(), names.c_str(), o.surfaces_file.c_str());
+  }
   GroundMesh& g = t.track.ground;
   if (!spawn.empty()) {
     std::vector<double> v;
