@@ -142,5 +142,33 @@ TEST(TirePatch, BristleHoldsAtRestAndSaturates) {
   EXPECT_NEAR(o3.f.fy, m->forces(4000, 0.0, std::atan2(0.5, 30.0), 0.0, false).fy, 1e-9);
 }
 
+// The spin solve's Fx-only evaluation is the same function as the full one's Fx (it only skips Mz and the lateral
+// cap, which Fx does not depend on): equal to the last bit over slip ratio, slip angle, speed (bristle, blend and
+// slip regions), both combined-slip models and both sides of the car.
+TEST(TirePatch, LongitudinalOnlyEvaluationMatchesTheFullOne) {
+  for (CombinedSlip model : {CombinedSlip::kFrictionEllipse, CombinedSlip::kSlipVector}) {
+    TireParams p = report_tire();
+    p.combined_slip = model;
+    auto m = make_tire_model(p);
+    for (bool mirrored : {false, true})
+      for (double vx : {0.0, 0.3, 1.2, 8.0, 40.0})
+        for (double vy : {-2.0, 0.0, 0.7})
+          for (double slip : {-1.0, -0.05, 0.0, 0.08, 0.5}) {
+            PatchKinematics k;
+            k.fz = 3500;
+            k.corner_mass = 3500 / 9.81;
+            k.dt = 1.0 / 60.0;
+            k.vx = vx;
+            k.vy = vy;
+            k.mirrored = mirrored;
+            k.surface_friction = 0.8;
+            TireState st{0.002, -0.001};
+            const double omega = (1.0 + slip) * vx / p.radius;
+            EXPECT_EQ(tire_patch_fx(*m, st, k, omega), tire_patch_forces(*m, st, k, omega).f.fx)
+                << "vx " << vx << " vy " << vy << " slip " << slip;
+          }
+  }
+}
+
 }  // namespace
 }  // namespace apex

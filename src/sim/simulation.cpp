@@ -226,7 +226,7 @@ void Simulation::substep(const DriverInputs& in, double h) {
     const TireModel* model = tire_model_[i].get();
     const TireState state = tire_state_[i];
     const double ps = pitch_spin[i];
-    s.fx = [model, state, k, ps](double w) { return tire_patch_forces(*model, state, k, w + ps).f.fx; };
+    s.fx = [model, state, k, ps](double w) { return tire_patch_fx(*model, state, k, w + ps); };
   }
 
   driveline_step(car_, drive_, in, spin_in, h);

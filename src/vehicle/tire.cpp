@@ -28,45 +28,10 @@ class Pacejka89Tire final : public TireModel {
   }
 
   TireForces forces(double fz, double kappa, double alpha, double camber, bool mirrored) const override {
-    if (fz <= 0.0) return {};
-    const double fz_kN = fz / 1000.0;
-    const double s = mirrored ? -1.0 : 1.0;
-    const double scale = params_.friction_scale;
-    const double gamma_deg = rad_to_deg(camber);
-    const auto& P = params_.pacejka;
-    auto fx0 = [&](double k) { return scale * pacejka89::fx(P, fz_kN, 100.0 * k); };
-    auto fy0 = [&](double a) { return -s * scale * pacejka89::fy(P, fz_kN, rad_to_deg(s * a), gamma_deg); };
-    auto mz0 = [&](double a) { return -s * scale * pacejka89::mz(P, fz_kN, rad_to_deg(s * a), gamma_deg); };
-    const double dx = peak_fx(fz), dy = peak_fy(fz);
-
-    TireForces f;
-    if (params_.combined_slip == CombinedSlip::kFrictionEllipse) {
-      // The report's (Racer's): longitudinal first, lateral gets what the ellipse leaves.
-      f.fx = fx0(kappa);
-      const double u = clamp(f.fx / dx, -1.0, 1.0);
-      const double w = std::sqrt(1.0 - u * u);
-      f.fy = fy0(alpha) * w;
-      f.mz = mz0(alpha) * w;
-    } else {
-      // Normalised slip vector: each slip divided by its peak slip; the pure curves are evaluated at the combined
-      // slip magnitude and shared out along the slip direction, so neither direction is favoured.
-      const double kp = interp(peak_kappa_, fz_kN), ap = interp(peak_alpha_, fz_kN);
-      const double sx = kappa / kp, sy = alpha / ap;
-      const double rho = std::hypot(sx, sy);
-      if (rho < 1e-9) {
-        f = {fx0(kappa), fy0(alpha), mz0(alpha)};
-      } else {
-        const double wx = std::fabs(sx) / rho, wy = std::fabs(sy) / rho;
-        f.fx = wx * fx0(std::copysign(rho * kp, kappa));
-        const double a_eq = std::copysign(rho * ap, alpha);
-        f.fy = wy * fy0(a_eq);
-        f.mz = wy * mz0(a_eq);
-      }
-    }
-    // Offsets (Sv) can push a raw value past the peak; keep the resultant inside the friction ellipse.
-    const double e = std::hypot(f.fx / dx, f.fy / dy);
-    if (e > 1.0) { f.fx /= e; f.fy /= e; f.mz /= e; }
-    return f;
+    return compute(fz, kappa, alpha, camber, mirrored, true);
+  }
+  double longitudinal_force(double fz, double kappa, double alpha, double camber, bool mirrored) const override {
+    return compute(fz, kappa, alpha, camber, mirrored, false).fx;
   }
 
   // D of the magic formula: Fz (b1 Fz + b2), Fz (a1 Fz + a2), in N for Fz in kN.
@@ -86,6 +51,49 @@ class Pacejka89Tire final : public TireModel {
   }
 
  private:
+  // The combined-slip model; with_mz = false skips the aligning moment (Fx and Fy are the same either way).
+  TireForces compute(double fz, double kappa, double alpha, double camber, bool mirrored, bool with_mz) const {
+    if (fz <= 0.0) return {};
+    const double fz_kN = fz / 1000.0;
+    const double s = mirrored ? -1.0 : 1.0;
+    const double scale = params_.friction_scale;
+    const double gamma_deg = rad_to_deg(camber);
+    const auto& P = params_.pacejka;
+    auto fx0 = [&](double k) { return scale * pacejka89::fx(P, fz_kN, 100.0 * k); };
+    auto fy0 = [&](double a) { return -s * scale * pacejka89::fy(P, fz_kN, rad_to_deg(s * a), gamma_deg); };
+    auto mz0 = [&](double a) { return -s * scale * pacejka89::mz(P, fz_kN, rad_to_deg(s * a), gamma_deg); };
+    const double dx = peak_fx(fz), dy = peak_fy(fz);
+
+    TireForces f;
+    if (params_.combined_slip == CombinedSlip::kFrictionEllipse) {
+      // The report's (Racer's): longitudinal first, lateral gets what the ellipse leaves.
+      f.fx = fx0(kappa);
+      const double u = clamp(f.fx / dx, -1.0, 1.0);
+      const double w = std::sqrt(1.0 - u * u);
+      f.fy = fy0(alpha) * w;
+      if (with_mz) f.mz = mz0(alpha) * w;
+    } else {
+      // Normalised slip vector: each slip divided by its peak slip; the pure curves are evaluated at the combined
+      // slip magnitude and shared out along the slip direction, so neither direction is favoured.
+      const double kp = interp(peak_kappa_, fz_kN), ap = interp(peak_alpha_, fz_kN);
+      const double sx = kappa / kp, sy = alpha / ap;
+      const double rho = std::hypot(sx, sy);
+      if (rho < 1e-9) {
+        f = {fx0(kappa), fy0(alpha), with_mz ? mz0(alpha) : 0.0};
+      } else {
+        const double wx = std::fabs(sx) / rho, wy = std::fabs(sy) / rho;
+        f.fx = wx * fx0(std::copysign(rho * kp, kappa));
+        const double a_eq = std::copysign(rho * ap, alpha);
+        f.fy = wy * fy0(a_eq);
+        if (with_mz) f.mz = wy * mz0(a_eq);
+      }
+    }
+    // Offsets (Sv) can push a raw value past the peak; keep the resultant inside the friction ellipse.
+    const double e = std::hypot(f.fx / dx, f.fy / dy);
+    if (e > 1.0) { f.fx /= e; f.fy /= e; f.mz /= e; }
+    return f;
+  }
+
   static constexpr int kTable = 41;
   static constexpr double kStep_kN = 0.25;  // table covers 0..10 kN
   double interp(const std::array<double, kTable>& t, double fz_kN) const {
@@ -114,8 +122,11 @@ std::unique_ptr<TireModel> make_tire_model(const TireParams& params) {
 //     step (|Fy| <= 0.5 m |vy| / h): the explicit coupling of F = C_alpha vy / V with the body velocity is unstable
 //     when h C_alpha / (m V) > 2 (below ~10 km/h at 60 Hz). Steady state is unchanged; only the slip angle needed
 //     for a given force grows at low speed and large steps.
-TireOutput tire_patch_forces(const TireModel& model, const TireState& state, const PatchKinematics& k,
-                             double omega) {
+namespace {
+
+// tire_patch_forces, or (full = false) only what f.fx needs: the spin solve's many trial evaluations.
+TireOutput patch_forces(const TireModel& model, const TireState& state, const PatchKinematics& k, double omega,
+                        bool full) {
   TireOutput out;
   const TireParams& p = model.params();
   const double v_roll = omega * p.radius;
@@ -129,13 +140,18 @@ TireOutput tire_patch_forces(const TireModel& model, const TireState& state, con
     return out;
   }
   const double mu = k.surface_friction;
-  TireForces ss = model.forces(k.fz, out.slip_ratio, out.slip_angle, k.camber, k.mirrored);
-  ss.fx *= mu; ss.fy *= mu; ss.mz *= mu;
   const double m = std::max(k.corner_mass, 1.0);
-  const double fy_cap = 0.5 * m * std::fabs(k.vy) / k.dt;
-  if (std::fabs(ss.fy) > fy_cap) {
-    const double r = fy_cap / std::fabs(ss.fy);
-    ss.fy *= r; ss.mz *= r;
+  TireForces ss;
+  if (full) {
+    ss = model.forces(k.fz, out.slip_ratio, out.slip_angle, k.camber, k.mirrored);
+    ss.fx *= mu; ss.fy *= mu; ss.mz *= mu;
+    const double fy_cap = 0.5 * m * std::fabs(k.vy) / k.dt;
+    if (std::fabs(ss.fy) > fy_cap) {
+      const double r = fy_cap / std::fabs(ss.fy);
+      ss.fy *= r; ss.mz *= r;
+    }
+  } else {
+    ss.fx = mu * model.longitudinal_force(k.fz, out.slip_ratio, out.slip_angle, k.camber, k.mirrored);
   }
 
   const double speed = std::max(std::hypot(k.vx, k.vy), std::fabs(v_roll));
@@ -165,6 +181,17 @@ TireOutput tire_patch_forces(const TireModel& model, const TireState& state, con
   out.next.bristle_x = (1.0 - w) * dx;  // the anchor is released as the steady-state model takes over
   out.next.bristle_y = (1.0 - w) * dy;
   return out;
+}
+
+}  // namespace
+
+TireOutput tire_patch_forces(const TireModel& model, const TireState& state, const PatchKinematics& k,
+                             double omega) {
+  return patch_forces(model, state, k, omega, true);
+}
+
+double tire_patch_fx(const TireModel& model, const TireState& state, const PatchKinematics& k, double omega) {
+  return patch_forces(model, state, k, omega, false).f.fx;
 }
 
 }  // namespace apex

@@ -23,6 +23,11 @@ class TireModel {
   /// the patch slides left); camber [rad] outward; mirrored: mount on the right side (lateral inputs and outputs
   /// mirrored, so that left and right tires of a car cancel their ply-steer and conicity).
   virtual TireForces forces(double fz, double slip_ratio, double slip_angle, double camber, bool mirrored) const = 0;
+  /// forces().fx alone (the aligning moment is skipped): what the implicit wheel-spin solve evaluates many times.
+  virtual double longitudinal_force(double fz, double slip_ratio, double slip_angle, double camber,
+                                    bool mirrored) const {
+    return forces(fz, slip_ratio, slip_angle, camber, mirrored).fx;
+  }
   /// Peak longitudinal and lateral force [N] at a load (friction scale included): the friction ellipse's axes.
   virtual double peak_fx(double fz) const = 0;
   virtual double peak_fy(double fz) const = 0;
@@ -67,5 +72,7 @@ struct TireOutput {
 /// Forces for a wheel spinning at omega [rad/s] (positive rolling forward). Does not modify state: the driveline
 /// calls it at trial spin rates for its implicit solve, the simulation commits `next` once per step.
 TireOutput tire_patch_forces(const TireModel& model, const TireState& state, const PatchKinematics& k, double omega);
+/// tire_patch_forces(...).f.fx, computed without the lateral force's cap and the aligning moment (same value).
+double tire_patch_fx(const TireModel& model, const TireState& state, const PatchKinematics& k, double omega);
 
 }  // namespace apex
