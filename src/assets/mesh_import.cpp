@@ -190,7 +190,11 @@ MeshData import_mesh(const std::string& path, const MeshImportOptions& options) 
   out.scale = scale;
   const fs::path dir = fs::path(path).parent_path();
   for (unsigned i = 0; i < scene->mNumMaterials; ++i) out.materials.push_back(material(*scene->mMaterials[i], dir));
-  if (out.materials.empty()) out.materials.push_back(MeshMaterial{"default"});
+  if (out.materials.empty()) {
+    MeshMaterial def;
+    def.name = "default";
+    out.materials.push_back(def);
+  }
   Walker w{*scene, up_rotation(out.up_axis), static_cast<float>(scale), options.render_data, out};
   w.node(*scene->mRootNode, aiMatrix4x4());
   if (out.indices.empty()) throw InputError(Error{path, 0, "", "the mesh has no triangles (nothing to drive on)"});
