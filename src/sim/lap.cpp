@@ -82,13 +82,15 @@ LapResult run_lap(Simulation& sim, const LapSettings& set) {
   const SpeedProfile profile(g.path, true, set.lat_accel, set.brake_decel, set.drive_accel, set.v_max);
   const double lap = driver.path_length();
   const auto xy = [](const SimSnapshot& s) { return Vec2(s.chassis.position.x(), s.chassis.position.y()); };
-  double prev = driver.progress(xy(sim.snapshot())), travelled = 0.0, sum_sq = 0.0;
-  const double start = prev;
+  PathProgress progress(driver);
+  progress.update(xy(sim.snapshot()));
+  const double start = driver.progress(xy(sim.snapshot()));
+  double sum_sq = 0.0;
   long n = 0;
-  while (travelled < lap) {
+  while (progress.travelled() < lap) {
     const SimSnapshot& s = sim.snapshot();
     // Aim at the speed a little ahead so the controller's lag does not carry the car into a corner too fast.
-    const double target = profile.at(prev + std::max(s.speed, 0.0) * 0.5);
+    const double target = profile.at(start + progress.travelled() + std::max(s.speed, 0.0) * 0.5);
     DriverInputs in = driver.update(s, target, sim.dt());
     if (s.gear == kGearNeutral) in.gear = 1;  // the automatic shifter takes it from first
     // A driver feels the rear step out and lifts: throttle is backed off as the rear tires' slip angle goes past
@@ -101,12 +103,7 @@ LapResult run_lap(Simulation& sim, const LapSettings& set) {
       return r;
     }
     const SimSnapshot& sn = sim.snapshot();
-    const double p = driver.progress(xy(sn));
-    double d = p - prev;
-    if (d < -0.5 * lap) d += lap;
-    if (d > 0.5 * lap) d -= lap;
-    travelled += d;
-    prev = p;
+    const double travelled = progress.update(xy(sn));
     const double dev = std::fabs(driver.lateral_deviation(xy(sn)));
     r.max_deviation = std::max(r.max_deviation, dev);
     sum_sq += dev * dev;
@@ -132,7 +129,7 @@ LapResult run_lap(Simulation& sim, const LapSettings& set) {
   }
   r.completed = true;
   r.lap_time = sim.snapshot().time;
-  r.distance = travelled;
+  r.distance = progress.travelled();
   r.rms_deviation = n ? std::sqrt(sum_sq / n) : 0.0;
   return r;
 }
