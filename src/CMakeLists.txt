@@ -25,6 +25,7 @@ add_library(apex_sim STATIC
   sim/driver_model.cpp
   sim/demo.cpp
   sim/lap.cpp
+  sim/force_feedback.cpp
   sim/study_car.cpp
   sim/stability_metrics.cpp
   sim/stability.cpp

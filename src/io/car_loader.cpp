@@ -69,6 +69,7 @@ SteeringParams read_steering(const TomlTable& t) {
   s.steering_ratio = t.number("steering_ratio", kPositive);
   s.ackermann = t.number("ackermann", kUnit);
   s.max_steer_torque = t.number("max_steer_torque_N_m", kPositive);
+  s.mechanical_trail = t.number("mechanical_trail_m", Range::closed(-0.1, 0.2));
   return s;
 }
 

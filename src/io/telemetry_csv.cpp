@@ -33,7 +33,7 @@ std::vector<std::string> TelemetryCsv::columns() {
       if (ch[1][0]) n += std::string("_") + ch[1];
       c.push_back(n);
     }
-  for (const char* n : {"steer_axis_torque_fl_N_m", "steer_axis_torque_fr_N_m", "engine_rpm", "engine_torque_N_m",
+  for (const char* n : {"steer_axis_torque_fl_N_m", "steer_axis_torque_fr_N_m", "steering_wheel_torque_N_m", "engine_rpm", "engine_torque_N_m",
                         "engine_throttle", "gear", "clutch_engagement", "clutch_torque_N_m", "throttle", "brake",
                         "clutch", "handbrake", "steer_input_rad", "status"})
     c.push_back(n);
@@ -79,6 +79,7 @@ void TelemetryCsv::write(const SimSnapshot& s) {
   per_wheel([](const WheelSnapshot& w) { return w.brake_torque; });
   per_wheel([](const WheelSnapshot& w) { return w.tire_blend; });
   put(s.steer_axis_torque[0]); put(s.steer_axis_torque[1]);
+  put(s.steering_wheel_torque);
   put(units::rad_per_s_to_rpm(s.engine_speed));
   put(s.engine_torque); put(s.engine_throttle);
   put(s.gear); put(s.clutch_engagement); put(s.clutch_torque);

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "core/units.h"
+#include "sim/force_feedback.h"
 #include "sim/state_hash.h"
 #include "sim/watchdog.h"
 #include "track/ground_query.h"
@@ -325,6 +326,9 @@ void Simulation::update_snapshot(const DriverInputs& in, double dt) {
     ws.travel = w.travel;
   }
   snap_.steer_axis_torque = {W.steer_axis_torque(kFrontLeft), W.steer_axis_torque(kFrontRight)};
+  snap_.steering_wheel_torque = kingpin_torque(snap_.wheels[kFrontLeft].force, snap_.wheels[kFrontRight].force,
+                                               car_.steering.mechanical_trail) /
+                                car_.steering.steering_ratio;
   snap_.engine_speed = drive_.engine.speed;
   snap_.engine_torque = drive_.engine_torque;
   snap_.engine_throttle = drive_.engine.throttle;

@@ -59,7 +59,11 @@ struct SimSnapshot {
   double roll = 0.0, pitch = 0.0, yaw = 0.0;  ///< [rad] ZYX Euler angles of the chassis
   double speed = 0.0;               ///< [m/s] magnitude of the CG velocity
   std::array<WheelSnapshot, kNumWheels> wheels;
-  std::array<double, 2> steer_axis_torque{};  ///< [N m] front left, front right (force feedback source)
+  std::array<double, 2> steer_axis_torque{};  ///< [N m] front left, front right: what the rack motor applied
+  /// [N m] the front tires' torque about the steering axes (aligning moments + lateral forces through the caster
+  /// trail) divided by the steering ratio: what the driver feels at the rim, positive turning it left (the force
+  /// feedback source, sim/force_feedback.h)
+  double steering_wheel_torque = 0.0;
   double engine_speed = 0.0;        ///< [rad/s]
   double engine_torque = 0.0;       ///< [N m]
   double engine_throttle = 0.0;     ///< [-] effective, after idle controller and limiter

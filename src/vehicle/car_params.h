@@ -37,6 +37,7 @@ struct SteeringParams {
   double steering_ratio = 0.0;    ///< [-] steering-wheel angle / road-wheel angle
   double ackermann = 1.0;         ///< [-] 0 = parallel steer, 1 = full Ackermann geometry
   double max_steer_torque = 0.0;  ///< [N m] torque the steering rack can apply about each steering axis
+  double mechanical_trail = 0.0;  ///< [m] caster trail: how far the contact patch sits behind the steering axis
 };
 
 enum class TorqueCurveKind { kQuadratic, kTable };
