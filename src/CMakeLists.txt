@@ -26,6 +26,7 @@ add_library(apex_sim STATIC
   sim/demo.cpp
   sim/lap.cpp
   sim/force_feedback.cpp
+  sim/wheel_mapping.cpp
   sim/study_car.cpp
   sim/stability_metrics.cpp
   sim/stability.cpp
@@ -41,6 +42,7 @@ add_library(apex_io STATIC
   io/telemetry_csv.cpp
   io/surfaces_loader.cpp
   io/track_sidecar.cpp
+  io/wheel_loader.cpp
   io/stability_thresholds.cpp
 )
 target_include_directories(apex_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
@@ -53,6 +55,14 @@ add_library(apex_assets STATIC
 )
 target_include_directories(apex_assets PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(apex_assets PUBLIC apex_io PRIVATE assimp::assimp)
+
+# Wheels, pedals and force feedback through SDL2's joystick and haptic APIs (no video).
+add_library(apex_input STATIC
+  input/haptic.cpp
+  input/sdl_wheel.cpp
+)
+target_include_directories(apex_input PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(apex_input PUBLIC apex_sim PRIVATE SDL2::SDL2)
 
 # The one binary. Headless verbs only link the libraries above (no SDL, GL, OpenAL).
 add_executable(apex

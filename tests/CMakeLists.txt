@@ -29,3 +29,5 @@ add_test(NAME Architecture.ModuleFences COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/chec
 set_tests_properties(Architecture.ModuleFences PROPERTIES LABELS unit)
 apex_test(test_lap scenario test_lap.cpp)
 apex_test(test_force_feedback scenario test_force_feedback.cpp)
+apex_test(test_input input test_input.cpp)
+target_link_libraries(test_input PRIVATE apex_input SDL2::SDL2)

@@ -1,0 +1,192 @@
+// Steering wheel and pedals: an SDL virtual wheel drives DriverInputs through params/input/wheel.toml's kind of
+// mapping (rim angle 1:1, pedals with dead zones, shift buttons), hot-plugging is reported, bad wheel files get
+// clear errors, and force feedback reaches a (fake) haptic device as a fraction of its full scale.
+#include <gtest/gtest.h>
+#include <SDL.h>
+
+#include <cmath>
+
+#include "input/haptic.h"
+#include "input/sdl_wheel.h"
+#include "io/wheel_loader.h"
+#include "vehicle/steering.h"
+#include "support.h"
+#include "track_fixtures.h"
+
+namespace apex {
+namespace {
+
+using test::source_path;
+
+class SdlJoysticks : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    SDL_SetHint(SDL_HINT_JOYSTICK_ALLOW_BACKGROUND_EVENTS, "1");
+    ASSERT_EQ(SDL_Init(SDL_INIT_JOYSTICK | SDL_INIT_EVENTS), 0) << SDL_GetError();
+  }
+  void TearDown() override { SDL_Quit(); }
+  // A virtual wheel like the shipped wheel.toml describes: 4 axes (steer, clutch, throttle, brake), 12 buttons.
+  SDL_Joystick* attach_wheel() {
+    const int idx = SDL_JoystickAttachVirtual(SDL_JOYSTICK_TYPE_WHEEL, 4, 12, 0);
+    EXPECT_GE(idx, 0) << SDL_GetError();
+    SDL_Joystick* js = SDL_JoystickOpen(idx);
+    for (int a = 1; a < 4; ++a) SDL_JoystickSetVirtualAxis(js, a, 32767);  // pedals released
+    SDL_JoystickUpdate();
+    return js;
+  }
+  static void pump() {
+    SDL_JoystickUpdate();
+    SDL_Event e;
+    while (SDL_PollEvent(&e)) {}
+  }
+};
+
+TEST_F(SdlJoysticks, VirtualWheelDrivesTheCarThroughTheMapping) {
+  WheelMapping m = load_wheel_mapping(source_path("params/input/wheel.toml"));
+  m.devices[0] = "Virtual";  // SDL names it "Virtual Wheel"... or "Virtual Joystick": match either
+  SDL_Joystick* js = attach_wheel();
+  SdlWheel wheel(m);
+  ASSERT_TRUE(wheel.connected(0));
+  WheelMapState st;
+
+  // Full left lock of a 900 deg wheel: the rim is at +450 deg, 1:1 to the car's steering-wheel angle, which the
+  // C5's rack (ratio 16, lock 30 deg) turns into 450/16 = 28.1 deg at the road wheels.
+  SDL_JoystickSetVirtualAxis(js, 0, -32768);
+  pump();
+  DriverInputs in = map_wheel(m, wheel.read(), st, true);
+  EXPECT_NEAR(units::rad_to_deg(in.steering_wheel_angle), 450.0, 1e-9);
+  const CarParams car = test::c5();
+  EXPECT_NEAR(units::rad_to_deg(steer_command(car.steering, in)), 450.0 / 16.0, 1e-9);
+  // A car whose lock-to-lock is the wheel's 900 deg reaches its full lock exactly.
+  SteeringParams s = car.steering;
+  s.max_steer = units::deg_to_rad(450.0 / s.steering_ratio);
+  EXPECT_NEAR(steer_command(s, in), s.max_steer, 1e-12);
+  SDL_JoystickSetVirtualAxis(js, 0, 32767);  // full right
+  pump();
+  EXPECT_NEAR(units::rad_to_deg(map_wheel(m, wheel.read(), st, true).steering_wheel_angle), -450.0, 1e-9);
+
+  // Pedals: inside the 2 % dead zone nothing happens; half travel is (0.5 - 0.02) / 0.98 of throttle; the brake
+  // follows its 1.5 curve.
+  SDL_JoystickSetVirtualAxis(js, 2, 32767 - 600);  // 0.9 % pressed
+  SDL_JoystickSetVirtualAxis(js, 3, 0);            // half brake
+  pump();
+  in = map_wheel(m, wheel.read(), st, true);
+  EXPECT_EQ(in.throttle, 0.0);
+  const double half = (32767.0 - 0.0) / 65535.0;
+  EXPECT_NEAR(in.brake, std::pow((half - 0.02) / 0.98, 1.5), 1e-9);
+  SDL_JoystickSetVirtualAxis(js, 2, 0);
+  pump();
+  EXPECT_NEAR(map_wheel(m, wheel.read(), st, true).throttle, (half - 0.02) / 0.98, 1e-9);
+
+  // Paddles: a press is one shift request (edge), holding it asks nothing more.
+  SDL_JoystickSetVirtualButton(js, 4, SDL_PRESSED);
+  pump();
+  EXPECT_TRUE(map_wheel(m, wheel.read(), st, true).shift_up);
+  EXPECT_FALSE(map_wheel(m, wheel.read(), st, true).shift_up);
+  SDL_JoystickSetVirtualButton(js, 4, SDL_RELEASED);
+  SDL_JoystickSetVirtualButton(js, 5, SDL_PRESSED);
+  pump();
+  EXPECT_TRUE(map_wheel(m, wheel.read(), st, true).shift_down);
+
+  // The shift request changes the car's gear: in a manual box, 1st then up to 2nd.
+  Simulation sim(car, make_ground("flat"), test::at_rate(250));
+  DriverInputs drive;
+  drive.automatic = false;
+  drive.gear = 1;
+  for (int i = 0; i < 250; ++i) { sim.step(drive); drive.gear = kGearKeep; }
+  SDL_JoystickSetVirtualButton(js, 5, SDL_RELEASED);
+  SDL_JoystickSetVirtualButton(js, 4, SDL_PRESSED);
+  pump();
+  DriverInputs shift = map_wheel(m, wheel.read(), st, false);
+  ASSERT_TRUE(shift.shift_up);
+  sim.step(shift);
+  for (int i = 0; i < 250; ++i) sim.step(map_wheel(m, wheel.read(), st, false));
+  EXPECT_EQ(sim.snapshot().gear, 2);
+  SDL_JoystickClose(js);
+}
+
+TEST_F(SdlJoysticks, HotPlugIsReportedAndUnpluggedPedalsReadReleased) {
+  WheelMapping m = load_wheel_mapping(source_path("params/input/wheel.toml"));
+  m.devices[0] = "Virtual";
+  SdlWheel wheel(m);
+  EXPECT_FALSE(wheel.connected(0));
+  auto msgs = wheel.take_messages();
+  ASSERT_FALSE(msgs.empty());
+  EXPECT_EQ(msgs[0], "no device matches \"Virtual\"");
+  WheelMapState st;
+  DriverInputs in = map_wheel(m, wheel.read(), st, true);  // nothing plugged in: no throttle, no brake
+  EXPECT_EQ(in.throttle, 0.0);
+  EXPECT_EQ(in.brake, 0.0);
+  EXPECT_EQ(in.steering_wheel_angle, 0.0);
+
+  SDL_Joystick* js = attach_wheel();
+  SDL_Event e;
+  bool added = false;
+  while (SDL_PollEvent(&e)) {
+    wheel.handle_event(&e);
+    added = added || e.type == SDL_JOYDEVICEADDED;
+  }
+  ASSERT_TRUE(added);
+  EXPECT_TRUE(wheel.connected(0));
+  msgs = wheel.take_messages();
+  ASSERT_FALSE(msgs.empty());
+  EXPECT_EQ(msgs.back().rfind("connected: Virtual", 0), 0u) << msgs.back();
+  SDL_JoystickClose(js);
+  ASSERT_EQ(SDL_JoystickDetachVirtual(0), 0) << SDL_GetError();
+  while (SDL_PollEvent(&e)) wheel.handle_event(&e);
+  EXPECT_FALSE(wheel.connected(0));
+  msgs = wheel.take_messages();
+  ASSERT_FALSE(msgs.empty());
+  EXPECT_EQ(msgs.front().rfind("disconnected: ", 0), 0u);
+  // The virtual wheel has no haptic interface: reported, not fatal.
+  FfbOutput out(wheel.haptic(), m.ffb.max_torque);
+  EXPECT_EQ(out.send(1.0), 0.0);
+  EXPECT_NE(out.message().find("no force feedback"), std::string::npos);
+}
+
+class FakeHaptic final : public HapticDevice {
+ public:
+  bool supported() const override { return true; }
+  std::string describe() const override { return "fake"; }
+  void set_constant(double f) override { last = f, ++updates; }
+  void stop() override {}
+  double last = 0.0;
+  int updates = 0;
+};
+
+TEST(Haptic, TorqueIsSentAsAFractionOfFullScaleOnlyWhenItChanges) {
+  FakeHaptic dev;
+  FfbOutput out(dev, 2.5);
+  EXPECT_NEAR(out.send(1.25), 0.5, 1e-12);
+  EXPECT_NEAR(dev.last, 0.5, 1e-12);
+  out.send(1.25);
+  EXPECT_EQ(dev.updates, 1);  // unchanged: not resent
+  EXPECT_NEAR(out.send(-10.0), -1.0, 1e-12);  // clamped to full scale
+  EXPECT_EQ(dev.updates, 2);
+}
+
+TEST(WheelFile, BadFilesGetClearErrors) {
+  const std::string dir = test::temp_dir("wheel");
+  const std::string base = "[[device]]\nname = \"W\"\n[steering]\ndevice = 0\naxis = 0\nleft = -32768\ncenter = 0\n"
+                           "right = 32767\nrotation_deg = 900\n[throttle]\ndevice = 0\naxis = 2\nreleased = 32767\n"
+                           "pressed = -32768\n[brake]\ndevice = 0\naxis = 3\nreleased = 32767\npressed = -32768\n";
+  const auto error_of = [&](const std::string& text) {
+    test::write_file(dir + "/w.toml", text);
+    try {
+      load_wheel_mapping(dir + "/w.toml");
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("(no error)");
+  };
+  EXPECT_EQ(error_of(base), "(no error)");
+  EXPECT_EQ(error_of(base + "deadzone = 0.1\n"), dir + "/w.toml:20: brake.deadzone: unknown key");
+  EXPECT_EQ(error_of(base + "[clutch]\ndevice = 2\naxis = 1\nreleased = 0\npressed = 1\n"),
+            dir + "/w.toml:21: clutch.device: must be the index of a [[device]] entry (0..0)");
+  std::string rot = base;
+  rot.replace(rot.find("rotation_deg = 900"), 18, "rotation_deg = 9000");
+  EXPECT_EQ(error_of(rot), dir + "/w.toml:9: steering.rotation_deg: must be in [90, 3600]");
+}
+
+}  // namespace
+}  // namespace apex
