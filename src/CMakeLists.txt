@@ -60,6 +60,7 @@ target_link_libraries(apex_assets PUBLIC apex_io PRIVATE assimp::assimp)
 add_library(apex_input STATIC
   input/haptic.cpp
   input/sdl_wheel.cpp
+  input/calibrate.cpp
 )
 target_include_directories(apex_input PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(apex_input PUBLIC apex_sim PRIVATE SDL2::SDL2)
@@ -73,9 +74,10 @@ add_executable(apex
   app/cmd_bench.cpp
   app/cmd_track.cpp
   app/track_options.cpp
+  app/cmd_calibrate.cpp
   app/cmd_bench_stability.cpp
   app/paths.cpp
   app/sim_options.cpp
 )
-target_link_libraries(apex PRIVATE apex_assets apex_io CLI11::CLI11)
+target_link_libraries(apex PRIVATE apex_assets apex_input apex_io CLI11::CLI11 SDL2::SDL2)
 target_compile_definitions(apex PRIVATE APEX_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

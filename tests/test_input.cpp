@@ -6,6 +6,7 @@
 
 #include <cmath>
 
+#include "input/calibrate.h"
 #include "input/haptic.h"
 #include "input/sdl_wheel.h"
 #include "io/wheel_loader.h"
@@ -142,6 +143,74 @@ TEST_F(SdlJoysticks, HotPlugIsReportedAndUnpluggedPedalsReadReleased) {
   FfbOutput out(wheel.haptic(), m.ffb.max_torque);
   EXPECT_EQ(out.send(1.0), 0.0);
   EXPECT_NE(out.message().find("no force feedback"), std::string::npos);
+}
+
+// A scripted driver: at each prompt it puts the virtual wheel where the instruction says (a wheel whose axes are
+// steering 0 with an off-centre rest at 300, pedals on 3 (throttle), 1 (brake), no clutch: skipped).
+class ScriptedDriver final : public CalibrationPrompter {
+ public:
+  explicit ScriptedDriver(SDL_Joystick* js) : js_(js) {}
+  bool confirm(const std::string& text, bool optional) override {
+    prompts.push_back(text);
+    const auto set = [&](int a, int v) { SDL_JoystickSetVirtualAxis(js_, a, static_cast<Sint16>(v)); };
+    set(0, 300), set(1, 32767), set(2, 32767), set(3, 32767);  // rest
+    if (text.find("LEFT") != std::string::npos) set(0, -31000);
+    if (text.find("RIGHT") != std::string::npos) set(0, 30000);
+    if (text.find("THROTTLE") != std::string::npos) set(3, -32000);
+    if (text.find("BRAKE") != std::string::npos) set(1, -30000);
+    SDL_JoystickUpdate();
+    return !(optional && text.find("CLUTCH") != std::string::npos);
+  }
+  std::vector<std::string> prompts;
+
+ private:
+  SDL_Joystick* js_;
+};
+
+TEST_F(SdlJoysticks, CalibrationFindsTheAxesAndRangesAndTheFileReadsBack) {
+  SDL_Joystick* js = attach_wheel();
+  ScriptedDriver driver(js);
+  const auto read = [js] {
+    SDL_JoystickUpdate();
+    std::vector<double> a;
+    for (int i = 0; i < SDL_JoystickNumAxes(js); ++i) a.push_back(SDL_JoystickGetAxis(js, i));
+    return a;
+  };
+  const WheelMapping base = load_wheel_mapping(source_path("params/input/wheel.toml"));
+  const WheelMapping m = calibrate_wheel(driver, read, "Virtual Wheel", base);
+  EXPECT_EQ(driver.prompts.size(), 6u);  // centre, left, right, throttle, brake, clutch
+  EXPECT_EQ(m.steering.axis, 0);
+  EXPECT_EQ(m.steering.center, 300);
+  EXPECT_EQ(m.steering.left, -31000);
+  EXPECT_EQ(m.steering.right, 30000);
+  EXPECT_EQ(m.throttle.axis, 3);
+  EXPECT_EQ(m.throttle.released, 32767);
+  EXPECT_EQ(m.throttle.pressed, -32000);
+  EXPECT_EQ(m.brake.axis, 1);
+  EXPECT_FALSE(m.clutch.present);
+  EXPECT_EQ(m.shift_up.button, base.shift_up.button);  // buttons and FFB kept
+  EXPECT_EQ(m.ffb.gain, base.ffb.gain);
+  // The calibrated rest reads centred, the locks +-1.
+  EXPECT_EQ(steering_position(m.steering, 300), 0.0);
+  EXPECT_EQ(steering_position(m.steering, -31000), 1.0);
+  // Written and read back: the same mapping.
+  const std::string path = test::temp_dir("calib") + "/wheel.toml";
+  save_wheel_mapping(m, path);
+  const WheelMapping r = load_wheel_mapping(path);
+  EXPECT_EQ(r.devices, m.devices);
+  EXPECT_EQ(r.steering.left, m.steering.left);
+  EXPECT_NEAR(r.steering.rotation, m.steering.rotation, 1e-9);
+  EXPECT_EQ(r.brake.pressed, m.brake.pressed);
+  EXPECT_EQ(r.brake.gamma, m.brake.gamma);
+  EXPECT_EQ(r.reset.button, m.reset.button);
+  EXPECT_EQ(r.ffb.filter_hz, m.ffb.filter_hz);
+  EXPECT_FALSE(r.clutch.present);
+  // A wheel that does not move is a clear error, not a silent bad file.
+  struct Idle final : CalibrationPrompter {
+    bool confirm(const std::string&, bool) override { return true; }
+  } idle;
+  EXPECT_THROW(calibrate_wheel(idle, read, "Virtual Wheel", base), InputError);
+  SDL_JoystickClose(js);
 }
 
 class FakeHaptic final : public HapticDevice {

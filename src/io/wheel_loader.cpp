@@ -1,5 +1,8 @@
 #include "io/wheel_loader.h"
 
+#include <fstream>
+#include <sstream>
+
 #include "core/units.h"
 #include "io/toml_reader.h"
 
@@ -115,6 +118,59 @@ WheelMapping load_wheel_mapping(const std::string& path) {
     }
   }
   return m;
+}
+
+void save_wheel_mapping(const WheelMapping& m, const std::string& path) {
+  std::ostringstream o;
+  o.precision(10);
+  o << "# apex wheel mapping (docs/input.md), written by apex calibrate. Raw values are SDL joystick units.\n";
+  for (const std::string& d : m.devices) o << "\n[[device]]\nname = \"" << d << "\"\n";
+  const SteeringAxis& s = m.steering;
+  o << "\n[steering]\ndevice = " << s.device << "\naxis = " << s.axis << "\nleft = " << s.left << "\ncenter = "
+    << s.center << "\nright = " << s.right << "\nrotation_deg = " << units::rad_to_deg(s.rotation)
+    << "\ndead_zone = " << s.dead_zone << "\ngamma = " << s.gamma << "\ninvert = " << (s.invert ? "true" : "false")
+    << "\n";
+  const auto pedal = [&](const char* name, const PedalAxis& p) {
+    if (!p.present) return;
+    o << "\n[" << name << "]\ndevice = " << p.device << "\naxis = " << p.axis << "\nreleased = " << p.released
+      << "\npressed = " << p.pressed << "\ndead_zone = " << p.dead_zone << "\ngamma = " << p.gamma
+      << "\ninvert = " << (p.invert ? "true" : "false") << "\n";
+  };
+  if (m.combined_pedals) {
+    pedal("combined_pedals", m.throttle);
+  } else {
+    pedal("throttle", m.throttle);
+    pedal("brake", m.brake);
+  }
+  pedal("clutch", m.clutch);
+  const std::pair<const char*, const ButtonRef*> buttons[] = {{"shift_up", &m.shift_up}, {"shift_down", &m.shift_down},
+                                                              {"horn", &m.horn}, {"handbrake", &m.handbrake},
+                                                              {"reset", &m.reset}};
+  bool any = false;
+  for (const auto& [name, b] : buttons) {
+    if (!b->mapped()) continue;
+    if (!any) o << "\n[buttons]\n";
+    any = true;
+    o << name << " = { device = " << b->device << ", button = " << b->button << " }\n";
+  }
+  bool h = false;
+  for (int g = 1; g < 7; ++g) h = h || m.h_gears[g].mapped();
+  if (h) {
+    o << "\n[h_shifter]\ndevice = " << m.h_gears[1].device << "\ngear_buttons = [";
+    for (int g = 1; g < 7 && m.h_gears[g].mapped(); ++g) o << (g > 1 ? ", " : "") << m.h_gears[g].button;
+    o << "]\n";
+    if (m.h_gears[0].mapped()) o << "reverse_button = " << m.h_gears[0].button << "\n";
+  }
+  if (m.ffb_device >= 0) {
+    const FfbParams& f = m.ffb;
+    o << "\n[ffb]\ndevice = " << m.ffb_device << "\ngain = " << f.gain << "\nmax_torque_N_m = " << f.max_torque
+      << "\nlimiter_knee = " << f.limiter_knee << "\ndamping_N_m_s_per_rad = " << f.damping
+      << "\nmin_torque_N_m = " << f.min_torque << "\ncentring_N_m_per_rad = " << f.centring
+      << "\ncentring_speed_m_per_s = " << f.centring_speed << "\nfilter_hz = " << f.filter_hz << "\n";
+  }
+  std::ofstream out(path);
+  out << o.str();
+  if (!out) throw InputError(Error{path, 0, "", "cannot write file"});
 }
 
 }  // namespace apex

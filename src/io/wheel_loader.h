@@ -8,5 +8,8 @@
 namespace apex {
 
 WheelMapping load_wheel_mapping(const std::string& path);
+/// Writes a mapping in the same schema (load_wheel_mapping reads back the same values). Throws InputError when the
+/// file cannot be written.
+void save_wheel_mapping(const WheelMapping& m, const std::string& path);
 
 }  // namespace apex

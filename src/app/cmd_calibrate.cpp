@@ -1,0 +1,101 @@
+// apex calibrate: the interactive wheel calibration in the terminal (centre, both locks, each pedal), writing the
+// wheel file. The window's version (issue 6) runs the same steps through input/calibrate.h.
+#include <CLI/CLI.hpp>
+#include <SDL.h>
+
+#include <cstdio>
+#include <iostream>
+#include <memory>
+
+#include "app/commands.h"
+#include "app/paths.h"
+#include "core/error.h"
+#include "core/units.h"
+#include "input/calibrate.h"
+#include "io/wheel_loader.h"
+
+namespace apex {
+namespace {
+
+struct CalibrateOptions {
+  std::string device, from, out;
+  double rotation_deg = 0.0;
+  double wait_s = 10.0;
+};
+
+class TerminalPrompter final : public CalibrationPrompter {
+ public:
+  bool confirm(const std::string& instruction, bool optional) override {
+    std::printf("%s\n  [Enter]%s > ", instruction.c_str(), optional ? " or s [Enter] to skip" : "");
+    std::fflush(stdout);
+    std::string line;
+    if (!std::getline(std::cin, line)) throw InputError(Error{"", 0, "calibrate", "input ended before calibration finished"});
+    return !(optional && (line == "s" || line == "S"));
+  }
+};
+
+int run(const CalibrateOptions& o) {
+  const std::string from = o.from.empty() ? data_path("params/input/wheel.toml") : o.from;
+  const std::string out = o.out.empty() ? data_path("params/input/wheel.toml") : o.out;
+  WheelMapping base = load_wheel_mapping(from);
+  if (o.rotation_deg > 0.0) base.steering.rotation = units::deg_to_rad(o.rotation_deg);
+  if (SDL_Init(SDL_INIT_JOYSTICK | SDL_INIT_EVENTS) != 0) {
+    throw InputError(Error{"", 0, "calibrate", std::string("SDL joystick subsystem: ") + SDL_GetError()});
+  }
+  SDL_Joystick* js = nullptr;
+  for (int tries = 0; !js && tries <= static_cast<int>(o.wait_s * 10); ++tries) {
+    SDL_JoystickUpdate();
+    for (int i = 0; i < SDL_NumJoysticks() && !js; ++i) {
+      const char* n = SDL_JoystickNameForIndex(i);
+      if (o.device.empty() || (n && std::string(n).find(o.device) != std::string::npos)) js = SDL_JoystickOpen(i);
+    }
+    if (!js) SDL_Delay(100);
+  }
+  if (!js) {
+    SDL_Quit();
+    throw InputError(Error{"", 0, "--device", o.device.empty() ? "no joystick or wheel is connected"
+                                                               : "no joystick matches \"" + o.device + "\""});
+  }
+  const std::string name = SDL_JoystickName(js) ? SDL_JoystickName(js) : "";
+  std::printf("calibrating %s (%d axes, %d buttons); buttons and force feedback are kept from %s\n", name.c_str(),
+              SDL_JoystickNumAxes(js), SDL_JoystickNumButtons(js), from.c_str());
+  TerminalPrompter prompter;
+  const auto read = [js] {
+    SDL_JoystickUpdate();
+    std::vector<double> a;
+    for (int i = 0; i < SDL_JoystickNumAxes(js); ++i) a.push_back(SDL_JoystickGetAxis(js, i));
+    return a;
+  };
+  WheelMapping m;
+  try {
+    m = calibrate_wheel(prompter, read, name, base);
+  } catch (...) {
+    SDL_JoystickClose(js);
+    SDL_Quit();
+    throw;
+  }
+  SDL_JoystickClose(js);
+  SDL_Quit();
+  save_wheel_mapping(m, out);
+  std::printf("steering axis %d (left %.0f, centre %.0f, right %.0f, %.0f deg lock to lock); throttle axis %d, "
+              "brake axis %d%s\nwrote %s\n", m.steering.axis, m.steering.left, m.steering.center, m.steering.right,
+              units::rad_to_deg(m.steering.rotation), m.throttle.axis, m.brake.axis,
+              m.clutch.present ? (", clutch axis " + std::to_string(m.clutch.axis)).c_str() : ", no clutch", out.c_str());
+  return 0;
+}
+
+}  // namespace
+
+Command add_calibrate_command(CLI::App& app) {
+  auto o = std::make_shared<CalibrateOptions>();
+  CLI::App* cmd = app.add_subcommand("calibrate", "interactive steering wheel and pedal calibration (terminal)");
+  cmd->add_option("--device", o->device, "substring of the joystick's name (default: the first joystick)");
+  cmd->add_option("--from", o->from, "wheel file whose buttons and force feedback are kept (default params/input/wheel.toml)");
+  cmd->add_option("--out", o->out, "wheel file to write (default params/input/wheel.toml)");
+  cmd->add_option("--rotation-deg", o->rotation_deg, "the wheel's lock-to-lock rotation (default: from --from)")
+      ->check(CLI::Range(90.0, 3600.0));
+  cmd->add_option("--wait-s", o->wait_s, "how long to wait for the device to appear")->check(CLI::Range(0.0, 600.0));
+  return [o] { return run(*o); };
+}
+
+}  // namespace apex
