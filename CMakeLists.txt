@@ -33,6 +33,7 @@ find_package(tomlplusplus CONFIG REQUIRED)
 find_package(CLI11 CONFIG REQUIRED)
 find_package(assimp CONFIG REQUIRED)
 find_package(SDL2 CONFIG REQUIRED)
+find_package(OpenAL REQUIRED)
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 
 add_subdirectory(src)

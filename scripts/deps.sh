@@ -5,7 +5,7 @@ APEX_PACKAGES=(build-essential cmake pkg-config git
   libode-dev libeigen3-dev libtomlplusplus-dev libcli11-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   libassimp-dev libstb-dev
-  libsdl2-dev)
+  libsdl2-dev libopenal-dev)
 missing=()
 for p in "${APEX_PACKAGES[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

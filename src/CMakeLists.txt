@@ -65,6 +65,14 @@ add_library(apex_input STATIC
 target_include_directories(apex_input PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(apex_input PUBLIC apex_sim PRIVATE SDL2::SDL2)
 
+# Car sound through OpenAL (synthesised loops; a silent device when there is no sound card).
+add_library(apex_audio STATIC
+  audio/synth.cpp
+  audio/car_audio.cpp
+)
+target_include_directories(apex_audio PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(apex_audio PUBLIC apex_sim PRIVATE OpenAL::OpenAL)
+
 # The one binary. Headless verbs only link the libraries above (no SDL, GL, OpenAL).
 add_executable(apex
   app/main.cpp
