@@ -83,9 +83,10 @@ add_executable(apex
   app/cmd_track.cpp
   app/track_options.cpp
   app/cmd_calibrate.cpp
+  app/cmd_sound.cpp
   app/cmd_bench_stability.cpp
   app/paths.cpp
   app/sim_options.cpp
 )
-target_link_libraries(apex PRIVATE apex_assets apex_input apex_io CLI11::CLI11 SDL2::SDL2)
+target_link_libraries(apex PRIVATE apex_assets apex_audio apex_input apex_io CLI11::CLI11 SDL2::SDL2)
 target_compile_definitions(apex PRIVATE APEX_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

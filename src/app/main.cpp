@@ -18,6 +18,7 @@ int main(int argc, char** argv) {
       {"bench", apex::add_bench_command(app)},
       {"track", apex::add_track_command(app)},
       {"calibrate", apex::add_calibrate_command(app)},
+      {"sound", apex::add_sound_command(app)},
   };
   try {
     app.parse(argc, argv);

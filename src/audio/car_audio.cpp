@@ -111,6 +111,7 @@ CarAudio::CarAudio(AudioDevice& device, const CarAudioSettings& s, const CarPara
   m.redline_rpm = units::rad_per_s_to_rpm(car.engine.redline_speed);
   if (m.silent) return;
   alDistanceModel(AL_INVERSE_DISTANCE_CLAMPED);
+  alListenerf(AL_GAIN, 0.8f);  // headroom: engine, four skids and wind together stay below full scale
   m.buffers = {make_buffer(audio::engine_loop(0.6)), make_buffer(audio::engine_loop(1.6)),
                make_buffer(audio::noise_loop(1400.0, 4.0, 12345u)), make_buffer(audio::horn_loop(440.0, 554.0)),
                make_buffer(audio::noise_loop(250.0, 0.7, 777u))};
