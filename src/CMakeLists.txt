@@ -27,6 +27,7 @@ add_library(apex_sim STATIC
   sim/lap.cpp
   sim/force_feedback.cpp
   sim/wheel_mapping.cpp
+  sim/keyboard_driver.cpp
   sim/study_car.cpp
   sim/stability_metrics.cpp
   sim/stability.cpp
@@ -43,6 +44,7 @@ add_library(apex_io STATIC
   io/surfaces_loader.cpp
   io/track_sidecar.cpp
   io/wheel_loader.cpp
+  io/keyboard_loader.cpp
   io/stability_thresholds.cpp
 )
 target_include_directories(apex_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -37,3 +37,4 @@ target_link_libraries(test_audio PRIVATE apex_audio)
 # apex sound renders a launch into a complete WAV (RIFF header + 48 kHz stereo int16 for the whole run).
 add_test(NAME Audio.SoundVerbWritesAWav COMMAND sh -c "$<TARGET_FILE:apex> sound --launch-s 1.5 --stop-s 0.5 --out sound_test.wav && test $(stat -c %s sound_test.wav) -eq $((44 + 2 * 48000 * 4))")
 set_tests_properties(Audio.SoundVerbWritesAWav PROPERTIES LABELS audio TIMEOUT 60)
+apex_test(test_keyboard input test_keyboard.cpp)

@@ -9,6 +9,7 @@
 #include "input/calibrate.h"
 #include "input/haptic.h"
 #include "input/sdl_wheel.h"
+#include "io/keyboard_loader.h"
 #include "io/wheel_loader.h"
 #include "vehicle/steering.h"
 #include "support.h"
@@ -211,6 +212,15 @@ TEST_F(SdlJoysticks, CalibrationFindsTheAxesAndRangesAndTheFileReadsBack) {
   } idle;
   EXPECT_THROW(calibrate_wheel(idle, read, "Virtual Wheel", base), InputError);
   SDL_JoystickClose(js);
+}
+
+TEST_F(SdlJoysticks, EveryShippedKeyNameIsAnSdlKey) {
+  // The window resolves keyboard.toml's names with SDL_GetKeyFromName; every shipped one must exist.
+  const KeyBindings b = load_key_bindings(source_path("params/input/keyboard.toml"));
+  for (int a = 0; a < kNumKeyActions; ++a) {
+    ASSERT_FALSE(b.keys[a].empty()) << kKeyActionNames[a];
+    for (const std::string& k : b.keys[a]) EXPECT_NE(SDL_GetKeyFromName(k.c_str()), SDLK_UNKNOWN) << k;
+  }
 }
 
 class FakeHaptic final : public HapticDevice {
