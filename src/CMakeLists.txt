@@ -25,6 +25,7 @@ add_library(apex_sim STATIC
   sim/driver_model.cpp
   sim/demo.cpp
   sim/lap.cpp
+  sim/maneuver.cpp
   sim/study_car.cpp
   sim/stability_metrics.cpp
   sim/stability.cpp
@@ -41,6 +42,8 @@ add_library(apex_io STATIC
   io/surfaces_loader.cpp
   io/track_sidecar.cpp
   io/stability_thresholds.cpp
+  io/solver_text.cpp
+  io/scenario_loader.cpp
 )
 target_include_directories(apex_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(apex_io PUBLIC apex_sim tomlplusplus::tomlplusplus)
@@ -65,6 +68,7 @@ add_executable(apex
   app/cmd_bench_stability.cpp
   app/paths.cpp
   app/sim_options.cpp
+  app/scenario_run.cpp
 )
 target_link_libraries(apex PRIVATE apex_assets apex_io CLI11::CLI11)
 target_compile_definitions(apex PRIVATE APEX_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -4,10 +4,12 @@
 
 #include <atomic>
 #include <csignal>
+#include <filesystem>
 #include <cstdio>
 #include <memory>
 
 #include "app/commands.h"
+#include "app/scenario_run.h"
 #include "app/sim_options.h"
 #include "app/track_options.h"
 #include "core/error.h"
@@ -24,6 +26,7 @@ std::atomic<bool> g_interrupted{false};
 extern "C" void on_sigint(int) { g_interrupted = true; }
 
 struct RunOptions {
+  std::string scenario;
   SimOptions sim;
   TrackOptions track;
   std::string ground = "flat";
@@ -43,7 +46,35 @@ int parse_gear(const std::string& g) {
   throw InputError(Error{"", 0, "--gear", "expected N, R or 1..9, got \"" + g + "\""});
 }
 
+// `apex run SCENARIO.toml`: the scenario's maneuver, its headline results and telemetry.
+int run_scenario_file(const RunOptions& o) {
+  const Scenario sc = load_scenario(o.scenario);
+  const CarParams car = load_car(scenario_car_path(sc));
+  const std::string csv = !o.out.empty()                ? o.out
+                          : !sc.telemetry_csv.empty() ? sc.telemetry_csv
+                                                      : std::filesystem::path(o.scenario).stem().string() + ".csv";
+  g_interrupted = false;
+  auto old = std::signal(SIGINT, on_sigint);
+  const ScenarioRun r = run_scenario(sc, car, csv, [] { return g_interrupted.load(); });
+  std::signal(SIGINT, old);
+  std::printf("%s: %s, car %s on %s, %.0f Hz x %d substeps, %s\n", sc.name.c_str(),
+              maneuver_name(sc.maneuver.kind), car.name.c_str(), r.where.c_str(), sc.settings.rate_hz,
+              sc.settings.substeps, sc.solver_text.c_str());
+  print_metrics(stdout, r.result);
+  std::printf("telemetry: %s (%zu rows)\n", csv.c_str(), r.telemetry_rows);
+  if (g_interrupted) {
+    std::fprintf(stderr, "interrupted; telemetry closed after %zu complete rows\n", r.telemetry_rows);
+    return 130;
+  }
+  if (!r.result.ok) {
+    std::fprintf(stderr, "apex run: %s: %s\n", sc.name.c_str(), r.result.message.c_str());
+    return 1;
+  }
+  return 0;
+}
+
 int run(const RunOptions& o) {
+  if (!o.scenario.empty()) return run_scenario_file(o);
   const CarParams car = load_car(o.sim.car);
   const GroundMesh ground = o.track.file.empty() ? make_ground(o.ground) : o.track.load().track.ground;
   const std::string where = o.track.file.empty() ? o.ground : ground.name;
@@ -112,6 +143,8 @@ int run(const RunOptions& o) {
 Command add_run_command(CLI::App& app) {
   auto o = std::make_shared<RunOptions>();
   CLI::App* cmd = app.add_subcommand("run", "headless run on a built-in ground or a mesh track, writing telemetry CSV");
+  cmd->add_option("scenario", o->scenario,
+                  "scenario file (TOML, scenarios/; docs/scenarios.md): car, ground, rate, maneuver, telemetry");
   o->sim.add_to(*cmd);
   cmd->add_option("--ground", o->ground, "built-in ground: flat, slope5, slope15, skidpad or dragstrip")
       ->capture_default_str();

@@ -16,24 +16,6 @@ void SimOptions::add_to(CLI::App& cmd) {
       ->capture_default_str();
 }
 
-SolverSettings parse_solver(const std::string& text, const std::string& option) {
-  SolverSettings s;
-  if (text == "world") {
-    s.solver = Solver::kWorldStep;
-  } else if (text.rfind("quick:", 0) == 0) {
-    s.solver = Solver::kQuickStep;
-    try {
-      s.iterations = std::stoi(text.substr(6));
-    } catch (...) {
-      s.iterations = 0;
-    }
-    if (s.iterations < 1) throw InputError(Error{"", 0, option, "iterations must be a positive integer"});
-  } else {
-    throw InputError(Error{"", 0, option, "expected quick:ITERATIONS or world, got \"" + text + "\""});
-  }
-  return s;
-}
-
 SimSettings SimOptions::settings() const {
   SimSettings s;
   s.rate_hz = hz;

@@ -2,6 +2,7 @@
 #pragma once
 #include <string>
 
+#include "io/solver_text.h"  // parse_solver
 #include "sim/simulation.h"
 
 namespace CLI {
@@ -9,9 +10,6 @@ class App;
 }
 
 namespace apex {
-
-/// "quick:ITERATIONS" (ODE QuickStep) or "world" (dWorldStep); throws InputError naming `option` otherwise.
-SolverSettings parse_solver(const std::string& text, const std::string& option = "--solver");
 
 struct SimOptions {
   std::string car;

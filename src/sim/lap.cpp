@@ -69,7 +69,7 @@ double SpeedProfile::at(double s) const {
 
 double SpeedProfile::min_speed() const { return v_.empty() ? 0.0 : *std::min_element(v_.begin(), v_.end()); }
 
-LapResult run_lap(Simulation& sim, const LapSettings& set) {
+LapResult run_lap(Simulation& sim, const LapSettings& set, const LapObserver& observe) {
   LapResult r;
   const GroundMesh& g = sim.ground();
   if (g.path.size() < 3 || !g.path_closed) {
@@ -83,7 +83,7 @@ LapResult run_lap(Simulation& sim, const LapSettings& set) {
   const double lap = driver.path_length();
   const auto xy = [](const SimSnapshot& s) { return Vec2(s.chassis.position.x(), s.chassis.position.y()); };
   double prev = driver.progress(xy(sim.snapshot())), travelled = 0.0, sum_sq = 0.0;
-  const double start = prev;
+  const double start = prev, t0 = sim.snapshot().time;
   long n = 0;
   while (travelled < lap) {
     const SimSnapshot& s = sim.snapshot();
@@ -101,6 +101,10 @@ LapResult run_lap(Simulation& sim, const LapSettings& set) {
       return r;
     }
     const SimSnapshot& sn = sim.snapshot();
+    if (observe && !observe(sn)) {
+      r.message = "interrupted";
+      return r;
+    }
     const double p = driver.progress(xy(sn));
     double d = p - prev;
     if (d < -0.5 * lap) d += lap;
@@ -125,13 +129,13 @@ LapResult run_lap(Simulation& sim, const LapSettings& set) {
       off = true;
     }
     r.off_road_steps += off;
-    if (sn.time > set.time_limit) {
+    if (sn.time - t0 > set.time_limit) {
       r.message = "no lap in " + std::to_string(static_cast<int>(set.time_limit)) + " s";
       return r;
     }
   }
   r.completed = true;
-  r.lap_time = sim.snapshot().time;
+  r.lap_time = sim.snapshot().time - t0;
   r.distance = travelled;
   r.rms_deviation = n ? std::sqrt(sum_sq / n) : 0.0;
   return r;

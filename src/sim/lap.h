@@ -2,6 +2,7 @@
 // speed profile from the path's curvature (lateral, braking and drive limits), measuring lap time, path deviation
 // and whether the tires stayed on road surfaces.
 #pragma once
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -50,7 +51,11 @@ struct LapResult {
   double off_road_at = 0.0;      ///< [m] path position where it first happened
 };
 
-/// Drives one lap of the ground's closed path (ground.path) from the car's current position at rest.
-LapResult run_lap(Simulation& sim, const LapSettings& settings = {});
+/// Called after every step of a lap; returning false stops the lap (LapResult::message "interrupted").
+using LapObserver = std::function<bool(const SimSnapshot&)>;
+
+/// Drives one lap of the ground's closed path (ground.path) from the car's current position (at rest, or
+/// moving: a flying lap after an out-lap). lap_time counts from the call.
+LapResult run_lap(Simulation& sim, const LapSettings& settings = {}, const LapObserver& observe = {});
 
 }  // namespace apex

@@ -1,0 +1,60 @@
+#include "app/scenario_run.h"
+
+#include <memory>
+
+#include "app/paths.h"
+#include "app/track_options.h"
+#include "io/car_loader.h"
+#include "io/telemetry_csv.h"
+
+namespace apex {
+
+std::string scenario_car_path(const Scenario& sc) { return sc.car.empty() ? default_car_path() : sc.car; }
+
+GroundMesh scenario_ground(const Scenario& sc, std::string& where) {
+  const ManeuverKind k = sc.maneuver.kind;
+  std::string track = sc.track;
+  if (track.empty() && sc.ground.empty() && k == ManeuverKind::kFlyingLap) track = default_track_path();
+  if (!track.empty()) {
+    TrackOptions t;
+    t.file = track;
+    t.area = sc.area;
+    GroundMesh g = t.load().track.ground;
+    where = g.name;
+    return g;
+  }
+  std::string name = sc.ground.empty() ? default_ground_for(k) : sc.ground;
+  if (name.empty()) name = "flat";
+  GroundMesh g = make_ground(name);
+  place_for_maneuver(k, g);
+  where = name;
+  return g;
+}
+
+ScenarioRun run_scenario(const Scenario& sc, const CarParams& car, const std::string& csv_path,
+                         const StopRequest& stop, const StepObserver& extra) {
+  ScenarioRun out;
+  const GroundMesh ground = scenario_ground(sc, out.where);
+  Simulation sim(car, ground, sc.settings);
+  std::unique_ptr<TelemetryCsv> csv;
+  if (!csv_path.empty()) csv = std::make_unique<TelemetryCsv>(csv_path);
+  const StepObserver observe = [&](const SimSnapshot& s) {
+    if (csv) csv->write(s);
+    if (extra) extra(s);
+  };
+  out.result = run_maneuver(sim, sc.maneuver, observe, stop);
+  if (csv) {
+    csv->close();
+    out.telemetry_rows = csv->rows();
+  }
+  return out;
+}
+
+void print_metrics(std::FILE* f, const ManeuverResult& r) {
+  for (const Metric& m : r.metrics) {
+    std::string dots(std::max<int>(2, 52 - static_cast<int>(m.name.size())), '.');
+    std::fprintf(f, "  %s %s %10.4g %s\n", m.name.c_str(), dots.c_str(), m.value, m.unit.c_str());
+  }
+}
+
+}  // namespace apex

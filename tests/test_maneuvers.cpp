@@ -1,0 +1,226 @@
+// The test maneuvers (sim/maneuver) and scenario files (io/scenario_loader): each controller does what it says,
+// and each headline result is plausible against a closed form or the published C5 figure, with the tolerance and
+// the physics it checks written next to it.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+
+#include "io/scenario_loader.h"
+#include "sim/maneuver.h"
+#include "support.h"
+
+namespace apex {
+namespace {
+
+using test::g0;
+
+struct Outcome {
+  ManeuverResult r;
+  std::vector<SimSnapshot> snaps;
+};
+
+Outcome run(const ManeuverSpec& m, double hz = 250.0, bool keep = false) {
+  GroundMesh g = make_ground(default_ground_for(m.kind));
+  place_for_maneuver(m.kind, g);
+  Simulation sim(test::c5(), g, test::at_rate(hz));
+  Outcome out;
+  out.r = run_maneuver(sim, m, [&](const SimSnapshot& s) {
+    if (keep) out.snaps.push_back(s);
+  });
+  EXPECT_TRUE(out.r.ok) << out.r.message;
+  return out;
+}
+
+ManeuverSpec spec(ManeuverKind k) {
+  ManeuverSpec m;
+  m.kind = k;
+  return m;
+}
+
+/// A constant-speed steering maneuver at v [m/s] with road-wheel steer [rad] (step size or sine amplitude).
+ManeuverSpec steering(ManeuverKind k, double v, double steer, double duration) {
+  ManeuverSpec m = spec(k);
+  m.initial_speed = v;
+  m.steer = steer;
+  m.duration = duration;
+  return m;
+}
+
+// ISO 4138 constant radius: the driver holds the 40 m circle (within 0.3 m up to 0.6 g, and never more than 1 m
+// off before the test ends at the limit), the steer at 0 g is the Ackermann angle L/R (kinematics), and the car
+// understeers mildly (front roll stiffness 25 kN m/rad vs 10 rear): 0.2..3 deg/g.
+TEST(Maneuver, SteadyStateCircleHoldsTheRadiusAndGivesTheUndersteerGradient) {
+  ManeuverSpec m = spec(ManeuverKind::kSteadyStateCircle);
+  m.radius = 40.0;
+  m.initial_speed = 4.0;
+  m.speed_ramp = 0.5;
+  const Outcome r = run(m, 250.0, true);
+  const Vec2 centre(-400.0, 40.0);
+  double dev_linear = 0.0, dev_all = 0.0, ay_f = 0.0;
+  for (const SimSnapshot& s : r.snaps) {
+    if (s.speed < 3.9) continue;
+    ay_f += (s.accel_body.y() - ay_f) * 0.01;
+    const double d = std::fabs((Vec2(s.chassis.position.x(), s.chassis.position.y()) - centre).norm() - 40.0);
+    dev_all = std::max(dev_all, d);
+    if (ay_f < 0.6 * g0) dev_linear = std::max(dev_linear, d);
+  }
+  EXPECT_LT(dev_linear, 0.3);
+  EXPECT_LT(dev_all, 1.05);
+  EXPECT_GT(r.r.value("max lateral accel"), 0.65);
+  EXPECT_NEAR(r.r.value("steer at 0 g (fit)"), r.r.value("Ackermann angle L/R"), 0.3);
+  EXPECT_GT(r.r.value("understeer gradient"), 0.2);
+  EXPECT_LT(r.r.value("understeer gradient"), 3.0);
+  EXPECT_GT(r.r.understeer_curve.size(), 50u);
+}
+
+// ISO 7401 step steer: the input is a step (zero before, a linear ramp over steer_time, then constant to the
+// end), the steady yaw-rate gain matches the linear bicycle model r/delta = v / (L + K v^2) with the understeer
+// gradient K measured on the circle (15 %), and the response is that of a damped car (90 % in 0.05..0.5 s,
+// overshoot under 30 %).
+TEST(Maneuver, StepSteerInputIsAStepAndTheGainMatchesTheBicycleModel) {
+  ManeuverSpec m = steering(ManeuverKind::kStepSteer, 80.0 / 3.6, 0.02, 3.0);
+  m.steer_time = 0.1;
+  const Outcome r = run(m, 250.0, true);
+  // The step starts after the 2 s roll-in; find it.
+  size_t i0 = 0;
+  while (i0 < r.snaps.size() && r.snaps[i0].inputs.steer_angle == 0.0) ++i0;
+  ASSERT_LT(i0, r.snaps.size());
+  const double t0 = r.snaps[i0].time - 2.0 / 250.0;  // the maneuver started one step before the first non-zero steer
+  for (size_t i = i0; i < r.snaps.size(); ++i) {
+    const double t = r.snaps[i].time - t0, want = 0.02 * std::min(1.0, (t - 1.0 / 250.0) / 0.1);
+    ASSERT_NEAR(r.snaps[i].inputs.steer_angle, want, 1e-9) << "t = " << t;
+  }
+  for (size_t i = 0; i < i0; ++i) ASSERT_EQ(r.snaps[i].inputs.steer_angle, 0.0);
+
+  ManeuverSpec c = spec(ManeuverKind::kSteadyStateCircle);
+  c.initial_speed = 4.0;
+  c.speed_ramp = 0.5;
+  const double K = units::deg_to_rad(run(c).r.value("understeer gradient")) / g0;  // [rad/(m/s^2)]
+  const double v = m.initial_speed, L = test::c5().wheelbase;
+  EXPECT_NEAR(r.r.value("yaw-rate gain"), v / (L + K * v * v), 0.15 * v / (L + K * v * v));
+  EXPECT_GT(r.r.value("yaw-rate response time (50 % steer to 90 %)"), 0.05);
+  EXPECT_LT(r.r.value("yaw-rate response time (50 % steer to 90 %)"), 0.5);
+  EXPECT_GE(r.r.value("yaw-rate overshoot"), 0.0);
+  EXPECT_LT(r.r.value("yaw-rate overshoot"), 30.0);
+}
+
+// Sine steer at 0.5 Hz, well below the yaw natural frequency: the yaw-rate gain is near the steady gain of the
+// step (20 %), and the yaw rate lags the steer by a small positive phase (0..45 deg).
+TEST(Maneuver, SineSteerAtLowFrequencyIsNearSteadyState) {
+  ManeuverSpec m = steering(ManeuverKind::kSineSteer, 80.0 / 3.6, 0.015, 0.0);
+  m.frequency = 0.5;
+  m.cycles = 3;
+  const ManeuverResult sine = run(m).r;
+  const double gain = sine.value("yaw-rate gain");
+  const double steady = run(steering(ManeuverKind::kStepSteer, m.initial_speed, 0.015, 3.0)).r.value("yaw-rate gain");
+  EXPECT_NEAR(gain, steady, 0.2 * steady);
+  const double lag = sine.value("yaw-rate phase lag");
+  EXPECT_GT(lag, 0.0);
+  EXPECT_LT(lag, 45.0);
+}
+
+// Straight line against the published C5 (corvette_c5.md): 0-60 mph 4.8 s (road tests use a one-foot rollout),
+// quarter mile 13.3 s @ 108 mph; within 15 % (the car has no launch control; the driver backs off at wheelspin).
+// Braking from 60 mph: 35.4 m published, within 15 %; and distance = v^2 / (2 mean decel) by definition.
+TEST(Maneuver, StraightLineNearThePublishedFigures) {
+  const ManeuverResult a = run(spec(ManeuverKind::kAcceleration)).r;
+  EXPECT_NEAR(a.value("0-60 mph (1 ft rollout)"), 4.8, 0.15 * 4.8);
+  EXPECT_NEAR(a.value("quarter mile"), 13.3, 0.15 * 13.3);
+  EXPECT_NEAR(a.value("quarter mile trap speed"), 108.0, 0.15 * 108.0);
+  EXPECT_LT(a.value("0-60 mph"), a.value("0-100 km/h"));  // 60 mph = 96.6 km/h
+  ManeuverSpec b = spec(ManeuverKind::kBraking);
+  b.initial_speed = 26.8224;
+  const ManeuverResult br = run(b).r;
+  EXPECT_NEAR(br.value("stopping distance"), 35.4, 0.15 * 35.4);
+  const double v0 = br.value("initial speed") / 3.6;
+  EXPECT_NEAR(br.value("mean deceleration") * g0, v0 * v0 / (2 * br.value("stopping distance")), 1e-6);
+  EXPECT_LT(br.value("peak deceleration"), 1.3);  // the tires' friction (about 1.1) bounds it
+}
+
+// Coast-down in neutral: the simulated time from 120 to 60 km/h matches the closed form of rolling resistance
+// (Crr x static load) plus drag (0.5 rho Cd A v^2) on the mass with the wheels' spin inertia, within 3 %.
+TEST(Maneuver, CoastDownMatchesTheClosedForm) {
+  ManeuverSpec m = spec(ManeuverKind::kCoastDown);
+  m.initial_speed = 120.0 / 3.6;
+  m.final_speed = 60.0 / 3.6;
+  const ManeuverResult r = run(m, 120.0).r;
+  EXPECT_NEAR(r.value("coast-down time"), r.value("coast-down time, closed form"),
+              0.03 * r.value("coast-down time, closed form"));
+}
+
+// Top speed: power-limited in 5th near 280 km/h published (172-175 mph); within 10 %.
+TEST(Maneuver, TopSpeedNearThePublishedFigure) {
+  const ManeuverResult r = run(spec(ManeuverKind::kTopSpeed), 120.0).r;
+  EXPECT_NEAR(r.value("top speed"), 280.0, 28.0);
+}
+
+// Double lane change at 80 km/h: the driver follows the ISO 3888-1 path within 1 m and keeps the speed (5 %).
+TEST(Maneuver, DoubleLaneChangeFollowsThePath) {
+  ManeuverSpec m = spec(ManeuverKind::kDoubleLaneChange);
+  m.initial_speed = 80.0 / 3.6;
+  const ManeuverResult r = run(m).r;
+  EXPECT_LT(r.value("max path deviation"), 1.0);
+  EXPECT_NEAR(r.value("exit speed"), 80.0, 4.0);
+  EXPECT_GT(r.value("peak lateral accel"), 0.3);
+}
+
+// Lift-off: steady state before the lift is the asked lateral acceleration (3 %) and yaw rate v / R (3 %); the
+// throttle is then zero for the rest of the run.
+TEST(Maneuver, LiftOffStartsFromTheAskedSteadyState) {
+  ManeuverSpec m = spec(ManeuverKind::kLiftOff);
+  m.radius = 40.0;
+  m.lateral_accel = 0.5 * g0;
+  const Outcome r = run(m, 250.0, true);
+  const double v = r.r.value("speed at lift-off") / 3.6;
+  EXPECT_NEAR(r.r.value("lateral accel at lift-off"), 0.5, 0.015);
+  EXPECT_NEAR(units::deg_to_rad(r.r.value("yaw rate at lift-off")), v / 40.0, 0.03 * v / 40.0);
+  const int last = static_cast<int>(r.snaps.size()) - 1;
+  for (int i = last; i > last - static_cast<int>(2.0 * 250) + 5; --i) ASSERT_EQ(r.snaps[i].inputs.throttle, 0.0);
+}
+
+// Every shipped scenario file loads.
+TEST(Scenario, ShippedFilesLoad) {
+  int n = 0;
+  for (const auto& e : std::filesystem::directory_iterator(test::source_path("scenarios"))) {
+    if (e.path().extension() != ".toml" || e.path().stem().string().find("keyframes") != std::string::npos) continue;
+    EXPECT_NO_THROW(load_scenario(e.path().string())) << e.path();
+    ++n;
+  }
+  EXPECT_GE(n, 10);
+}
+
+std::string write_tmp(const std::string& name, const std::string& text) {
+  const std::string p = (std::filesystem::temp_directory_path() / name).string();
+  std::ofstream(p) << text;
+  return p;
+}
+
+std::string error_of(const std::string& path) {
+  try {
+    load_scenario(path);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(Scenario, BadFilesGiveFileLineKeyMessage) {
+  std::string p = write_tmp("apex_sc1.toml", "[maneuver]\ntype = \"braking\"\ninitial_speed_km_per_h = 100\nradius_m = 3\n");
+  EXPECT_EQ(error_of(p), p + ":4: maneuver.radius_m: unknown key");
+  p = write_tmp("apex_sc2.toml", "[maneuver]\ntype = \"brake\"\n");
+  EXPECT_NE(error_of(p).find(p + ":2: maneuver.type: must be one of"), std::string::npos) << error_of(p);
+  p = write_tmp("apex_sc3.toml", "[maneuver]\ntype = \"braking\"\n");
+  EXPECT_EQ(error_of(p), p + ":1: maneuver.initial_speed_km_per_h: missing required key");
+  p = write_tmp("apex_sc4.toml", "ground = \"moon\"\n[maneuver]\ntype = \"top_speed\"\n");
+  EXPECT_NE(error_of(p).find(p + ":1: ground: must be one of"), std::string::npos) << error_of(p);
+  p = write_tmp("apex_sc5.toml", "[sim]\nsolver = \"fast\"\n[maneuver]\ntype = \"top_speed\"\n");
+  EXPECT_EQ(error_of(p), p + ":2: sim.solver: expected quick:ITERATIONS or world, got \"fast\"");
+  p = write_tmp("apex_sc6.toml",
+                "[maneuver]\ntype = \"coast_down\"\ninitial_speed_km_per_h = 50\nfinal_speed_km_per_h = 80\n");
+  EXPECT_EQ(error_of(p), p + ":4: maneuver.final_speed_km_per_h: must be below the initial speed");
+}
+
+}  // namespace
+}  // namespace apex
