@@ -26,6 +26,7 @@ add_library(apex_sim STATIC
   sim/demo.cpp
   sim/lap.cpp
   sim/maneuver.cpp
+  sim/weight_transfer.cpp
   sim/study_car.cpp
   sim/stability_metrics.cpp
   sim/stability.cpp
@@ -69,6 +70,7 @@ add_executable(apex
   app/paths.cpp
   app/sim_options.cpp
   app/scenario_run.cpp
+  app/weight_transfer_report.cpp
 )
 target_link_libraries(apex PRIVATE apex_assets apex_io CLI11::CLI11)
 target_compile_definitions(apex PRIVATE APEX_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

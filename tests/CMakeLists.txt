@@ -29,3 +29,4 @@ add_test(NAME Architecture.ModuleFences COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/chec
 set_tests_properties(Architecture.ModuleFences PROPERTIES LABELS unit)
 apex_test(test_lap scenario test_lap.cpp)
 apex_test(test_maneuvers scenario test_maneuvers.cpp)
+apex_test(test_weight_transfer scenario test_weight_transfer.cpp)

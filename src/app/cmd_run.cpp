@@ -10,6 +10,7 @@
 
 #include "app/commands.h"
 #include "app/scenario_run.h"
+#include "app/weight_transfer_report.h"
 #include "app/sim_options.h"
 #include "app/track_options.h"
 #include "core/error.h"
@@ -26,7 +27,7 @@ std::atomic<bool> g_interrupted{false};
 extern "C" void on_sigint(int) { g_interrupted = true; }
 
 struct RunOptions {
-  std::string scenario;
+  std::string scenario, analyze;
   SimOptions sim;
   TrackOptions track;
   std::string ground = "flat";
@@ -55,12 +56,16 @@ int run_scenario_file(const RunOptions& o) {
                                                       : std::filesystem::path(o.scenario).stem().string() + ".csv";
   g_interrupted = false;
   auto old = std::signal(SIGINT, on_sigint);
-  const ScenarioRun r = run_scenario(sc, car, csv, [] { return g_interrupted.load(); });
+  WeightTransferRecorder wt(car);
+  StepObserver extra;
+  if (o.analyze == "weight-transfer") extra = [&wt](const SimSnapshot& s) { wt.record(s); };
+  const ScenarioRun r = run_scenario(sc, car, csv, [] { return g_interrupted.load(); }, extra);
   std::signal(SIGINT, old);
   std::printf("%s: %s, car %s on %s, %.0f Hz x %d substeps, %s\n", sc.name.c_str(),
               maneuver_name(sc.maneuver.kind), car.name.c_str(), r.where.c_str(), sc.settings.rate_hz,
               sc.settings.substeps, sc.solver_text.c_str());
   print_metrics(stdout, r.result);
+  if (extra) print_weight_transfer(stdout, wt);
   std::printf("telemetry: %s (%zu rows)\n", csv.c_str(), r.telemetry_rows);
   if (g_interrupted) {
     std::fprintf(stderr, "interrupted; telemetry closed after %zu complete rows\n", r.telemetry_rows);
@@ -145,6 +150,9 @@ Command add_run_command(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand("run", "headless run on a built-in ground or a mesh track, writing telemetry CSV");
   cmd->add_option("scenario", o->scenario,
                   "scenario file (TOML, scenarios/; docs/scenarios.md): car, ground, rate, maneuver, telemetry");
+  cmd->add_option("--analyze", o->analyze,
+                  "with a scenario: weight-transfer (per-wheel load decomposition vs the closed form)")
+      ->check(CLI::IsMember({"weight-transfer"}));
   o->sim.add_to(*cmd);
   cmd->add_option("--ground", o->ground, "built-in ground: flat, slope5, slope15, skidpad or dragstrip")
       ->capture_default_str();

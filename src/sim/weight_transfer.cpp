@@ -1,0 +1,130 @@
+#include "sim/weight_transfer.h"
+
+#include <cmath>
+
+#include "core/units.h"
+#include "sim/simulation.h"
+
+namespace apex {
+
+WheelLoadParts& WheelLoadParts::operator+=(const WheelLoadParts& o) {
+  total += o.total; static_load += o.static_load; aero += o.aero; longitudinal += o.longitudinal;
+  lateral += o.lateral; springs += o.springs; arb += o.arb; geometric += o.geometric;
+  return *this;
+}
+
+WheelLoadParts WheelLoadParts::operator*(double s) const {
+  WheelLoadParts p = *this;
+  p.total *= s; p.static_load *= s; p.aero *= s; p.longitudinal *= s;
+  p.lateral *= s; p.springs *= s; p.arb *= s; p.geometric *= s;
+  return p;
+}
+
+WeightTransfer::WeightTransfer(const CarParams& car) : car_(car) {
+  const double g = units::kStandardGravity, m = car.chassis.total_mass, f = car.chassis.front_weight_fraction;
+  double mu_r = 0.0, mu = 0.0;
+  for (int i = 0; i < kNumWheels; ++i) {
+    static_[i] = 0.5 * m * g * (i < 2 ? f : 1.0 - f);
+    mu_r += car.tire(i).mass * car.tire(i).radius;
+    mu += car.tire(i).mass;
+  }
+  // The chassis body's CG is at cg_height (Simulation::spawn_builds); the wheels' at their radius.
+  m_s_ = m - mu;
+  h_s_ = car.chassis.cg_height;
+  h_ = (m_s_ * h_s_ + mu_r) / m;
+}
+
+double WeightTransfer::spring_force(int i, double s) const {
+  const AxleSuspensionParams& a = car_.axle(i);
+  double f = a.spring_rate * s;
+  if (s > a.travel_bump) f += a.bump_stop_rate * (s - a.travel_bump);
+  if (s < -a.travel_rebound) f += a.bump_stop_rate * (s + a.travel_rebound);
+  return f;
+}
+
+LoadParts WeightTransfer::simulated(const SimSnapshot& s) const {
+  LoadParts p{};
+  const double vx = s.velocity_body.x();
+  for (int axle = 0; axle < 2; ++axle) {
+    const int l = 2 * axle, r = l + 1;
+    const double down = (axle == 0 ? car_.aero.downforce_front : car_.aero.downforce_rear) * vx * vx;
+    double d[2];
+    for (int k = 0; k < 2; ++k) {
+      WheelLoadParts& w = p[l + k];
+      w.total = s.wheels[l + k].fz;
+      w.static_load = static_[l + k];
+      w.aero = 0.5 * down;
+      d[k] = w.total - w.static_load - w.aero;
+    }
+    const double lon = 0.5 * (d[0] + d[1]), lat = 0.5 * (d[0] - d[1]);
+    const double spr = 0.5 * (spring_force(l, s.wheels[l].travel) - spring_force(r, s.wheels[r].travel));
+    for (int k = 0; k < 2; ++k) {
+      const double sign = k == 0 ? 1.0 : -1.0;
+      WheelLoadParts& w = p[l + k];
+      w.longitudinal = lon;
+      w.lateral = sign * lat;
+      w.springs = sign * spr;
+      w.arb = s.wheels[l + k].arb_force;
+      w.geometric = w.lateral - w.springs - w.arb;
+    }
+  }
+  return p;
+}
+
+LoadParts WeightTransfer::closed_form(double ax, double ay, double vx) const {
+  LoadParts p{};
+  const double m = car_.chassis.total_mass, L = car_.wheelbase;
+  double K = 0.0;
+  for (const AxleSuspensionParams* a : {&car_.front, &car_.rear})
+    K += 0.5 * a->spring_rate * a->track * a->track + a->anti_roll_rate;
+  const double M = m_s_ * h_s_ * ay;
+  for (int i = 0; i < kNumWheels; ++i) {
+    const AxleSuspensionParams& a = car_.axle(i);
+    const bool front = i < 2, left = i % 2 == 0;
+    const double sign = left ? -1.0 : 1.0;  // ay > 0 (turning left) loads the right wheels
+    WheelLoadParts& w = p[i];
+    w.static_load = static_[i];
+    w.aero = 0.5 * (front ? car_.aero.downforce_front : car_.aero.downforce_rear) * vx * vx;
+    w.longitudinal = (front ? -1.0 : 1.0) * m * h_ * ax / L / 2.0;
+    w.springs = sign * M * (0.5 * a.spring_rate * a.track * a.track) / K / a.track;
+    w.arb = sign * M * a.anti_roll_rate / K / a.track;
+    w.geometric = sign * 2.0 * car_.tire(i).mass * car_.tire(i).radius * ay / a.track;
+    w.lateral = w.springs + w.arb + w.geometric;
+    w.total = w.static_load + w.aero + w.longitudinal + w.lateral;
+  }
+  return p;
+}
+
+void WeightTransferRecorder::record(const SimSnapshot& s) {
+  samples_.push_back({s.time, s.accel_body.x(), s.accel_body.y(), s.velocity_body.x(), wt_.simulated(s)});
+}
+
+WeightTransferRecorder::Window WeightTransferRecorder::peak_window() const {
+  Window w;
+  if (samples_.size() < 4) return w;
+  const double dt = samples_[1].t - samples_[0].t;
+  const size_t n = std::max<size_t>(2, static_cast<size_t>(std::lround(0.5 / dt)));
+  if (samples_.size() < n) return w;
+  // Sliding sums of ax and ay; the window with the largest |mean a|.
+  double sx = 0, sy = 0, best = -1;
+  size_t best_end = n - 1;
+  for (size_t i = 0; i < samples_.size(); ++i) {
+    sx += samples_[i].ax;
+    sy += samples_[i].ay;
+    if (i >= n) { sx -= samples_[i - n].ax; sy -= samples_[i - n].ay; }
+    if (i + 1 >= n && std::hypot(sx, sy) > best) { best = std::hypot(sx, sy); best_end = i; }
+  }
+  const size_t b = best_end + 1 - n;
+  for (size_t i = b; i <= best_end; ++i) {
+    const Sample& s = samples_[i];
+    w.ax += s.ax / n; w.ay += s.ay / n; w.vx += s.vx / n;
+    for (int k = 0; k < kNumWheels; ++k) w.simulated[k] += s.parts[k] * (1.0 / n);
+  }
+  w.t0 = samples_[b].t;
+  w.t1 = samples_[best_end].t;
+  w.closed = wt_.closed_form(w.ax, w.ay, w.vx);
+  w.ok = true;
+  return w;
+}
+
+}  // namespace apex
