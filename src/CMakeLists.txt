@@ -71,6 +71,8 @@ add_executable(apex
   app/sim_options.cpp
   app/scenario_run.cpp
   app/weight_transfer_report.cpp
+  app/cmd_validate.cpp
 )
-target_link_libraries(apex PRIVATE apex_assets apex_io CLI11::CLI11)
+find_package(Threads REQUIRED)
+target_link_libraries(apex PRIVATE apex_assets apex_io CLI11::CLI11 Threads::Threads)
 target_compile_definitions(apex PRIVATE APEX_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -30,3 +30,7 @@ set_tests_properties(Architecture.ModuleFences PROPERTIES LABELS unit)
 apex_test(test_lap scenario test_lap.cpp)
 apex_test(test_maneuvers scenario test_maneuvers.cpp)
 apex_test(test_weight_transfer scenario test_weight_transfer.cpp)
+
+# apex validate writes its table (docs/validation.md holds the latest at 250 Hz).
+add_test(NAME Validate.WritesTheTable COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/validate_test.sh $<TARGET_FILE:apex>)
+set_tests_properties(Validate.WritesTheTable PROPERTIES LABELS scenario TIMEOUT 60)

@@ -17,6 +17,7 @@ int main(int argc, char** argv) {
       {"demo", apex::add_demo_command(app)},
       {"bench", apex::add_bench_command(app)},
       {"track", apex::add_track_command(app)},
+      {"validate", apex::add_validate_command(app)},
   };
   try {
     app.parse(argc, argv);

@@ -1,0 +1,231 @@
+// apex validate: the standard maneuvers on a car (the default C5) against the published figures
+// (shared/reference/corvette_c5.md) and against closed forms (load transfer, coast-down); prints the table and
+// writes it as Markdown (docs/validation.md by default).
+#include <CLI/CLI.hpp>
+
+#include <cmath>
+#include <cstdlib>
+#include <cstdio>
+#include <ctime>
+#include <fstream>
+#include <functional>
+#include <memory>
+#include <sstream>
+
+#include "app/commands.h"
+#include "app/sim_options.h"
+#include "core/error.h"
+#include "core/units.h"
+#include "io/car_loader.h"
+#include "sim/maneuver.h"
+#include "sim/weight_transfer.h"
+#include "vehicle/tire.h"
+
+namespace apex {
+namespace {
+
+struct ValidateOptions {
+  SimOptions sim;
+  std::string out = "docs/validation.md";
+};
+
+struct Job {
+  ManeuverSpec spec;
+  bool record_loads = false;
+  ManeuverResult result;
+  WeightTransferRecorder::Window loads;
+};
+
+void run_job(const CarParams& car, const SimSettings& s, Job& job) {
+  GroundMesh g = make_ground(default_ground_for(job.spec.kind));
+  place_for_maneuver(job.spec.kind, g);
+  Simulation sim(car, g, s);
+  WeightTransferRecorder rec(car);
+  StepObserver obs;
+  if (job.record_loads) obs = [&rec](const SimSnapshot& snap) { rec.record(snap); };
+  job.result = run_maneuver(sim, job.spec, obs);
+  if (job.record_loads) job.loads = rec.peak_window();
+}
+
+struct Row {
+  std::string quantity, simulated, reference, diff, note;
+};
+
+std::string fmt(double v, const char* f = "%.2f") {
+  char b[64];
+  std::snprintf(b, sizeof b, f, v);
+  return b;
+}
+
+/// The car file as a repository path when it lies in params/ (the default), else as given.
+std::string car_label(const std::string& path) {
+  const size_t p = path.rfind("params/");
+  return p == std::string::npos ? path : path.substr(p);
+}
+
+std::string pct(double sim, double ref) { return fmt(100.0 * (sim - ref) / ref, "%+.1f %%"); }
+
+int validate(const ValidateOptions& o) {
+  const CarParams car = load_car(o.sim.car);
+  const SimSettings settings = o.sim.settings();
+  const double g = units::kStandardGravity;
+  std::vector<Job> jobs(7);
+  jobs[0].spec.kind = ManeuverKind::kAcceleration;
+  jobs[1].spec.kind = ManeuverKind::kTopSpeed;
+  jobs[2].spec.kind = ManeuverKind::kBraking;
+  jobs[2].spec.initial_speed = 60 * 0.44704;
+  jobs[3].spec.kind = ManeuverKind::kSteadyStateCircle;  // Car and Driver's 300 ft skidpad: R = 45.72 m
+  jobs[3].spec.radius = 45.72;
+  jobs[3].spec.initial_speed = 4.0;
+  jobs[3].spec.speed_ramp = 0.3;
+  jobs[3].record_loads = true;
+  jobs[4].spec.kind = ManeuverKind::kBraking;
+  jobs[4].spec.initial_speed = 100.0 / 3.6;
+  jobs[4].record_loads = true;
+  jobs[5].spec.kind = ManeuverKind::kCoastDown;
+  jobs[5].spec.initial_speed = 120.0 / 3.6;
+  jobs[5].spec.final_speed = 20.0 / 3.6;
+  jobs[6].spec.kind = ManeuverKind::kStepSteer;
+  jobs[6].spec.initial_speed = 80.0 / 3.6;
+  // One after the other (about 3 s in all): ODE's QuickStep reorders constraints with a process-wide random
+  // generator, so cases on threads would not be bit-identical to the same case run alone (apex sweep runs its
+  // cases in processes for that reason).
+  for (Job& j : jobs) run_job(car, settings, j);
+  for (const Job& j : jobs)
+    if (!j.result.ok) {
+      std::fprintf(stderr, "apex validate: %s: %s\n", maneuver_name(j.spec.kind), j.result.message.c_str());
+      return 1;
+    }
+  const ManeuverResult &acc = jobs[0].result, &top = jobs[1].result, &brk = jobs[2].result, &pad = jobs[3].result;
+  std::vector<Row> pub, closed;
+  const double t60 = acc.value("0-60 mph (1 ft rollout)"), tq = acc.value("quarter mile");
+  const double vq = acc.value("quarter mile trap speed"), vtop = top.value("top speed");
+  const double d60 = brk.value("stopping distance"), ay = pad.value("max lateral accel");
+  pub.push_back({"0-60 mph (1 ft rollout) [s]", fmt(t60), "4.8", pct(t60, 4.8),
+                 "without rollout " + fmt(acc.value("0-60 mph")) + " s"});
+  pub.push_back({"quarter mile [s]", fmt(tq), "13.3", pct(tq, 13.3), ""});
+  pub.push_back({"quarter mile trap speed [mph]", fmt(vq, "%.1f"), "108", pct(vq, 108.0), ""});
+  pub.push_back({"top speed [mph]", fmt(vtop / 1.609344, "%.1f"), "172-175",
+                 pct(vtop / 1.609344, 173.5), "in gear " + fmt(top.value("gear"), "%.0f")});
+  pub.push_back({"60-0 mph [m]", fmt(d60, "%.1f"), "35.4", pct(d60, 35.4),
+                 "mean " + fmt(brk.value("mean deceleration")) + " g"});
+  pub.push_back({"skidpad (R = 45.7 m) [g]", fmt(ay), "0.90-0.93", pct(ay, 0.915),
+                 "understeer gradient " + fmt(pad.value("understeer gradient")) + " deg/g"});
+
+  // Load transfer at the windows of peak steady acceleration.
+  const auto& bl = jobs[4].loads;
+  const auto& cl = jobs[3].loads;
+  const double lon_sim = bl.simulated[kFrontLeft].longitudinal + bl.simulated[kFrontRight].longitudinal;
+  const double lon_cf = bl.closed[kFrontLeft].longitudinal + bl.closed[kFrontRight].longitudinal;
+  closed.push_back({"longitudinal transfer to the front axle, braking at " + fmt(-bl.ax / g) + " g [N]",
+                    fmt(lon_sim, "%.0f"), fmt(lon_cf, "%.0f"), pct(lon_sim, lon_cf), "m a h / L, h = " + fmt(WeightTransfer(car).cg_height(), "%.3f") + " m (wheels included)"});
+  for (int axle = 0; axle < 2; ++axle) {
+    const int r = 2 * axle + 1;
+    const double s = cl.simulated[r].lateral, c = cl.closed[r].lateral;
+    closed.push_back({std::string(axle == 0 ? "front" : "rear") + " lateral transfer per wheel at " + fmt(cl.ay / g) +
+                          " g [N]",
+                      fmt(std::fabs(s), "%.0f"), fmt(std::fabs(c), "%.0f"), pct(s, c),
+                      "roll-stiffness split, ARB part " + fmt(std::fabs(cl.simulated[r].arb), "%.0f") + " N (closed " +
+                          fmt(std::fabs(cl.closed[r].arb), "%.0f") + ")"});
+  }
+  const ManeuverResult& cd = jobs[5].result;
+  closed.push_back({"coast-down 120-20 km/h [s]", fmt(cd.value("coast-down time"), "%.1f"),
+                    fmt(cd.value("coast-down time, closed form"), "%.1f"),
+                    pct(cd.value("coast-down time"), cd.value("coast-down time, closed form")),
+                    "F = Crr m g + 0.5 rho Cd A v^2"});
+  const ManeuverResult& st = jobs[6].result;
+
+  // What the tires allow at the loads the car had: peak Fy of each tire at its simulated load at the skidpad
+  // limit, per axle over that axle's share of the weight; peak Fx of all four at the braking loads over the weight.
+  const auto front_tire = make_tire_model(car.front_tire), rear_tire = make_tire_model(car.rear_tire);
+  auto tire = [&](int i) -> const TireModel& { return i < 2 ? *front_tire : *rear_tire; };
+  double cap[2] = {0, 0}, fx_cap = 0;
+  for (int i = 0; i < kNumWheels; ++i) {
+    cap[i / 2] += tire(i).peak_fy(cl.simulated[i].total);
+    fx_cap += tire(i).peak_fx(bl.simulated[i].total);
+  }
+  const double wf = car.chassis.front_weight_fraction, W = car.chassis.total_mass * g;
+  const double ay_front = cap[0] / (wf * W), ay_rear = cap[1] / ((1 - wf) * W), ax_tires = fx_cap / W;
+  const double mu_static = tire(kFrontLeft).peak_fy(0.25 * W) / (0.25 * W);
+  closed.push_back({"tire-limited lateral g, front / rear axle (peak Fy at the simulated loads)",
+                    fmt(ay) + " (car)", fmt(ay_front) + " / " + fmt(ay_rear), pct(ay, std::min(ay_front, ay_rear)),
+                    "front tire peak mu " + fmt(mu_static) + " at a quarter of the weight"});
+  closed.push_back({"tire-limited braking g (peak Fx at the simulated loads)", fmt(brk.value("mean deceleration")) + " (car, mean)",
+                    fmt(ax_tires), pct(brk.value("mean deceleration"), ax_tires),
+                    "the driver backs off at lock-up; the pedal takes 0.2 s to full travel"});
+
+  std::ostringstream md;
+  std::time_t now = std::time(nullptr);
+  char date[32];
+  std::strftime(date, sizeof date, "%Y-%m-%d", std::gmtime(&now));
+  md << "# Validation: " << car.name << " against published figures and closed forms\n\n";
+  md << "Written by `apex validate` on " << date << " (" << fmt(settings.rate_hz, "%.0f") << " Hz, "
+     << o.sim.solver << "; car `" << car_label(o.sim.car) << "`). "
+     << "Published figures: `shared/reference/corvette_c5.md`. Maneuvers: docs/scenarios.md.\n\n";
+  auto table = [&](const char* ref, const std::vector<Row>& rows) {
+    md << "| quantity | simulated | " << ref << " | difference | note |\n| --- | --- | --- | --- | --- |\n";
+    for (const Row& r : rows)
+      md << "| " << r.quantity << " | " << r.simulated << " | " << r.reference << " | " << r.diff << " | " << r.note
+         << " |\n";
+    md << "\n";
+  };
+  md << "## Against the published C5\n\n";
+  table("published", pub);
+  md << "## Against closed forms\n\n";
+  table("closed form", closed);
+  md << "## Misses over 10 %\n\n";
+  bool any = false;
+  for (const Row& r : pub) {
+    const double d = std::atof(r.diff.c_str());
+    if (std::fabs(d) <= 10.0) continue;
+    any = true;
+    md << "- **" << r.quantity << "** " << r.diff << ": ";
+    if (r.quantity.rfind("skidpad", 0) == 0)
+      md << "the tires' grip. At the car's limit the tires at their loads can give " << fmt(ay_front) << " g (front axle) and "
+         << fmt(ay_rear) << " g (rear axle); the front tire's peak mu is " << fmt(mu_static)
+         << " at a quarter of the car's weight and falls with load (load sensitivity), so with the lateral transfer the "
+            "published 0.90-0.93 g is out of reach whatever the balance. The front saturates first (terminal understeer: the "
+            "front's larger roll-stiffness share loads the outer front most). The car also stops "
+         << fmt(100.0 * (1.0 - ay / std::min(ay_front, ay_rear)), "%.0f")
+         << " % short of what its front tires give at those loads: past the front's peak slip angle the driver model "
+            "adds steer and loses grip before the 1 m circle criterion ends the run (not investigated further). The tire "
+            "files' `friction_scale` (front " << fmt(car.front_tire.friction_scale) << ", rear "
+         << fmt(car.rear_tire.friction_scale) << ") is an estimate their comment says is to be calibrated; the braking "
+            "distance points the same way. Not retuned here: it changes every grip-dependent test and the stability "
+            "battery's thresholds.\n";
+    else if (r.quantity.rfind("60-0", 0) == 0)
+      md << "the tires (" << fmt(ax_tires) << " g available at the braking loads), the driver's lock-up back-off and the "
+            "0.2 s pedal travel; no ABS is modelled.\n";
+    else
+      md << "see the notes in the table.\n";
+  }
+  if (!any) md << "None.\n";
+  md << "\n## Handling (no published figure)\n\n";
+  md << "- ISO 4138 understeer gradient (R = 45.7 m, 0.1-0.4 g): " << fmt(pad.value("understeer gradient")) << " deg/g\n";
+  md << "- ISO 7401 step steer at 80 km/h (" << fmt(st.value("steer step (road wheel)")) << " deg road wheel, "
+     << fmt(st.value("steady lateral accel")) << " g): yaw-rate gain " << fmt(st.value("yaw-rate gain")) << " 1/s, response time "
+     << fmt(st.value("yaw-rate response time (50 % steer to 90 %)"), "%.3f") << " s, overshoot "
+     << fmt(st.value("yaw-rate overshoot"), "%.1f") << " %\n\n";
+  const std::string text = md.str();
+  std::fputs(text.c_str(), stdout);
+  if (!o.out.empty()) {
+    std::ofstream f(o.out);
+    if (!f) throw InputError(Error{o.out, 0, "", "cannot open for writing"});
+    f << text;
+    std::printf("written: %s\n", o.out.c_str());
+  }
+  return 0;
+}
+
+}  // namespace
+
+Command add_validate_command(CLI::App& app) {
+  auto o = std::make_shared<ValidateOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "validate", "standard maneuvers vs the published C5 figures and closed forms; writes a Markdown table");
+  o->sim.add_to(*cmd);
+  cmd->add_option("--out", o->out, "Markdown file to write (\"\" = print only)")->capture_default_str();
+  return [o] { return validate(*o); };
+}
+
+}  // namespace apex
