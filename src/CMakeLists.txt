@@ -72,6 +72,7 @@ add_executable(apex
   app/scenario_run.cpp
   app/weight_transfer_report.cpp
   app/cmd_validate.cpp
+  app/cmd_sweep.cpp
 )
 find_package(Threads REQUIRED)
 target_link_libraries(apex PRIVATE apex_assets apex_io CLI11::CLI11 Threads::Threads)

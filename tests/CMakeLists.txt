@@ -34,3 +34,7 @@ apex_test(test_weight_transfer scenario test_weight_transfer.cpp)
 # apex validate writes its table (docs/validation.md holds the latest at 250 Hz).
 add_test(NAME Validate.WritesTheTable COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/validate_test.sh $<TARGET_FILE:apex>)
 set_tests_properties(Validate.WritesTheTable PROPERTIES LABELS scenario TIMEOUT 60)
+
+# apex sweep: three CG heights, load transfer linear in the height.
+add_test(NAME Sweep.LoadTransferLinearInCgHeight COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/sweep_test.sh $<TARGET_FILE:apex> ${PROJECT_SOURCE_DIR})
+set_tests_properties(Sweep.LoadTransferLinearInCgHeight PROPERTIES LABELS scenario TIMEOUT 60)

@@ -224,3 +224,30 @@ TEST(Scenario, BadFilesGiveFileLineKeyMessage) {
 
 }  // namespace
 }  // namespace apex
+
+namespace apex {
+namespace {
+
+// apex sweep's overrides: a value replaces the file's, a key not in the file or a value of another type is an
+// error naming the option.
+TEST(Scenario, CarOverridesReplaceValuesAndRejectUnknownKeys) {
+  const std::string car = test::source_path("params/cars/corvette_c5.toml");
+  EXPECT_DOUBLE_EQ(load_car(car, {{"chassis.cg_height_m", "0.5"}}).chassis.cg_height, 0.5);
+  EXPECT_DOUBLE_EQ(load_car(car, {{"suspension.front.anti_roll_rate_N_m_per_rad", "20000"}}).front.anti_roll_rate,
+                   20000.0);
+  auto err = [&](const std::string& key, const std::string& value) {
+    try {
+      load_car(car, {{key, value}});
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  EXPECT_EQ(err("chassis.cg_hieght_m", "0.5"), "--set: chassis.cg_hieght_m: not a key of " + car);
+  EXPECT_EQ(err("chassis.cg_height_m", "\"high\""), "--set: chassis.cg_height_m: value \"\"high\"\" is not of the file's type");
+  // An overridden value out of range is reported at the key's line in the file.
+  EXPECT_EQ(err("chassis.cg_height_m", "-1"), car + ":8: chassis.cg_height_m: must be > 0");
+}
+
+}  // namespace
+}  // namespace apex

@@ -18,6 +18,7 @@ int main(int argc, char** argv) {
       {"bench", apex::add_bench_command(app)},
       {"track", apex::add_track_command(app)},
       {"validate", apex::add_validate_command(app)},
+      {"sweep", apex::add_sweep_command(app)},
   };
   try {
     app.parse(argc, argv);

@@ -259,8 +259,8 @@ TireParams load_tire(const std::string& path) {
   return p;
 }
 
-CarParams load_car(const std::string& path) {
-  const TomlTable root = TomlTable::load(path);
+CarParams load_car(const std::string& path, const std::vector<TomlOverride>& overrides) {
+  const TomlTable root = TomlTable::load(path, overrides);
   CarParams car;
   car.source_file = path;
   car.name = non_empty(root, "name");

@@ -251,6 +251,34 @@ TomlTable TomlTable::load(const std::string& path) {
   return TomlTable(std::move(doc), 0);
 }
 
+TomlTable TomlTable::load(const std::string& path, const std::vector<TomlOverride>& overrides) {
+  TomlTable t = load(path);
+  for (const TomlOverride& o : overrides) {
+    auto fail = [&](const std::string& m) { throw InputError(Error{o.origin, 0, o.key, m}); };
+    toml::table parsed;
+    try {
+      parsed = toml::parse("v = " + o.value);
+    } catch (const toml::parse_error& e) {
+      fail("bad value \"" + o.value + "\": " + std::string(e.description()));
+    }
+    toml::table* table = &t.doc_->root;
+    std::string_view rest = o.key;
+    for (size_t dot; (dot = rest.find('.')) != std::string_view::npos; rest.remove_prefix(dot + 1)) {
+      toml::node* n = table->get(rest.substr(0, dot));
+      if (!n || !n->is_table()) fail("not a key of " + path);
+      table = n->as_table();
+    }
+    toml::node* old = table->get(rest);
+    if (!old || old->is_table()) fail("not a key of " + path);
+    toml::node* v = parsed.get("v");
+    const bool both_numbers = (old->is_number()) && v->is_number();
+    if (!both_numbers && old->type() != v->type()) fail("value \"" + o.value + "\" is not of the file's type");
+    // Keep the file's line for messages about the new value; integer overrides of a float key stay numbers.
+    table->insert_or_assign(rest, std::move(*v));
+  }
+  return t;
+}
+
 const std::string& TomlTable::file() const { return doc_->file; }
 std::string TomlTable::key_path(std::string_view key) const { return join(Impl::entry(*this).path, key); }
 int TomlTable::line() const { return Impl::entry(*this).line; }

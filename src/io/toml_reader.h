@@ -44,6 +44,12 @@ struct Range {
 
 enum class Order { kAny, kAscending, kDescending };  ///< "strictly": equal neighbours are an error too
 
+/// A value set in place of one in the file (`apex sweep --set chassis.cg_height_m=0.40`): `key` is a dotted path
+/// that must exist in the file, `value` is TOML value text (a number, "string", true). Errors name `origin`.
+struct TomlOverride {
+  std::string key, value, origin = "--set";
+};
+
 /// One TOML table of a loaded document. Cheap to copy; all copies share the document and its read-tracking.
 /// Keys may be dotted ("engine.idle_rpm"); each part but the last is read as a sub-table.
 class TomlTable {
@@ -51,6 +57,9 @@ class TomlTable {
   /// Parses a file. Throws InputError "FILE: cannot open file" or "FILE:LINE: syntax error: ...". FILE is `path`
   /// exactly as given; it prefixes every later message about this document.
   static TomlTable load(const std::string& path);
+  /// Parses a file and replaces the overridden values (each key must exist in the file, with a value of the same
+  /// kind: number for number); throws InputError "ORIGIN: KEY: message" otherwise.
+  static TomlTable load(const std::string& path, const std::vector<TomlOverride>& overrides);
 
   const std::string& file() const;
   std::string key_path(std::string_view key) const;  ///< "engine.idle_rpm" for key "idle_rpm" of [engine]
