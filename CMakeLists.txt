@@ -33,6 +33,7 @@ find_package(tomlplusplus CONFIG REQUIRED)
 find_package(CLI11 CONFIG REQUIRED)
 find_package(assimp CONFIG REQUIRED)
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
+pkg_check_modules(HDF5 REQUIRED IMPORTED_TARGET hdf5)  # telemetry .h5 files (io/telemetry_hdf5)
 
 add_subdirectory(src)
 if(APEX_BUILD_TOOLS)

@@ -40,6 +40,7 @@ add_library(apex_io STATIC
   io/car_loader.cpp
   io/inputs_loader.cpp
   io/telemetry_csv.cpp
+  io/telemetry_hdf5.cpp
   io/surfaces_loader.cpp
   io/track_sidecar.cpp
   io/stability_thresholds.cpp
@@ -47,7 +48,7 @@ add_library(apex_io STATIC
   io/scenario_loader.cpp
 )
 target_include_directories(apex_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(apex_io PUBLIC apex_sim tomlplusplus::tomlplusplus)
+target_link_libraries(apex_io PUBLIC apex_sim tomlplusplus::tomlplusplus PRIVATE PkgConfig::HDF5)
 
 # Mesh import (assimp) and tracks from mesh files; no GL.
 add_library(apex_assets STATIC
@@ -73,6 +74,7 @@ add_executable(apex
   app/weight_transfer_report.cpp
   app/cmd_validate.cpp
   app/cmd_sweep.cpp
+  app/cmd_telemetry.cpp
 )
 find_package(Threads REQUIRED)
 target_link_libraries(apex PRIVATE apex_assets apex_io CLI11::CLI11 Threads::Threads)

@@ -8,6 +8,7 @@
 #include <fstream>
 
 #include "io/scenario_loader.h"
+#include "io/telemetry_csv.h"
 #include "sim/maneuver.h"
 #include "support.h"
 
@@ -247,6 +248,43 @@ TEST(Scenario, CarOverridesReplaceValuesAndRejectUnknownKeys) {
   EXPECT_EQ(err("chassis.cg_height_m", "\"high\""), "--set: chassis.cg_height_m: value \"\"high\"\" is not of the file's type");
   // An overridden value out of range is reported at the key's line in the file.
   EXPECT_EQ(err("chassis.cg_height_m", "-1"), car + ":8: chassis.cg_height_m: must be > 0");
+}
+
+}  // namespace
+}  // namespace apex
+
+namespace apex {
+namespace {
+
+// Telemetry channel selection and rate: prefixes pick the wheel channels, time_s always comes first, 50 Hz from a
+// 250 Hz run keeps every fifth step; an unknown channel is an error naming it.
+TEST(Telemetry, ChannelsAndRateAreSelectable) {
+  const std::string p = (std::filesystem::temp_directory_path() / "apex_tel.csv").string();
+  TelemetrySelection sel;
+  sel.channels = {"speed", "fz"};
+  sel.rate_hz = 50.0;
+  Simulation sim(test::c5(), make_ground("flat"), test::at_rate(250));
+  {
+    TelemetryCsv csv(p, sel);
+    EXPECT_EQ(csv.names(), (std::vector<std::string>{"time_s", "speed_m_per_s", "fz_fl_N", "fz_fr_N", "fz_rl_N",
+                                                     "fz_rr_N"}));
+    for (int i = 0; i < 250; ++i) {
+      sim.step({});
+      csv.write(sim.snapshot());
+    }
+    EXPECT_EQ(csv.rows(), 50u);
+  }
+  std::ifstream f(p);
+  std::string header;
+  std::getline(f, header);
+  EXPECT_EQ(header, "time_s,speed_m_per_s,fz_fl_N,fz_fr_N,fz_rl_N,fz_rr_N");
+  sel.channels = {"fzz"};
+  try {
+    TelemetryCsv bad(p, sel);
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()), "--channels: fzz: no such telemetry channel (docs/telemetry.md lists them)");
+  }
 }
 
 }  // namespace

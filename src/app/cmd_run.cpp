@@ -34,6 +34,7 @@ struct RunOptions {
   std::string inputs, out, gear = "1";
   double duration = 10.0, throttle = 0.0, brake = 0.0, steer_deg = 0.0, speed_kmh = 0.0;
   bool handbrake = false, manual = false;
+  TelemetrySelection telemetry;
 };
 
 int parse_gear(const std::string& g) {
@@ -49,7 +50,9 @@ int parse_gear(const std::string& g) {
 
 // `apex run SCENARIO.toml`: the scenario's maneuver, its headline results and telemetry.
 int run_scenario_file(const RunOptions& o) {
-  const Scenario sc = load_scenario(o.scenario);
+  Scenario sc = load_scenario(o.scenario);
+  if (!o.telemetry.channels.empty()) sc.channels = o.telemetry.channels;  // the command line wins
+  if (o.telemetry.rate_hz > 0.0) sc.telemetry_rate = o.telemetry.rate_hz;
   const CarParams car = load_car(scenario_car_path(sc));
   const std::string csv = !o.out.empty()                ? o.out
                           : !sc.telemetry_csv.empty() ? sc.telemetry_csv
@@ -98,8 +101,8 @@ int run(const RunOptions& o) {
   const int start_gear = parse_gear(o.gear);
   Simulation sim(car, ground, o.sim.settings());
   if (o.speed_kmh != 0.0) sim.set_initial_speed(units::kmh_to_m_per_s(o.speed_kmh), start_gear);
-  std::unique_ptr<TelemetryCsv> csv;
-  if (!o.out.empty()) csv = std::make_unique<TelemetryCsv>(o.out);
+  std::unique_ptr<TelemetryWriter> csv;
+  if (!o.out.empty()) csv = open_telemetry(o.out, o.telemetry);
 
   g_interrupted = false;
   auto old = std::signal(SIGINT, on_sigint);
@@ -159,7 +162,12 @@ Command add_run_command(CLI::App& app) {
   o->track.add_to(*cmd);
   cmd->add_option("--inputs", o->inputs, "timed driver inputs (TOML [[keyframe]] list, docs/params.md)");
   cmd->add_option("--duration", o->duration, "simulated time [s]")->capture_default_str()->check(CLI::Range(0.0, 1e6));
-  cmd->add_option("--out", o->out, "telemetry CSV to write");
+  cmd->add_option("--out", o->out, "telemetry to write: CSV, or HDF5 when the name ends in .h5");
+  cmd->add_option("--channels", o->telemetry.channels,
+                  "telemetry channels or prefixes (fz, speed, slip_angle, ...; default all; time_s always)")
+      ->delimiter(',');
+  cmd->add_option("--telemetry-hz", o->telemetry.rate_hz, "telemetry rows per second (default every step)")
+      ->check(CLI::Range(0.0, 1e6));
   cmd->add_option("--throttle", o->throttle, "constant throttle 0..1 (without --inputs)")->check(CLI::Range(0.0, 1.0));
   cmd->add_option("--brake", o->brake, "constant brake 0..1")->check(CLI::Range(0.0, 1.0));
   cmd->add_option("--steer-deg", o->steer_deg, "constant road-wheel steer angle [deg], positive left");

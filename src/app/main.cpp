@@ -19,6 +19,7 @@ int main(int argc, char** argv) {
       {"track", apex::add_track_command(app)},
       {"validate", apex::add_validate_command(app)},
       {"sweep", apex::add_sweep_command(app)},
+      {"telemetry", apex::add_telemetry_command(app)},
   };
   try {
     app.parse(argc, argv);

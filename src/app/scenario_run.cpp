@@ -36,8 +36,14 @@ ScenarioRun run_scenario(const Scenario& sc, const CarParams& car, const std::st
   ScenarioRun out;
   const GroundMesh ground = scenario_ground(sc, out.where);
   Simulation sim(car, ground, sc.settings);
-  std::unique_ptr<TelemetryCsv> csv;
-  if (!csv_path.empty()) csv = std::make_unique<TelemetryCsv>(csv_path);
+  std::unique_ptr<TelemetryWriter> csv;
+  if (!csv_path.empty()) {
+    TelemetrySelection sel;
+    sel.channels = sc.channels;
+    sel.rate_hz = sc.telemetry_rate;
+    sel.origin = sc.file + ": telemetry.channels";
+    csv = open_telemetry(csv_path, sel);
+  }
   const StepObserver observe = [&](const SimSnapshot& s) {
     if (csv) csv->write(s);
     if (extra) extra(s);

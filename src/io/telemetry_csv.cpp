@@ -1,10 +1,12 @@
 #include "io/telemetry_csv.h"
 
+#include <cmath>
 #include <cstring>
 
 #include "core/error.h"
 #include "core/frame.h"
 #include "core/units.h"
+#include "io/telemetry_hdf5.h"
 #include "sim/simulation.h"
 
 namespace apex {
@@ -17,12 +19,12 @@ const char* const kWheelChannels[][2] = {
     {"fz", "N"},       {"fx", "N"},         {"fy", "N"},         {"mz", "N_m"},
     {"slip_ratio", ""}, {"slip_angle", "rad"}, {"travel", "m"},  {"wheel_speed", "rad_per_s"},
     {"steer", "rad"},   {"camber", "rad"},   {"drive_torque", "N_m"}, {"brake_torque", "N_m"},
-    {"tire_blend", ""},
+    {"tire_blend", ""}, {"arb_force", "N"},
 };
 
 }  // namespace
 
-std::vector<std::string> TelemetryCsv::columns() {
+std::vector<std::string> telemetry_channels() {
   std::vector<std::string> c = {
       "time_s", "pos_x_m", "pos_y_m", "pos_z_m", "speed_m_per_s", "vel_x_m_per_s", "vel_y_m_per_s",
       "vel_z_m_per_s", "accel_x_m_per_s2", "accel_y_m_per_s2", "accel_z_m_per_s2", "yaw_rate_rad_per_s",
@@ -40,23 +42,9 @@ std::vector<std::string> TelemetryCsv::columns() {
   return c;
 }
 
-TelemetryCsv::TelemetryCsv(const std::string& path) : path_(path) {
-  f_ = std::fopen(path.c_str(), "w");
-  if (!f_) throw InputError(Error{path, 0, "", std::string("cannot open for writing: ") + std::strerror(errno)});
-  const auto c = columns();
-  for (size_t i = 0; i < c.size(); ++i) buf_ += (i ? "," : "") + c[i];
-  buf_ += '\n';
-  flush_buffer();
-}
-
-TelemetryCsv::~TelemetryCsv() { close(); }
-
-void TelemetryCsv::write(const SimSnapshot& s) {
-  char tmp[64];
-  auto put = [&](double v) {
-    std::snprintf(tmp, sizeof tmp, "%.9g,", v);
-    buf_ += tmp;
-  };
+void telemetry_values(const SimSnapshot& s, std::vector<double>& v) {
+  v.clear();
+  auto put = [&](double x) { v.push_back(x); };
   put(s.time);
   put(s.chassis.position.x()); put(s.chassis.position.y()); put(s.chassis.position.z());
   put(s.speed);
@@ -78,15 +66,69 @@ void TelemetryCsv::write(const SimSnapshot& s) {
   per_wheel([](const WheelSnapshot& w) { return w.drive_torque; });
   per_wheel([](const WheelSnapshot& w) { return w.brake_torque; });
   per_wheel([](const WheelSnapshot& w) { return w.tire_blend; });
+  per_wheel([](const WheelSnapshot& w) { return w.arb_force; });
   put(s.steer_axis_torque[0]); put(s.steer_axis_torque[1]);
   put(units::rad_per_s_to_rpm(s.engine_speed));
   put(s.engine_torque); put(s.engine_throttle);
   put(s.gear); put(s.clutch_engagement); put(s.clutch_torque);
   put(s.inputs.throttle); put(s.inputs.brake); put(s.inputs.clutch); put(s.inputs.handbrake);
   put(s.inputs.steer_angle);
-  std::snprintf(tmp, sizeof tmp, "%u\n", s.status);
-  buf_ += tmp;
+  put(static_cast<double>(s.status));
+}
+
+TelemetryWriter::TelemetryWriter(const TelemetrySelection& sel) {
+  const std::vector<std::string> all = telemetry_channels();
+  std::vector<bool> take(all.size(), sel.channels.empty());
+  take[0] = true;  // time_s
+  for (const std::string& p : sel.channels) {
+    bool any = false;
+    for (size_t i = 0; i < all.size(); ++i)
+      if (all[i] == p || all[i].rfind(p + "_", 0) == 0) take[i] = any = true;
+    if (!any) throw InputError(Error{sel.origin, 0, p, "no such telemetry channel (docs/telemetry.md lists them)"});
+  }
+  for (size_t i = 0; i < all.size(); ++i)
+    if (take[i]) { index_.push_back(i); names_.push_back(all[i]); }
+  period_ = sel.rate_hz > 0.0 ? 1.0 / sel.rate_hz : 0.0;
+}
+
+void TelemetryWriter::write(const SimSnapshot& s) {
+  if (period_ > 0.0 && s.time < next_ - 1e-9) return;
+  next_ = (period_ > 0.0 && next_ > -1e299 ? next_ : s.time) + period_;
+  telemetry_values(s, all_);
+  row_.resize(index_.size());
+  for (size_t i = 0; i < index_.size(); ++i) row_[i] = all_[index_[i]];
+  write_row(row_);
   ++rows_;
+}
+
+std::unique_ptr<TelemetryWriter> open_telemetry(const std::string& path, const TelemetrySelection& sel) {
+  auto ends = [&](const char* e) {
+    const size_t n = std::strlen(e);
+    return path.size() >= n && path.compare(path.size() - n, n, e) == 0;
+  };
+  if (ends(".h5") || ends(".hdf5")) return std::make_unique<TelemetryHdf5>(path, sel);
+  return std::make_unique<TelemetryCsv>(path, sel);
+}
+
+TelemetryCsv::TelemetryCsv(const std::string& path, const TelemetrySelection& sel) : TelemetryWriter(sel), path_(path) {
+  f_ = std::fopen(path.c_str(), "w");
+  if (!f_) throw InputError(Error{path, 0, "", std::string("cannot open for writing: ") + std::strerror(errno)});
+  const auto& c = names();
+  for (size_t i = 0; i < c.size(); ++i) buf_ += (i ? "," : "") + c[i];
+  buf_ += '\n';
+  flush_buffer();
+}
+
+TelemetryCsv::~TelemetryCsv() { close(); }
+
+void TelemetryCsv::write_row(const std::vector<double>& v) {
+  char tmp[64];
+  for (size_t i = 0; i < v.size(); ++i) {
+    std::snprintf(tmp, sizeof tmp, "%.9g", v[i]);
+    if (i) buf_ += ',';
+    buf_ += tmp;
+  }
+  buf_ += '\n';
   if (buf_.size() > kFlushBytes) flush_buffer();
 }
 
