@@ -75,6 +75,8 @@ add_executable(apex
   app/cmd_validate.cpp
   app/cmd_sweep.cpp
   app/cmd_telemetry.cpp
+  app/telemetry_file.cpp
+  app/cmd_plot.cpp
 )
 find_package(Threads REQUIRED)
 target_link_libraries(apex PRIVATE apex_assets apex_io CLI11::CLI11 Threads::Threads)

@@ -38,3 +38,7 @@ set_tests_properties(Validate.WritesTheTable PROPERTIES LABELS scenario TIMEOUT 
 # apex sweep: three CG heights, load transfer linear in the height.
 add_test(NAME Sweep.LoadTransferLinearInCgHeight COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/sweep_test.sh $<TARGET_FILE:apex> ${PROJECT_SOURCE_DIR})
 set_tests_properties(Sweep.LoadTransferLinearInCgHeight PROPERTIES LABELS scenario TIMEOUT 60)
+
+# apex plot: valid PNG and SVG with the requested channels, a scenario's plots.
+add_test(NAME Plot.ValidPngAndSvgWithTheChannels COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/plot_test.sh $<TARGET_FILE:apex> ${PROJECT_SOURCE_DIR})
+set_tests_properties(Plot.ValidPngAndSvgWithTheChannels PROPERTIES LABELS scenario TIMEOUT 60)

@@ -221,6 +221,8 @@ TEST(Scenario, BadFilesGiveFileLineKeyMessage) {
   p = write_tmp("apex_sc6.toml",
                 "[maneuver]\ntype = \"coast_down\"\ninitial_speed_km_per_h = 50\nfinal_speed_km_per_h = 80\n");
   EXPECT_EQ(error_of(p), p + ":4: maneuver.final_speed_km_per_h: must be below the initial speed");
+  p = write_tmp("apex_sc7.toml", "plots = [\"gg\", \"pie\"]\n[maneuver]\ntype = \"top_speed\"\n");
+  EXPECT_EQ(error_of(p), p + ":1: plots[1]: must be \"gg\", \"wheel-load\", \"understeer\" or \"time:CHANNEL,...\"");
 }
 
 }  // namespace

@@ -7,8 +7,10 @@
 #include <filesystem>
 #include <cstdio>
 #include <memory>
+#include <sstream>
 
 #include "app/commands.h"
+#include "app/plot.h"
 #include "app/scenario_run.h"
 #include "app/weight_transfer_report.h"
 #include "app/sim_options.h"
@@ -70,6 +72,20 @@ int run_scenario_file(const RunOptions& o) {
   print_metrics(stdout, r.result);
   if (extra) print_weight_transfer(stdout, wt);
   std::printf("telemetry: %s (%zu rows)\n", csv.c_str(), r.telemetry_rows);
+  // The plots the scenario asks for, next to the telemetry.
+  const std::filesystem::path stem = std::filesystem::path(csv).replace_extension();
+  for (const std::string& k : sc.plots) {
+    const bool time = k.rfind("time:", 0) == 0;
+    std::vector<std::string> channels;
+    if (time) {
+      std::stringstream ss(k.substr(5));
+      for (std::string c; std::getline(ss, c, ',');) channels.push_back(c);
+    }
+    const std::string kind = time ? "time" : k;
+    const std::string png = stem.string() + "_" + (time ? "time" : k) + ".png";
+    draw_plot(csv, kind, channels, png, sc.name);
+    std::printf("plot: %s\n", png.c_str());
+  }
   if (g_interrupted) {
     std::fprintf(stderr, "interrupted; telemetry closed after %zu complete rows\n", r.telemetry_rows);
     return 130;

@@ -4,14 +4,11 @@
 
 #include <cmath>
 #include <cstdio>
-#include <cstring>
-#include <fstream>
 #include <memory>
-#include <sstream>
 
 #include "app/commands.h"
 #include "core/error.h"
-#include "io/telemetry_hdf5.h"
+#include "app/telemetry_file.h"
 
 namespace apex {
 namespace {
@@ -20,38 +17,6 @@ struct TelemetryOptions {
   std::string file;
   std::vector<std::string> channels;
 };
-
-void read_csv(const std::string& path, std::vector<std::string>& names, std::vector<std::vector<double>>& cols) {
-  std::ifstream f(path);
-  if (!f) throw InputError(Error{path, 0, "", "cannot open file"});
-  std::string line;
-  if (!std::getline(f, line)) throw InputError(Error{path, 1, "", "empty file: no header"});
-  std::stringstream h(line);
-  for (std::string n; std::getline(h, n, ',');) names.push_back(n);
-  cols.assign(names.size(), {});
-  int ln = 1;
-  while (std::getline(f, line)) {
-    ++ln;
-    std::stringstream r(line);
-    size_t i = 0;
-    for (std::string v; std::getline(r, v, ','); ++i) {
-      if (i >= names.size()) break;
-      char* end = nullptr;
-      const double x = std::strtod(v.c_str(), &end);
-      if (end == v.c_str()) throw InputError(Error{path, ln, names[i], "not a number: \"" + v + "\""});
-      cols[i].push_back(x);
-    }
-    if (i != names.size())
-      throw InputError(Error{path, ln, "", "row has " + std::to_string(i) + " fields, header " + std::to_string(names.size())});
-  }
-}
-
-bool is_hdf5(const std::string& path) {
-  std::ifstream f(path, std::ios::binary);
-  char sig[8] = {};
-  f.read(sig, 8);
-  return std::memcmp(sig, "\x89HDF\r\n\x1a\n", 8) == 0;
-}
 
 void summary(const std::string& name, const std::vector<double>& v, size_t b, size_t e) {
   double mn = INFINITY, mx = -INFINITY, sum = 0, sq = 0;
@@ -67,18 +32,14 @@ void summary(const std::string& name, const std::vector<double>& v, size_t b, si
 }
 
 int telemetry(const TelemetryOptions& o) {
-  std::vector<std::string> names;
-  std::vector<std::vector<double>> cols;
-  if (is_hdf5(o.file)) TelemetryHdf5::read(o.file, names, cols);
-  else read_csv(o.file, names, cols);
-  if (cols.empty() || cols[0].empty()) throw InputError(Error{o.file, 0, "", "no samples"});
-  const size_t n = cols[0].size();
-  for (size_t i = 0; i < cols.size(); ++i)
-    if (cols[i].size() != n) throw InputError(Error{o.file, 0, names[i], "channel lengths differ"});
+  const TelemetryTable t = read_telemetry(o.file);
+  const std::vector<std::string>& names = t.names;
+  const std::vector<std::vector<double>>& cols = t.columns;
+  const size_t n = t.rows();
   auto selected = [&](const std::string& c) {
     if (o.channels.empty()) return true;
     for (const std::string& p : o.channels)
-      if (c == p || c.rfind(p + "_", 0) == 0) return true;
+      if (channel_matches(c, p)) return true;
     return false;
   };
   std::printf("%s: %zu channels, %zu samples", o.file.c_str(), names.size(), n);

@@ -19,6 +19,7 @@ Command add_track_command(CLI::App& app);
 Command add_validate_command(CLI::App& app);
 Command add_sweep_command(CLI::App& app);
 Command add_telemetry_command(CLI::App& app);
+Command add_plot_command(CLI::App& app);
 /// `bench stability`, registered on the bench subcommand by add_bench_command.
 Command add_bench_stability_command(CLI::App& bench);
 

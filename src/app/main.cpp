@@ -20,6 +20,7 @@ int main(int argc, char** argv) {
       {"validate", apex::add_validate_command(app)},
       {"sweep", apex::add_sweep_command(app)},
       {"telemetry", apex::add_telemetry_command(app)},
+      {"plot", apex::add_plot_command(app)},
   };
   try {
     app.parse(argc, argv);

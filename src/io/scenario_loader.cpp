@@ -154,7 +154,14 @@ Scenario load_scenario(const std::string& path) {
     sc.telemetry_rate = tel.optional_number("rate_hz", Range::greater_than(0.0)).value_or(0.0);
     if (tel.has("channels")) sc.channels = tel.string_array("channels", 1);
   }
-  if (root.has("plots")) sc.plots = root.string_array("plots", 1);
+  if (root.has("plots")) {
+    sc.plots = root.string_array("plots", 1);
+    for (size_t i = 0; i < sc.plots.size(); ++i) {
+      const std::string& k = sc.plots[i];
+      if (k != "gg" && k != "wheel-load" && k != "understeer" && !(k.rfind("time:", 0) == 0 && k.size() > 5))
+        root.fail_element("plots", i, "must be \"gg\", \"wheel-load\", \"understeer\" or \"time:CHANNEL,...\"");
+    }
+  }
   root.finish();
   if (m.kind == ManeuverKind::kCoastDown && !(m.final_speed < m.initial_speed))
     man.fail(man.has("final_speed_mph") ? "final_speed_mph" : "final_speed_km_per_h",

@@ -25,7 +25,9 @@ struct Scenario {
   std::string telemetry_csv;  ///< "" = SCENARIO_STEM.csv in the current directory
   double telemetry_rate = 0;  ///< [Hz] 0 = every step
   std::vector<std::string> channels;  ///< telemetry channel selection (column names or prefixes); empty = all
-  std::vector<std::string> plots;     ///< plot kinds requested (apex plot), written next to the telemetry
+  /// Plots drawn after the run next to the telemetry (STEM_KIND.png): "gg", "wheel-load", "understeer",
+  /// "time:CHANNEL,..." (app/plot.h).
+  std::vector<std::string> plots;
 };
 
 /// Loads and validates a scenario file (the inputs file of a kInputs scenario too). Throws InputError.

@@ -1,0 +1,182 @@
+// apex plot FILE --kind time|gg|wheel-load|understeer [--channels ...] --out PLOT.png|svg: a telemetry file
+// (CSV or HDF5) drawn by gnuplot (pngcairo or svg terminal): the data go to a temporary file, the script to
+// gnuplot's standard input.
+#include "app/plot.h"
+
+#include <CLI/CLI.hpp>
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <memory>
+#include <unistd.h>
+
+#include "app/commands.h"
+#include "app/telemetry_file.h"
+#include "core/error.h"
+#include "core/units.h"
+
+namespace apex {
+namespace {
+
+struct PlotOptions {
+  std::string file, out, kind = "time", title;
+  std::vector<std::string> channels;
+};
+
+struct Series {
+  std::string title;
+  std::vector<double> x, y;
+};
+
+bool ends_with(const std::string& s, const char* e) {
+  const std::string t(e);
+  return s.size() >= t.size() && s.compare(s.size() - t.size(), t.size(), t) == 0;
+}
+
+/// "speed_m_per_s" -> "speed [m/s]" for legends and axes.
+std::string label(const std::string& name) {
+  static const std::pair<const char*, const char*> units[] = {
+      {"_m_per_s2", "m/s^2"}, {"_m_per_s", "m/s"}, {"_rad_per_s", "rad/s"}, {"_N_m", "N m"},
+      {"_rad", "rad"},        {"_N", "N"},         {"_m", "m"},           {"_s", "s"}};
+  for (const auto& [suffix, unit] : units)
+    if (ends_with(name, suffix)) {
+      std::string q = name.substr(0, name.size() - std::string(suffix).size());
+      for (char& c : q) if (c == '_') c = ' ';
+      return q + " [" + unit + "]";
+    }
+  std::string q = name;
+  for (char& c : q) if (c == '_') c = ' ';
+  return q;
+}
+
+std::string quote(const std::string& s) {
+  std::string q = "\"";
+  for (char c : s) {
+    if (c == '"' || c == '\\') q += '\\';
+    q += c;
+  }
+  return q + "\"";
+}
+
+}  // namespace
+
+void draw_plot(const std::string& telemetry, const std::string& kind, const std::vector<std::string>& channels,
+               const std::string& out, const std::string& title) {
+  const TelemetryTable t = read_telemetry(telemetry);
+  const std::string origin = "--channels";
+  const double g = units::kStandardGravity;
+  std::vector<Series> series;
+  std::string xlabel, ylabel, style = "lines lw 1.5";
+  bool square = false;
+  if (kind == "time") {
+    if (channels.empty()) throw InputError(Error{origin, 0, "", "--kind time needs --channels"});
+    const auto& time = t.column("time_s", telemetry);
+    for (const std::string& p : channels) {
+      bool any = false;
+      for (size_t i = 0; i < t.names.size(); ++i)
+        if (t.names[i] != "time_s" && channel_matches(t.names[i], p)) {
+          series.push_back({label(t.names[i]), time, t.columns[i]});
+          any = true;
+        }
+      if (!any) throw InputError(Error{origin, 0, p, "no such channel in " + telemetry});
+    }
+    xlabel = "time [s]";
+    ylabel = series.size() == 1 ? series[0].title : "value (units in the legend)";
+  } else if (kind == "wheel-load") {
+    const auto& time = t.column("time_s", telemetry);
+    for (const char* w : {"fl", "fr", "rl", "rr"})
+      series.push_back({std::string("load ") + w, time, t.column(std::string("fz_") + w + "_N", telemetry)});
+    xlabel = "time [s]";
+    ylabel = "tire load Fz [N]";
+  } else if (kind == "gg") {
+    Series s{"measured", {}, {}};
+    for (double v : t.column("accel_y_m_per_s2", telemetry)) s.x.push_back(v / g);
+    for (double v : t.column("accel_x_m_per_s2", telemetry)) s.y.push_back(v / g);
+    series.push_back(s);
+    xlabel = "lateral acceleration [g]";
+    ylabel = "longitudinal acceleration [g]";
+    style = "points pt 7 ps 0.3";
+    square = true;
+  } else if (kind == "understeer") {
+    // Road-wheel steer (mean of the front wheels) against lateral acceleration: the ISO 4138 understeer curve.
+    Series s{"mean front road-wheel steer", {}, {}};
+    const auto &ay = t.column("accel_y_m_per_s2", telemetry), &sl = t.column("steer_fl_rad", telemetry),
+               &sr = t.column("steer_fr_rad", telemetry), &v = t.column("speed_m_per_s", telemetry);
+    for (size_t i = 0; i < ay.size(); ++i) {
+      if (v[i] < 2.0) continue;  // standing start: no lateral acceleration to speak of
+      s.x.push_back(ay[i] / g);
+      s.y.push_back(units::rad_to_deg(0.5 * (sl[i] + sr[i])));
+    }
+    series.push_back(s);
+    xlabel = "lateral acceleration [g]";
+    ylabel = "road-wheel steer [deg]";
+    style = "points pt 7 ps 0.3";
+  } else {
+    throw InputError(Error{"--kind", 0, kind, "must be one of time, gg, wheel-load, understeer"});
+  }
+  std::string term;
+  if (ends_with(out, ".png")) term = "pngcairo size 1200,700 enhanced font 'DejaVu Sans,11'";
+  else if (ends_with(out, ".svg")) term = "svg size 1200,700 enhanced font 'DejaVu Sans,11' background '#ffffff'";
+  else throw InputError(Error{"--out", 0, out, "must end in .png or .svg"});
+
+  char data[] = "/tmp/apex_plot_XXXXXX";
+  const int fd = mkstemp(data);
+  if (fd < 0) throw InputError(Error{"/tmp", 0, "", "cannot create a temporary file"});
+  ::close(fd);
+  {
+    std::ofstream d(data);
+    d.precision(9);
+    for (const Series& s : series) {  // one gnuplot data block per series, separated by two blank lines
+      for (size_t i = 0; i < s.x.size(); ++i) d << s.x[i] << " " << s.y[i] << "\n";
+      d << "\n\n";
+    }
+  }
+  std::string script = "set terminal " + term + "\nset output " + quote(out) + "\n";
+  script += "set title " + quote(title.empty() ? telemetry : title) + " noenhanced\n";
+  script += "set xlabel " + quote(xlabel) + " noenhanced\nset ylabel " + quote(ylabel) + " noenhanced\n";
+  script += "set grid\nset key outside right top noenhanced\n";
+  if (square) script += "set size ratio -1\nset xzeroaxis\nset yzeroaxis\n";
+  script += "plot ";
+  for (size_t i = 0; i < series.size(); ++i)
+    script += (i ? ", " : "") + quote(data) + " index " + std::to_string(i) + " using 1:2 with " + style +
+              " title " + quote(series[i].title);
+  script += "\nset output\n";
+  std::FILE* gp = popen("gnuplot", "w");
+  if (!gp) {
+    std::remove(data);
+    throw InputError(Error{"gnuplot", 0, "", "cannot run gnuplot (install gnuplot-nox: scripts/deps.sh)"});
+  }
+  std::fputs(script.c_str(), gp);
+  const int rc = pclose(gp);
+  std::remove(data);
+  if (rc != 0) throw InputError(Error{"gnuplot", 0, "", "failed drawing " + out});
+}
+
+namespace {
+
+int plot(const PlotOptions& o) {
+  draw_plot(o.file, o.kind, o.channels, o.out, o.title);
+  std::printf("plot: %s\n", o.out.c_str());
+  return 0;
+}
+
+}  // namespace
+
+Command add_plot_command(CLI::App& app) {
+  auto o = std::make_shared<PlotOptions>();
+  CLI::App* cmd = app.add_subcommand("plot", "draw a telemetry file with gnuplot: time plots, g-g diagram, "
+                                             "per-wheel load, understeer curve (PNG or SVG)");
+  cmd->add_option("file", o->file, "telemetry file: CSV or HDF5")->required();
+  cmd->add_option("--kind", o->kind, "time, gg, wheel-load or understeer")
+      ->check(CLI::IsMember({"time", "gg", "wheel-load", "understeer"}))
+      ->capture_default_str();
+  cmd->add_option("--channels", o->channels, "channels or prefixes for --kind time (speed, fz, yaw_rate ...)")
+      ->delimiter(',');
+  cmd->add_option("--out", o->out, "PLOT.png or PLOT.svg")->required();
+  cmd->add_option("--title", o->title, "plot title (default: the file name)");
+  return [o] { return plot(*o); };
+}
+
+}  // namespace apex
