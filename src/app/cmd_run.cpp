@@ -192,7 +192,18 @@ Command add_run_command(CLI::App& app) {
   cmd->add_flag("--manual", o->manual, "no automatic shifting");
   cmd->add_option("--speed-kmh", o->speed_kmh,
                  "start rolling at this speed [km/h], wheels spinning to match, in --gear with the clutch closed");
-  return [o] { return run(*o); };
+  return [o, cmd] {
+    // A scenario carries its own car, ground, rate and inputs: the flags that set those would be silently ignored.
+    if (!o->scenario.empty())
+      for (const char* f : {"--car", "--hz", "--substeps", "--solver", "--ground", "--track", "--inputs", "--duration",
+                            "--throttle", "--brake", "--steer-deg", "--gear", "--handbrake", "--manual", "--speed-kmh",
+                            "--area", "--spawn", "--up", "--scale", "--surfaces"})
+        if (cmd->get_option_no_throw(f) && cmd->count(f) > 0)
+          throw InputError(Error{"", 0, f, "not used with a scenario file (set it in the scenario: docs/scenarios.md)"});
+    if (o->scenario.empty() && !o->analyze.empty())
+      throw InputError(Error{"", 0, "--analyze", "needs a scenario file"});
+    return run(*o);
+  };
 }
 
 }  // namespace apex

@@ -7,16 +7,20 @@
 #include <cstdlib>
 #include <cstdio>
 #include <ctime>
+#include <filesystem>
 #include <fstream>
 #include <functional>
 #include <memory>
 #include <sstream>
+#include <unistd.h>
 
 #include "app/commands.h"
+#include "app/plot.h"
 #include "app/sim_options.h"
 #include "core/error.h"
 #include "core/units.h"
 #include "io/car_loader.h"
+#include "io/telemetry_csv.h"
 #include "sim/maneuver.h"
 #include "sim/weight_transfer.h"
 #include "vehicle/tire.h"
@@ -32,6 +36,7 @@ struct ValidateOptions {
 struct Job {
   ManeuverSpec spec;
   bool record_loads = false;
+  std::string telemetry;  ///< CSV to write ("" = none), for the report's plots
   ManeuverResult result;
   WeightTransferRecorder::Window loads;
 };
@@ -41,9 +46,14 @@ void run_job(const CarParams& car, const SimSettings& s, Job& job) {
   place_for_maneuver(job.spec.kind, g);
   Simulation sim(car, g, s);
   WeightTransferRecorder rec(car);
-  StepObserver obs;
-  if (job.record_loads) obs = [&rec](const SimSnapshot& snap) { rec.record(snap); };
+  std::unique_ptr<TelemetryWriter> tel;
+  if (!job.telemetry.empty()) tel = open_telemetry(job.telemetry);
+  const StepObserver obs = [&](const SimSnapshot& snap) {
+    if (job.record_loads) rec.record(snap);
+    if (tel) tel->write(snap);
+  };
   job.result = run_maneuver(sim, job.spec, obs);
+  if (tel) tel->close();
   if (job.record_loads) job.loads = rec.peak_window();
 }
 
@@ -87,6 +97,17 @@ int validate(const ValidateOptions& o) {
   jobs[5].spec.final_speed = 20.0 / 3.6;
   jobs[6].spec.kind = ManeuverKind::kStepSteer;
   jobs[6].spec.initial_speed = 80.0 / 3.6;
+  // Plots next to the report: telemetry of three runs to temporary files, drawn after.
+  struct PlotSpec { size_t job; const char* kind; std::vector<std::string> channels; const char* file; const char* caption; };
+  const std::vector<PlotSpec> plots = {
+      {0, "time", {"speed", "gear"}, "validation_acceleration.png", "Acceleration from rest: speed and gear"},
+      {4, "wheel-load", {}, "validation_braking_loads.png", "Braking from 100 km/h: tire loads"},
+      {3, "understeer", {}, "validation_understeer.png", "ISO 4138 understeer curve on the 45.7 m circle"}};
+  const std::filesystem::path dir = o.out.empty() ? std::filesystem::path() : std::filesystem::path(o.out).parent_path();
+  if (!o.out.empty())
+    for (const PlotSpec& p : plots)
+      jobs[p.job].telemetry = (std::filesystem::temp_directory_path() / ("apex_validate_" + std::to_string(::getpid()) +
+                                                                        "_" + std::to_string(p.job) + ".csv")).string();
   // One after the other (about 3 s in all): ODE's QuickStep reorders constraints with a process-wide random
   // generator, so cases on threads would not be bit-identical to the same case run alone (apex sweep runs its
   // cases in processes for that reason).
@@ -206,6 +227,14 @@ int validate(const ValidateOptions& o) {
      << fmt(st.value("steady lateral accel")) << " g): yaw-rate gain " << fmt(st.value("yaw-rate gain")) << " 1/s, response time "
      << fmt(st.value("yaw-rate response time (50 % steer to 90 %)"), "%.3f") << " s, overshoot "
      << fmt(st.value("yaw-rate overshoot"), "%.1f") << " %\n\n";
+  if (!o.out.empty()) {
+    md << "## Plots\n\n";
+    for (const PlotSpec& p : plots) {
+      draw_plot(jobs[p.job].telemetry, p.kind, p.channels, (dir / p.file).string(), p.caption);
+      std::remove(jobs[p.job].telemetry.c_str());
+      md << "![" << p.caption << "](" << p.file << ")\n\n";
+    }
+  }
   const std::string text = md.str();
   std::fputs(text.c_str(), stdout);
   if (!o.out.empty()) {
