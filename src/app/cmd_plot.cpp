@@ -1,4 +1,4 @@
-// apex plot FILE --kind time|gg|wheel-load|understeer [--channels ...] --out PLOT.png|svg: a telemetry file
+// apex plot FILE --kind time|gg|wheel-load|understeer|tire [--channels ...] --out PLOT.png|svg: a telemetry file
 // (CSV or HDF5) drawn by gnuplot (pngcairo or svg terminal): the data go to a temporary file, the script to
 // gnuplot's standard input.
 #include "app/plot.h"
@@ -13,15 +13,19 @@
 #include <unistd.h>
 
 #include "app/commands.h"
+#include "app/paths.h"
 #include "app/telemetry_file.h"
 #include "core/error.h"
+#include "core/frame.h"
 #include "core/units.h"
+#include "io/car_loader.h"
+#include "vehicle/tire.h"
 
 namespace apex {
 namespace {
 
 struct PlotOptions {
-  std::string file, out, kind = "time", title;
+  std::string file, out, kind = "time", title, car, wheel = "fl";
   std::vector<std::string> channels;
 };
 
@@ -63,12 +67,13 @@ std::string quote(const std::string& s) {
 }  // namespace
 
 void draw_plot(const std::string& telemetry, const std::string& kind, const std::vector<std::string>& channels,
-               const std::string& out, const std::string& title) {
+               const std::string& out, const std::string& title, const TirePlot& tire) {
   const TelemetryTable t = read_telemetry(telemetry);
   const std::string origin = "--channels";
   const double g = units::kStandardGravity;
   std::vector<Series> series;
   std::string xlabel, ylabel, style = "lines lw 1.5";
+  std::vector<std::string> styles;  // per series, when they differ
   bool square = false;
   if (kind == "time") {
     if (channels.empty()) throw InputError(Error{origin, 0, "", "--kind time needs --channels"});
@@ -113,8 +118,42 @@ void draw_plot(const std::string& telemetry, const std::string& kind, const std:
     xlabel = "lateral acceleration [g]";
     ylabel = "road-wheel steer [deg]";
     style = "points pt 7 ps 0.3";
+  } else if (kind == "tire") {
+    // One wheel's operating points (slip angle, Fy) over the run, and its tire's Pacejka curve at their mean load.
+    if (!tire.car) throw InputError(Error{"--kind", 0, kind, "needs the car (--car)"});
+    const std::string w = tire.wheel;
+    int idx = -1;
+    for (int i = 0; i < kNumWheels; ++i)
+      if (w == kWheelSuffix[i]) idx = i;
+    if (idx < 0) throw InputError(Error{"--wheel", 0, w, "must be fl, fr, rl or rr"});
+    const auto &sa = t.column("slip_angle_" + w + "_rad", telemetry), &fy = t.column("fy_" + w + "_N", telemetry),
+               &fz = t.column("fz_" + w + "_N", telemetry), &blend = t.column("tire_blend_" + w, telemetry);
+    Series pts{"operating points " + w, {}, {}};
+    double load = 0.0, a_max = 0.0;
+    for (size_t i = 0; i < sa.size(); ++i) {
+      if (blend[i] < 1.0 || fz[i] <= 0.0) continue;  // the standstill model has no slip angle to speak of
+      pts.x.push_back(units::rad_to_deg(sa[i]));
+      pts.y.push_back(fy[i]);
+      load += fz[i];
+      a_max = std::max(a_max, std::fabs(sa[i]));
+    }
+    if (pts.x.empty()) throw InputError(Error{telemetry, 0, "", "no rolling samples for wheel " + w});
+    load /= pts.x.size();
+    const auto model = make_tire_model(tire.car->tire(idx));
+    Series curve{"Pacejka at the mean load " + std::to_string(static_cast<int>(load)) + " N", {}, {}};
+    const double span = std::max(units::deg_to_rad(12.0), 1.2 * a_max);
+    for (int k = -200; k <= 200; ++k) {
+      const double a = span * k / 200.0;
+      curve.x.push_back(units::rad_to_deg(a));
+      curve.y.push_back(model->forces(load, 0.0, a, 0.0, idx % 2 == 1).fy);
+    }
+    series.push_back(curve);
+    series.push_back(pts);
+    xlabel = "slip angle [deg]";
+    ylabel = "lateral force Fy [N]";
+    styles = {"lines lw 2", "points pt 7 ps 0.3"};
   } else {
-    throw InputError(Error{"--kind", 0, kind, "must be one of time, gg, wheel-load, understeer"});
+    throw InputError(Error{"--kind", 0, kind, "must be one of time, gg, wheel-load, understeer, tire"});
   }
   std::string term;
   if (ends_with(out, ".png")) term = "pngcairo size 1200,700 enhanced font 'DejaVu Sans,11'";
@@ -140,7 +179,8 @@ void draw_plot(const std::string& telemetry, const std::string& kind, const std:
   if (square) script += "set size ratio -1\nset xzeroaxis\nset yzeroaxis\n";
   script += "plot ";
   for (size_t i = 0; i < series.size(); ++i)
-    script += (i ? ", " : "") + quote(data) + " index " + std::to_string(i) + " using 1:2 with " + style +
+    script += (i ? ", " : "") + quote(data) + " index " + std::to_string(i) + " using 1:2 with " +
+              (i < styles.size() ? styles[i] : style) +
               " title " + quote(series[i].title);
   script += "\nset output\n";
   std::FILE* gp = popen("gnuplot", "w");
@@ -157,7 +197,14 @@ void draw_plot(const std::string& telemetry, const std::string& kind, const std:
 namespace {
 
 int plot(const PlotOptions& o) {
-  draw_plot(o.file, o.kind, o.channels, o.out, o.title);
+  TirePlot tire;
+  std::unique_ptr<CarParams> car;
+  if (o.kind == "tire") {
+    car = std::make_unique<CarParams>(load_car(o.car.empty() ? default_car_path() : o.car));
+    tire.car = car.get();
+    tire.wheel = o.wheel;
+  }
+  draw_plot(o.file, o.kind, o.channels, o.out, o.title, tire);
   std::printf("plot: %s\n", o.out.c_str());
   return 0;
 }
@@ -169,13 +216,15 @@ Command add_plot_command(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand("plot", "draw a telemetry file with gnuplot: time plots, g-g diagram, "
                                              "per-wheel load, understeer curve (PNG or SVG)");
   cmd->add_option("file", o->file, "telemetry file: CSV or HDF5")->required();
-  cmd->add_option("--kind", o->kind, "time, gg, wheel-load or understeer")
-      ->check(CLI::IsMember({"time", "gg", "wheel-load", "understeer"}))
+  cmd->add_option("--kind", o->kind, "time, gg, wheel-load, understeer or tire")
+      ->check(CLI::IsMember({"time", "gg", "wheel-load", "understeer", "tire"}))
       ->capture_default_str();
   cmd->add_option("--channels", o->channels, "channels or prefixes for --kind time (speed, fz, yaw_rate ...)")
       ->delimiter(',');
   cmd->add_option("--out", o->out, "PLOT.png or PLOT.svg")->required();
   cmd->add_option("--title", o->title, "plot title (default: the file name)");
+  cmd->add_option("--wheel", o->wheel, "--kind tire: fl, fr, rl or rr")->capture_default_str();
+  cmd->add_option("--car", o->car, "--kind tire: the car the telemetry was recorded with (default car)");
   return [o] { return plot(*o); };
 }
 
