@@ -42,3 +42,7 @@ set_tests_properties(Sweep.LoadTransferLinearInCgHeight PROPERTIES LABELS scenar
 # apex plot: valid PNG and SVG with the requested channels, a scenario's plots.
 add_test(NAME Plot.ValidPngAndSvgWithTheChannels COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/plot_test.sh $<TARGET_FILE:apex> ${PROJECT_SOURCE_DIR})
 set_tests_properties(Plot.ValidPngAndSvgWithTheChannels PROPERTIES LABELS scenario TIMEOUT 60)
+
+# apex telemetry: statistics per channel and per lap.
+add_test(NAME Telemetry.SummaryPerChannelAndLap COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/telemetry_summary_test.sh $<TARGET_FILE:apex>)
+set_tests_properties(Telemetry.SummaryPerChannelAndLap PROPERTIES LABELS unit TIMEOUT 30)
