@@ -28,6 +28,8 @@ add_library(apex_sim STATIC
   sim/force_feedback.cpp
   sim/wheel_mapping.cpp
   sim/keyboard_driver.cpp
+  sim/maneuver.cpp
+  sim/weight_transfer.cpp
   sim/study_car.cpp
   sim/stability_metrics.cpp
   sim/stability.cpp
@@ -41,14 +43,17 @@ add_library(apex_io STATIC
   io/car_loader.cpp
   io/inputs_loader.cpp
   io/telemetry_csv.cpp
+  io/telemetry_hdf5.cpp
   io/surfaces_loader.cpp
   io/track_sidecar.cpp
   io/wheel_loader.cpp
   io/keyboard_loader.cpp
   io/stability_thresholds.cpp
+  io/solver_text.cpp
+  io/scenario_loader.cpp
 )
 target_include_directories(apex_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(apex_io PUBLIC apex_sim tomlplusplus::tomlplusplus)
+target_link_libraries(apex_io PUBLIC apex_sim tomlplusplus::tomlplusplus PRIVATE PkgConfig::HDF5)
 
 # Mesh import (assimp) and tracks from mesh files; no GL.
 add_library(apex_assets STATIC
@@ -89,6 +94,14 @@ add_executable(apex
   app/cmd_bench_stability.cpp
   app/paths.cpp
   app/sim_options.cpp
+  app/scenario_run.cpp
+  app/weight_transfer_report.cpp
+  app/cmd_validate.cpp
+  app/cmd_sweep.cpp
+  app/cmd_telemetry.cpp
+  app/telemetry_file.cpp
+  app/cmd_plot.cpp
 )
-target_link_libraries(apex PRIVATE apex_assets apex_audio apex_input apex_io CLI11::CLI11 SDL2::SDL2)
+find_package(Threads REQUIRED)
+target_link_libraries(apex PRIVATE apex_assets apex_audio apex_input apex_io CLI11::CLI11 SDL2::SDL2 Threads::Threads)
 target_compile_definitions(apex PRIVATE APEX_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -38,3 +38,21 @@ target_link_libraries(test_audio PRIVATE apex_audio)
 add_test(NAME Audio.SoundVerbWritesAWav COMMAND sh -c "$<TARGET_FILE:apex> sound --launch-s 1.5 --stop-s 0.5 --out sound_test.wav && test $(stat -c %s sound_test.wav) -eq $((44 + 2 * 48000 * 4))")
 set_tests_properties(Audio.SoundVerbWritesAWav PROPERTIES LABELS audio TIMEOUT 60)
 apex_test(test_keyboard input test_keyboard.cpp)
+apex_test(test_maneuvers scenario test_maneuvers.cpp)
+apex_test(test_weight_transfer scenario test_weight_transfer.cpp)
+
+# apex validate writes its table (docs/validation.md holds the latest at 250 Hz).
+add_test(NAME Validate.WritesTheTable COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/validate_test.sh $<TARGET_FILE:apex>)
+set_tests_properties(Validate.WritesTheTable PROPERTIES LABELS scenario TIMEOUT 60)
+
+# apex sweep: three CG heights, load transfer linear in the height.
+add_test(NAME Sweep.LoadTransferLinearInCgHeight COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/sweep_test.sh $<TARGET_FILE:apex> ${PROJECT_SOURCE_DIR})
+set_tests_properties(Sweep.LoadTransferLinearInCgHeight PROPERTIES LABELS scenario TIMEOUT 60)
+
+# apex plot: valid PNG and SVG with the requested channels, a scenario's plots.
+add_test(NAME Plot.ValidPngAndSvgWithTheChannels COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/plot_test.sh $<TARGET_FILE:apex> ${PROJECT_SOURCE_DIR})
+set_tests_properties(Plot.ValidPngAndSvgWithTheChannels PROPERTIES LABELS scenario TIMEOUT 60)
+
+# apex telemetry: statistics per channel and per lap.
+add_test(NAME Telemetry.SummaryPerChannelAndLap COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/telemetry_summary_test.sh $<TARGET_FILE:apex>)
+set_tests_properties(Telemetry.SummaryPerChannelAndLap PROPERTIES LABELS unit TIMEOUT 30)

@@ -4,10 +4,15 @@
 
 #include <atomic>
 #include <csignal>
+#include <filesystem>
 #include <cstdio>
 #include <memory>
+#include <sstream>
 
 #include "app/commands.h"
+#include "app/plot.h"
+#include "app/scenario_run.h"
+#include "app/weight_transfer_report.h"
 #include "app/sim_options.h"
 #include "app/track_options.h"
 #include "core/error.h"
@@ -24,12 +29,14 @@ std::atomic<bool> g_interrupted{false};
 extern "C" void on_sigint(int) { g_interrupted = true; }
 
 struct RunOptions {
+  std::string scenario, analyze;
   SimOptions sim;
   TrackOptions track;
   std::string ground = "flat";
   std::string inputs, out, gear = "1";
   double duration = 10.0, throttle = 0.0, brake = 0.0, steer_deg = 0.0, speed_kmh = 0.0;
   bool handbrake = false, manual = false;
+  TelemetrySelection telemetry;
 };
 
 int parse_gear(const std::string& g) {
@@ -43,7 +50,55 @@ int parse_gear(const std::string& g) {
   throw InputError(Error{"", 0, "--gear", "expected N, R or 1..9, got \"" + g + "\""});
 }
 
+// `apex run SCENARIO.toml`: the scenario's maneuver, its headline results and telemetry.
+int run_scenario_file(const RunOptions& o) {
+  Scenario sc = load_scenario(o.scenario);
+  if (!o.telemetry.channels.empty()) sc.channels = o.telemetry.channels;  // the command line wins
+  if (o.telemetry.rate_hz > 0.0) sc.telemetry_rate = o.telemetry.rate_hz;
+  const CarParams car = load_car(scenario_car_path(sc));
+  const std::string csv = !o.out.empty()                ? o.out
+                          : !sc.telemetry_csv.empty() ? sc.telemetry_csv
+                                                      : std::filesystem::path(o.scenario).stem().string() + ".csv";
+  g_interrupted = false;
+  auto old = std::signal(SIGINT, on_sigint);
+  WeightTransferRecorder wt(car);
+  StepObserver extra;
+  if (o.analyze == "weight-transfer") extra = [&wt](const SimSnapshot& s) { wt.record(s); };
+  const ScenarioRun r = run_scenario(sc, car, csv, [] { return g_interrupted.load(); }, extra);
+  std::signal(SIGINT, old);
+  std::printf("%s: %s, car %s on %s, %.0f Hz x %d substeps, %s\n", sc.name.c_str(),
+              maneuver_name(sc.maneuver.kind), car.name.c_str(), r.where.c_str(), sc.settings.rate_hz,
+              sc.settings.substeps, sc.solver_text.c_str());
+  print_metrics(stdout, r.result);
+  if (extra) print_weight_transfer(stdout, wt);
+  std::printf("telemetry: %s (%zu rows)\n", csv.c_str(), r.telemetry_rows);
+  // The plots the scenario asks for, next to the telemetry.
+  const std::filesystem::path stem = std::filesystem::path(csv).replace_extension();
+  for (const std::string& k : sc.plots) {
+    const bool time = k.rfind("time:", 0) == 0;
+    std::vector<std::string> channels;
+    if (time) {
+      std::stringstream ss(k.substr(5));
+      for (std::string c; std::getline(ss, c, ',');) channels.push_back(c);
+    }
+    const std::string kind = time ? "time" : k;
+    const std::string png = stem.string() + "_" + (time ? "time" : k) + ".png";
+    draw_plot(csv, kind, channels, png, sc.name);
+    std::printf("plot: %s\n", png.c_str());
+  }
+  if (g_interrupted) {
+    std::fprintf(stderr, "interrupted; telemetry closed after %zu complete rows\n", r.telemetry_rows);
+    return 130;
+  }
+  if (!r.result.ok) {
+    std::fprintf(stderr, "apex run: %s: %s\n", sc.name.c_str(), r.result.message.c_str());
+    return 1;
+  }
+  return 0;
+}
+
 int run(const RunOptions& o) {
+  if (!o.scenario.empty()) return run_scenario_file(o);
   const CarParams car = load_car(o.sim.car);
   const GroundMesh ground = o.track.file.empty() ? make_ground(o.ground) : o.track.load().track.ground;
   const std::string where = o.track.file.empty() ? o.ground : ground.name;
@@ -62,8 +117,8 @@ int run(const RunOptions& o) {
   const int start_gear = parse_gear(o.gear);
   Simulation sim(car, ground, o.sim.settings());
   if (o.speed_kmh != 0.0) sim.set_initial_speed(units::kmh_to_m_per_s(o.speed_kmh), start_gear);
-  std::unique_ptr<TelemetryCsv> csv;
-  if (!o.out.empty()) csv = std::make_unique<TelemetryCsv>(o.out);
+  std::unique_ptr<TelemetryWriter> csv;
+  if (!o.out.empty()) csv = open_telemetry(o.out, o.telemetry);
 
   g_interrupted = false;
   auto old = std::signal(SIGINT, on_sigint);
@@ -112,13 +167,23 @@ int run(const RunOptions& o) {
 Command add_run_command(CLI::App& app) {
   auto o = std::make_shared<RunOptions>();
   CLI::App* cmd = app.add_subcommand("run", "headless run on a built-in ground or a mesh track, writing telemetry CSV");
+  cmd->add_option("scenario", o->scenario,
+                  "scenario file (TOML, scenarios/; docs/scenarios.md): car, ground, rate, maneuver, telemetry");
+  cmd->add_option("--analyze", o->analyze,
+                  "with a scenario: weight-transfer (per-wheel load decomposition vs the closed form)")
+      ->check(CLI::IsMember({"weight-transfer"}));
   o->sim.add_to(*cmd);
   cmd->add_option("--ground", o->ground, "built-in ground: flat, slope5, slope15, skidpad or dragstrip")
       ->capture_default_str();
   o->track.add_to(*cmd);
   cmd->add_option("--inputs", o->inputs, "timed driver inputs (TOML [[keyframe]] list, docs/params.md)");
   cmd->add_option("--duration", o->duration, "simulated time [s]")->capture_default_str()->check(CLI::Range(0.0, 1e6));
-  cmd->add_option("--out", o->out, "telemetry CSV to write");
+  cmd->add_option("--out", o->out, "telemetry to write: CSV, or HDF5 when the name ends in .h5");
+  cmd->add_option("--channels", o->telemetry.channels,
+                  "telemetry channels or prefixes (fz, speed, slip_angle, ...; default all; time_s always)")
+      ->delimiter(',');
+  cmd->add_option("--telemetry-hz", o->telemetry.rate_hz, "telemetry rows per second (default every step)")
+      ->check(CLI::Range(0.0, 1e6));
   cmd->add_option("--throttle", o->throttle, "constant throttle 0..1 (without --inputs)")->check(CLI::Range(0.0, 1.0));
   cmd->add_option("--brake", o->brake, "constant brake 0..1")->check(CLI::Range(0.0, 1.0));
   cmd->add_option("--steer-deg", o->steer_deg, "constant road-wheel steer angle [deg], positive left");
@@ -127,7 +192,18 @@ Command add_run_command(CLI::App& app) {
   cmd->add_flag("--manual", o->manual, "no automatic shifting");
   cmd->add_option("--speed-kmh", o->speed_kmh,
                  "start rolling at this speed [km/h], wheels spinning to match, in --gear with the clutch closed");
-  return [o] { return run(*o); };
+  return [o, cmd] {
+    // A scenario carries its own car, ground, rate and inputs: the flags that set those would be silently ignored.
+    if (!o->scenario.empty())
+      for (const char* f : {"--car", "--hz", "--substeps", "--solver", "--ground", "--track", "--inputs", "--duration",
+                            "--throttle", "--brake", "--steer-deg", "--gear", "--handbrake", "--manual", "--speed-kmh",
+                            "--area", "--spawn", "--up", "--scale", "--surfaces"})
+        if (cmd->get_option_no_throw(f) && cmd->count(f) > 0)
+          throw InputError(Error{"", 0, f, "not used with a scenario file (set it in the scenario: docs/scenarios.md)"});
+    if (o->scenario.empty() && !o->analyze.empty())
+      throw InputError(Error{"", 0, "--analyze", "needs a scenario file"});
+    return run(*o);
+  };
 }
 
 }  // namespace apex

@@ -19,6 +19,10 @@ int main(int argc, char** argv) {
       {"track", apex::add_track_command(app)},
       {"calibrate", apex::add_calibrate_command(app)},
       {"sound", apex::add_sound_command(app)},
+      {"validate", apex::add_validate_command(app)},
+      {"sweep", apex::add_sweep_command(app)},
+      {"telemetry", apex::add_telemetry_command(app)},
+      {"plot", apex::add_plot_command(app)},
   };
   try {
     app.parse(argc, argv);

@@ -69,7 +69,7 @@ double SpeedProfile::at(double s) const {
 
 double SpeedProfile::min_speed() const { return v_.empty() ? 0.0 : *std::min_element(v_.begin(), v_.end()); }
 
-LapResult run_lap(Simulation& sim, const LapSettings& set) {
+LapResult run_lap(Simulation& sim, const LapSettings& set, const LapObserver& observe) {
   LapResult r;
   const GroundMesh& g = sim.ground();
   if (g.path.size() < 3 || !g.path_closed) {
@@ -84,7 +84,7 @@ LapResult run_lap(Simulation& sim, const LapSettings& set) {
   const auto xy = [](const SimSnapshot& s) { return Vec2(s.chassis.position.x(), s.chassis.position.y()); };
   PathProgress progress(driver);
   progress.update(xy(sim.snapshot()));
-  const double start = driver.progress(xy(sim.snapshot()));
+  const double start = driver.progress(xy(sim.snapshot())), t0 = sim.snapshot().time;
   double sum_sq = 0.0;
   long n = 0;
   while (progress.travelled() < lap) {
@@ -103,6 +103,10 @@ LapResult run_lap(Simulation& sim, const LapSettings& set) {
       return r;
     }
     const SimSnapshot& sn = sim.snapshot();
+    if (observe && !observe(sn)) {
+      r.message = "interrupted";
+      return r;
+    }
     const double travelled = progress.update(xy(sn));
     const double dev = std::fabs(driver.lateral_deviation(xy(sn)));
     r.max_deviation = std::max(r.max_deviation, dev);
@@ -122,13 +126,13 @@ LapResult run_lap(Simulation& sim, const LapSettings& set) {
       off = true;
     }
     r.off_road_steps += off;
-    if (sn.time > set.time_limit) {
+    if (sn.time - t0 > set.time_limit) {
       r.message = "no lap in " + std::to_string(static_cast<int>(set.time_limit)) + " s";
       return r;
     }
   }
   r.completed = true;
-  r.lap_time = sim.snapshot().time;
+  r.lap_time = sim.snapshot().time - t0;
   r.distance = progress.travelled();
   r.rms_deviation = n ? std::sqrt(sum_sq / n) : 0.0;
   return r;
