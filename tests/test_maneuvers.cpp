@@ -291,3 +291,30 @@ TEST(Telemetry, ChannelsAndRateAreSelectable) {
 
 }  // namespace
 }  // namespace apex
+
+namespace apex {
+namespace {
+
+// Frequency response: from 0.5 to 2 Hz the yaw-rate gain falls and its phase lag grows at every step (a damped
+// second-order yaw mode above its bandwidth), each frequency near the asked speed (2 km/h: the speed controller
+// trails a little in the first one).
+TEST(Maneuver, SineSteerFrequencyResponseRollsOff) {
+  ManeuverSpec m = spec(ManeuverKind::kSineSteer);
+  m.initial_speed = 80.0 / 3.6;
+  m.steer = 0.015;
+  m.frequencies = {0.5, 1.0, 2.0};
+  m.cycles = 3;
+  const ManeuverResult r = run(m).r;
+  double gain = 1e9, lag = -1e9;
+  for (const char* f : {" at 0.5 Hz", " at 1 Hz", " at 2 Hz"}) {
+    const std::string s(f);
+    EXPECT_LT(r.value("yaw-rate gain" + s), gain) << s;
+    EXPECT_GT(r.value("yaw-rate phase lag" + s), lag) << s;
+    EXPECT_NEAR(r.value("mean speed" + s), 80.0, 2.0) << s;
+    gain = r.value("yaw-rate gain" + s);
+    lag = r.value("yaw-rate phase lag" + s);
+  }
+}
+
+}  // namespace
+}  // namespace apex

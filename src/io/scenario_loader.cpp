@@ -126,7 +126,12 @@ Scenario load_scenario(const std::string& path) {
     case ManeuverKind::kSineSteer:
       m.initial_speed = speed(man, "speed", true);
       steer(man, m);
-      m.frequency = man.number("frequency_hz", Range::left_open(0.0, 10.0));
+      if (man.has("frequencies_hz")) {
+        m.frequencies = man.number_array("frequencies_hz", Range::left_open(0.0, 10.0), 1, Order::kAscending);
+        if (man.has("frequency_hz")) man.fail("frequency_hz", "give either frequency_hz or frequencies_hz, not both");
+      } else {
+        m.frequency = man.number("frequency_hz", Range::left_open(0.0, 10.0));
+      }
       m.cycles = man.optional_number("cycles", Range::at_least(2.0)).value_or(3.0);
       break;
     case ManeuverKind::kDoubleLaneChange:

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 
 #include "core/math.h"
@@ -345,22 +346,21 @@ std::pair<double, double> harmonic(const std::vector<double>& t, const std::vect
   return {std::hypot(a, b), std::atan2(b, a)};
 }
 
-bool do_sine_steer(Runner& run, const ManeuverSpec& m) {
-  DriverModel speed;
-  if (!roll_in(run, speed, m.initial_speed, 2.0)) return false;
-  DriverInputs in = speed.update(run.s(), m.initial_speed, run.dt());
-  const double amp = m.steer != 0.0 ? m.steer : steer_for(run.sim().car(), m.initial_speed, 3.0);
-  const double w = 2.0 * kPi * m.frequency, period = 1.0 / m.frequency;
+/// One sine-steer measurement at frequency f [Hz] from the current straight running; metrics get `suffix`.
+bool sine_at(Runner& run, DriverModel& speed, double v, double amp, double f, double cycles, const std::string& suffix) {
+  const double w = 2.0 * kPi * f, period = 1.0 / f;
   const double t0 = run.s().time;
   std::vector<double> ts, steer, yaw, ay;
-  double peak_ay = 0;
-  while (run.s().time - t0 < m.cycles * period) {
+  double peak_ay = 0, sum_v = 0;
+  while (run.s().time - t0 < cycles * period) {
+    DriverInputs in = speed.update(run.s(), v, run.dt());  // the speed held by the pedals, the steer open loop
     in.steer_angle = amp * std::sin(w * (run.s().time - t0));
     if (!run.step(in)) return false;
     const double t = run.s().time - t0;
     peak_ay = std::max(peak_ay, std::fabs(run.s().accel_body.y()));
     if (t < period) continue;  // the first cycle is the transient
     ts.push_back(t);
+    sum_v += run.s().velocity_body.x();
     steer.push_back(front_steer(run.s()));
     yaw.push_back(run.s().angular_velocity_body.z());
     ay.push_back(run.s().accel_body.y());
@@ -370,14 +370,34 @@ bool do_sine_steer(Runner& run, const ManeuverSpec& m) {
   const auto [ya, yp] = harmonic(ts, yaw, w);
   const auto [aa, ap] = harmonic(ts, ay, w);
   auto lag = [](double p) { return units::rad_to_deg(std::remainder(p, 2.0 * kPi)); };
+  run.add("yaw-rate gain" + suffix, ya / sa, "1/s");
+  run.add("yaw-rate phase lag" + suffix, -lag(yp - sp), "deg");
+  run.add("lateral accel gain" + suffix, aa / sa / kG, "g/rad");
+  run.add("lateral accel phase lag" + suffix, -lag(ap - sp), "deg");
+  run.add("peak lateral accel" + suffix, peak_ay / kG, "g");
+  run.add("mean speed" + suffix, units::m_per_s_to_kmh(sum_v / ts.size()), "km/h");
+  return true;
+}
+
+// Sinusoidal steer at constant speed (held by the speed controller: over a slow sine a frozen throttle loses
+// several km/h); with several frequencies, 2 s straight between them (a frequency response, one set of metrics
+// per frequency).
+bool do_sine_steer(Runner& run, const ManeuverSpec& m) {
+  DriverModel speed;
+  if (!roll_in(run, speed, m.initial_speed, 2.0)) return false;
+  const double amp = m.steer != 0.0 ? m.steer : steer_for(run.sim().car(), m.initial_speed, 3.0);
   run.add("speed", units::m_per_s_to_kmh(m.initial_speed), "km/h");
-  run.add("frequency", m.frequency, "Hz");
-  run.add("steer amplitude (road wheel)", units::rad_to_deg(sa), "deg");
-  run.add("yaw-rate gain", ya / sa, "1/s");
-  run.add("yaw-rate phase lag", -lag(yp - sp), "deg");
-  run.add("lateral accel gain", aa / sa / kG, "g/rad");
-  run.add("lateral accel phase lag", -lag(ap - sp), "deg");
-  run.add("peak lateral accel", peak_ay / kG, "g");
+  run.add("steer amplitude (road wheel)", units::rad_to_deg(amp), "deg");
+  const std::vector<double> fs = m.frequencies.empty() ? std::vector<double>{m.frequency} : m.frequencies;
+  for (size_t i = 0; i < fs.size(); ++i) {
+    if (i > 0)  // straight at the speed
+      for (long k = std::lround(2.0 / run.dt()); k > 0; --k)
+        if (!run.step(speed.update(run.s(), m.initial_speed, run.dt()))) return false;
+    char suffix[32] = "";
+    if (fs.size() > 1) std::snprintf(suffix, sizeof suffix, " at %g Hz", fs[i]);
+    else run.add("frequency", fs[i], "Hz");
+    if (!sine_at(run, speed, m.initial_speed, amp, fs[i], m.cycles, suffix)) return false;
+  }
   return true;
 }
 

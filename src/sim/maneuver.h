@@ -43,6 +43,7 @@ struct ManeuverSpec {
   double steering_wheel = 0.0;      ///< [rad] instead of steer when non-zero: steer = this / steering ratio
   double steer_time = 0.1;          ///< [s] step steer: time for the step (ISO 7401: as fast as possible)
   double frequency = 0.5;           ///< [Hz] sine steer
+  std::vector<double> frequencies;  ///< [Hz] sine steer frequency response: each in turn (overrides frequency)
   double cycles = 3.0;              ///< [-] sine steer
   double lane_offset = 3.5;         ///< [m] double lane change lateral offset
   bool left = true;                 ///< circle and steps turn left (positive steer)
