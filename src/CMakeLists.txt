@@ -68,3 +68,29 @@ add_executable(apex
 )
 target_link_libraries(apex PRIVATE apex_assets apex_io CLI11::CLI11)
 target_compile_definitions(apex PRIVATE APEX_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# The window, the renderer and `apex drive` (APEX_BUILD_APP). The libraries above never see SDL or GL.
+if(APEX_BUILD_APP)
+  add_library(apex_platform STATIC platform/window.cpp)
+  target_include_directories(apex_platform PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(apex_platform PUBLIC SDL2::SDL2 GLEW::GLEW OpenGL::GL PRIVATE PkgConfig::STB)
+
+  add_library(apex_render STATIC
+    render/shader.cpp
+    render/texture.cpp
+    render/targets.cpp
+    render/gpu_mesh.cpp
+    render/settings.cpp
+    render/sky.cpp
+    render/camera.cpp
+    render/renderer.cpp
+    render/post.cpp
+    render/snapshot_pose.cpp
+  )
+  target_include_directories(apex_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(apex_render PUBLIC apex_io apex_sim GLEW::GLEW OpenGL::GL PRIVATE PkgConfig::STB)
+
+  target_sources(apex PRIVATE app/cmd_drive.cpp app/keyboard_driver.cpp)
+  target_link_libraries(apex PRIVATE apex_render apex_platform imgui_backends)
+  target_compile_definitions(apex PRIVATE APEX_HAVE_DRIVE=1)
+endif()

@@ -2,3 +2,6 @@
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/trackgen/CMakeLists.txt)
   add_subdirectory(trackgen)
 endif()
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/cargen/CMakeLists.txt)
+  add_subdirectory(cargen)
+endif()

@@ -16,6 +16,8 @@ Command add_tire_command(CLI::App& app);
 Command add_demo_command(CLI::App& app);
 Command add_bench_command(CLI::App& app);
 Command add_track_command(CLI::App& app);
+/// `drive`, the window (only with APEX_BUILD_APP).
+Command add_drive_command(CLI::App& app);
 /// `bench stability`, registered on the bench subcommand by add_bench_command.
 Command add_bench_stability_command(CLI::App& bench);
 

@@ -18,6 +18,9 @@ int main(int argc, char** argv) {
       {"bench", apex::add_bench_command(app)},
       {"track", apex::add_track_command(app)},
   };
+#ifdef APEX_HAVE_DRIVE
+  commands["drive"] = apex::add_drive_command(app);
+#endif
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -1,0 +1,91 @@
+#version 330 core
+// Surface lighting: sun (with PCF shadow map) + night moonlight + sky ambient (hemisphere), normal maps with
+// per-vertex tangents, Blinn-Phong specular normalised by roughness, environment-cube reflections with Schlick
+// Fresnel for car paint and glass, emissive lamps, headlight spot, aerial perspective towards the horizon colour.
+in vec3 v_world;
+in vec3 v_normal;
+in vec4 v_tangent;
+in vec2 v_uv;
+in vec4 v_clip;
+in vec4 v_prev_clip;
+out vec4 o_color;
+out vec2 o_velocity;
+
+uniform sampler2D u_albedo, u_normal_map;
+uniform sampler2DShadow u_shadow_map;
+uniform samplerCube u_env;
+uniform vec4 u_base_color;
+uniform float u_roughness;
+uniform int u_kind;  // 0 opaque, 1 paint, 2 glass, 3 headlight, 4 taillight
+uniform int u_has_normal_map, u_shadows, u_reflections, u_env_pass, u_headlights, u_braking, u_is_car;
+uniform float u_env_max_lod;
+uniform vec3 u_eye, u_sun_dir, u_sun_color, u_moon_color, u_ambient_sky, u_horizon;
+uniform vec3 u_head_pos, u_head_dir;
+uniform mat4 u_light_view_proj;
+
+float shadow_factor(vec3 n) {
+  if (u_shadows == 0) return 1.0;
+  vec4 l = u_light_view_proj * vec4(v_world + n * 0.04, 1.0);
+  vec3 p = l.xyz / l.w * 0.5 + 0.5;
+  if (p.x < 0.0 || p.x > 1.0 || p.y < 0.0 || p.y > 1.0 || p.z > 1.0) return 1.0;
+  vec2 texel = 1.0 / vec2(textureSize(u_shadow_map, 0));
+  float s = 0.0;
+  for (int y = -1; y <= 1; ++y)
+    for (int x = -1; x <= 1; ++x) s += texture(u_shadow_map, vec3(p.xy + vec2(x, y) * texel * 1.2, p.z - 0.0005));
+  return s / 9.0;
+}
+
+void main() {
+  vec4 tex = texture(u_albedo, v_uv);
+  vec3 albedo = tex.rgb * u_base_color.rgb;
+  vec3 n = normalize(v_normal);
+  if (!gl_FrontFacing) n = -n;
+  if (u_has_normal_map == 1) {
+    vec3 t = normalize(v_tangent.xyz - n * dot(n, v_tangent.xyz));
+    vec3 b = cross(n, t) * v_tangent.w;
+    vec3 tn = texture(u_normal_map, v_uv).xyz * 2.0 - 1.0;
+    n = normalize(mat3(t, b, n) * tn);
+  }
+  vec3 v = normalize(u_eye - v_world);
+  float dist = length(u_eye - v_world);
+  vec3 l = u_sun_dir;
+  float ndl = max(dot(n, l), 0.0);
+  float sh = ndl > 0.0 ? shadow_factor(normalize(v_normal)) : 0.0;
+  float r = clamp(u_roughness, 0.03, 1.0);
+  float shininess = 2.0 / (r * r * r * r) - 2.0;
+  vec3 h = normalize(l + v);
+  float ndv = max(dot(n, v), 1e-3);
+  float f0 = (u_kind == 1 || u_kind == 2) ? 0.05 : 0.03;
+  float fres = f0 + (1.0 - f0) * pow(1.0 - ndv, 5.0);
+  float spec = (shininess + 8.0) / 25.13 * pow(max(dot(n, h), 0.0), shininess) * (f0 + (1.0 - f0) * pow(1.0 - max(dot(h, v), 0.0), 5.0));
+  vec3 sun = u_sun_color * ndl * sh;
+  // Moonlight from overhead-ish, fixed: enough to read shapes at night.
+  vec3 moon = u_moon_color * max(dot(n, normalize(vec3(0.3, 0.2, 1.0))), 0.0);
+  vec3 ambient = mix(u_ambient_sky * 0.35, u_ambient_sky, 0.5 + 0.5 * n.z);
+  vec3 color = albedo * (sun + moon + ambient) + sun * spec;
+
+  if (u_headlights == 1 && u_is_car == 0) {
+    vec3 d = v_world - u_head_pos;
+    float dl = length(d);
+    float cone = smoothstep(0.86, 0.96, dot(d / dl, u_head_dir));
+    float lit = max(dot(n, -d / dl), 0.0);
+    color += albedo * vec3(1.0, 0.95, 0.85) * 60.0 * cone * lit / (1.0 + dl * dl);
+  }
+  if (u_kind == 1 || u_kind == 2) {
+    vec3 refl = u_ambient_sky;
+    if (u_reflections == 1) {
+      vec3 rd = reflect(-v, n);
+      refl = textureLod(u_env, rd, r * u_env_max_lod).rgb;
+    }
+    // Clear coat over the paint: Fresnel-weighted mirror; glass mostly reflection.
+    color = mix(color, refl, u_kind == 2 ? max(fres, 0.12) : fres * 0.9 + 0.03);
+  }
+  if (u_kind == 3) color += albedo * (u_headlights == 1 ? 30.0 : 0.6);
+  if (u_kind == 4) color += albedo * ((u_headlights == 1 ? 3.0 : 0.2) + (u_braking == 1 ? 6.0 : 0.0));
+  if (u_env_pass == 0) {
+    float fog = 1.0 - exp(-dist / 2500.0);
+    color = mix(color, u_horizon, fog);
+  }
+  o_color = vec4(max(color, vec3(0.0)), 1.0);
+  o_velocity = (v_clip.xy / v_clip.w - v_prev_clip.xy / v_prev_clip.w) * 0.5;
+}

@@ -1,0 +1,317 @@
+// apex drive: the driving window. Fixed-step simulation with an accumulator; rendering interpolates between
+// the last two snapshots, so render rate and physics rate are independent. --offscreen renders N frames with
+// SDL's offscreen driver (EGL) at a fixed 60 Hz frame clock and writes PNGs: how tests and benchmarks see it.
+#include <CLI/CLI.hpp>
+#include <SDL.h>
+#include <imgui.h>
+#include <imgui_impl_opengl3.h>
+#include <imgui_impl_sdl.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <ctime>
+#include <filesystem>
+#include <memory>
+
+#include "app/commands.h"
+#include "app/keyboard_driver.h"
+#include "app/paths.h"
+#include "app/sim_options.h"
+#include "app/track_options.h"
+#include "assets/mesh_import.h"
+#include "core/error.h"
+#include "core/units.h"
+#include "io/car_loader.h"
+#include "platform/window.h"
+#include "render/renderer.h"
+#include "render/snapshot_pose.h"
+#include "sim/watchdog.h"
+
+namespace apex {
+namespace {
+
+struct DriveOptions {
+  SimOptions sim;
+  TrackOptions track;
+  std::string settings, screenshot_dir, camera = "chase";
+  bool offscreen = false, slow = false, no_vsync = false, fullscreen = false, bench = false;
+  int frames = 0, every = 0, width = 1280, height = 720;
+  double time_of_day = -1, day_speed = -1000, throttle = 0, speed_kmh = 0, steer_deg = 0;
+};
+
+CameraRig::Mode camera_mode(const std::string& name) {
+  if (name == "chase") return CameraRig::Mode::kChase;
+  if (name == "bumper") return CameraRig::Mode::kBumper;
+  if (name == "orbit") return CameraRig::Mode::kOrbit;
+  if (name == "free") return CameraRig::Mode::kFree;
+  throw InputError(Error{"", 0, "--camera", "expected chase, bumper, orbit or free, got \"" + name + "\""});
+}
+
+std::string timestamp_name(const std::string& dir, int n) {
+  char b[64];
+  const std::time_t t = std::time(nullptr);
+  std::strftime(b, sizeof b, "apex_%Y%m%d_%H%M%S", std::localtime(&t));
+  return dir + "/" + b + "_" + std::to_string(n) + ".png";
+}
+
+struct Toggle {
+  SDL_Keycode key;
+  bool RenderSettings::*flag;
+  const char* name;
+};
+constexpr Toggle kToggles[] = {{SDLK_1, &RenderSettings::shadows, "shadows"},
+                               {SDLK_2, &RenderSettings::normal_mapping, "normal mapping"},
+                               {SDLK_3, &RenderSettings::reflections, "reflections"},
+                               {SDLK_4, &RenderSettings::bloom, "bloom"},
+                               {SDLK_5, &RenderSettings::motion_blur, "motion blur"},
+                               {SDLK_6, &RenderSettings::sky_scattering, "sky scattering"},
+                               {SDLK_7, &RenderSettings::headlights, "headlights"}};
+
+int drive(const DriveOptions& o) {
+  if (!o.offscreen && !display_available()) {
+    std::fprintf(stderr,
+                 "apex drive: no display (DISPLAY and WAYLAND_DISPLAY are unset), so no window can open.\n"
+                 "  Render without one: apex drive --offscreen --frames 60 --screenshot shots/\n");
+    return 2;
+  }
+  if (o.offscreen && o.frames <= 0)
+    throw InputError(Error{"", 0, "--frames", "--offscreen needs --frames N (N > 0)"});
+  // Everything that can fail on input is loaded before the window opens.
+  const CarParams car = load_car(o.sim.car.empty() ? default_car_path() : o.sim.car);
+  TrackOptions topt = o.track;
+  if (topt.file.empty()) topt.file = default_track_path();
+  const LoadedTrack track = topt.load(true);
+  const std::string model_dir = data_path("models/apex_car");
+  const MeshData body = import_mesh(model_dir + "/apex_car.gltf");
+  const MeshData wheel = import_mesh(model_dir + "/wheel.gltf");
+  RenderSettings rs = o.slow ? RenderSettings::slow_machine() : RenderSettings{};
+  const std::string settings_file = o.settings.empty() ? data_path("params/render/default.toml") : o.settings;
+  if (!o.settings.empty() || std::filesystem::exists(settings_file)) rs = load_render_settings(settings_file, rs);
+  if (o.slow) {  // --slow wins over the file's quality keys
+    const RenderSettings s = RenderSettings::slow_machine();
+    rs.shadow_map_size = s.shadow_map_size, rs.reflection_size = s.reflection_size;
+    rs.reflection_interval = s.reflection_interval, rs.bloom_passes = s.bloom_passes;
+    rs.motion_blur_samples = s.motion_blur_samples, rs.sky_samples = s.sky_samples, rs.render_scale = s.render_scale;
+  }
+  if (o.time_of_day >= 0) rs.time_of_day = static_cast<float>(o.time_of_day);
+  if (o.day_speed > -1000) rs.day_speed = static_cast<float>(o.day_speed);
+  if (o.no_vsync) rs.vsync = false;
+  if (!o.screenshot_dir.empty()) std::filesystem::create_directories(o.screenshot_dir);
+
+  Simulation sim(car, track.track.ground, o.sim.settings());
+  if (o.speed_kmh != 0) sim.set_initial_speed(units::kmh_to_m_per_s(o.speed_kmh), 3);
+  CameraRig rig;
+  rig.set_mode(camera_mode(o.camera));
+
+  WindowOptions wo;
+  wo.width = o.width, wo.height = o.height, wo.offscreen = o.offscreen, wo.vsync = rs.vsync;
+  wo.fullscreen = o.fullscreen, wo.title = "apex: " + car.name + " at " + track.track.ground.name;
+  Window window(wo);
+  Renderer renderer(rs, data_path("shaders"), track.mesh, body, wheel, car_model_placement(car));
+
+  IMGUI_CHECKVERSION();
+  ImGui::CreateContext();
+  ImGui::GetIO().IniFilename = nullptr;
+  ImGui::GetIO().ConfigFlags |= ImGuiConfigFlags_NavEnableKeyboard;
+  ImGui_ImplSDL2_InitForOpenGL(window.sdl(), window.gl_context());
+  ImGui_ImplOpenGL3_Init("#version 330");
+
+  KeyboardDriver keys(car.steering.max_steer);
+  KeyboardState ks;
+  SimSnapshot prev = sim.snapshot(), cur = sim.snapshot();
+  std::array<float, 4> spin{};
+  const double dt = sim.dt();
+  double acc = 0, time_of_day = rs.time_of_day;
+  bool running = true, paused = false, want_shot = false, info = true, mouse_look = false;
+  int frame = 0, shots = 0, rc = 0;
+  CameraControls cc;
+  auto last = std::chrono::steady_clock::now();
+  double frame_ms_avg = 0, bench_total_ms = 0;
+  while (running) {
+    const auto now = std::chrono::steady_clock::now();
+    double frame_dt = o.offscreen ? 1.0 / 60.0 : std::chrono::duration<double>(now - last).count();
+    last = now;
+    frame_dt = std::min(frame_dt, 0.25);  // after a stall, slow down rather than spiral
+    cc = CameraControls{};
+    SDL_Event e;
+    while (SDL_PollEvent(&e)) {
+      ImGui_ImplSDL2_ProcessEvent(&e);
+      if (e.type == SDL_QUIT) running = false;
+      if (e.type == SDL_MOUSEMOTION && mouse_look) {
+        cc.yaw_delta += 0.003f * e.motion.xrel;
+        cc.pitch_delta += 0.003f * e.motion.yrel;
+      }
+      if (e.type != SDL_KEYDOWN && e.type != SDL_KEYUP) continue;
+      const bool down = e.type == SDL_KEYDOWN;
+      const SDL_Keycode k = e.key.keysym.sym;
+      if (k == SDLK_UP) ks.up = down;
+      if (k == SDLK_DOWN) ks.down = down;
+      if (k == SDLK_LEFT) ks.left = down;
+      if (k == SDLK_RIGHT) ks.right = down;
+      if (k == SDLK_SPACE) ks.handbrake = down;
+      if (!down || e.key.repeat) continue;
+      if (k == SDLK_ESCAPE) paused = !paused;
+      if (k == SDLK_F11) window.toggle_fullscreen();
+      if (k == SDLK_F12) want_shot = true;
+      if (k == SDLK_F3) info = !info;
+      if (k == SDLK_c) rig.cycle(), renderer.reset_history();
+      if (k == SDLK_g) keys.toggle_reverse();
+      if (k == SDLK_TAB) {
+        mouse_look = !mouse_look;
+        if (mouse_look && rig.mode() != CameraRig::Mode::kFree) rig.set_mode(CameraRig::Mode::kFree);
+        SDL_SetRelativeMouseMode(mouse_look ? SDL_TRUE : SDL_FALSE);
+      }
+      if (k == SDLK_t) time_of_day = std::fmod(time_of_day + ((e.key.keysym.mod & KMOD_SHIFT) ? 23.0 : 1.0), 24.0);
+      if (k == SDLK_p) renderer.settings().day_speed = renderer.settings().day_speed == 0.0f ? 0.2f : 0.0f;
+      if (k == SDLK_RIGHTBRACKET) renderer.settings().exposure *= 1.25f;
+      if (k == SDLK_LEFTBRACKET) renderer.settings().exposure /= 1.25f;
+      if (k == SDLK_v) window.set_vsync(renderer.settings().vsync = !renderer.settings().vsync);
+      for (const Toggle& t : kToggles)
+        if (k == t.key) {
+          bool& f = renderer.settings().*(t.flag);
+          f = !f;
+          std::printf("apex drive: %s %s\n", t.name, f ? "on" : "off");
+        }
+    }
+    if (rig.mode() == CameraRig::Mode::kFree) {
+      const Uint8* st = SDL_GetKeyboardState(nullptr);
+      cc.forward = static_cast<float>(st[SDL_SCANCODE_W] - st[SDL_SCANCODE_S]);
+      cc.right = static_cast<float>(st[SDL_SCANCODE_D] - st[SDL_SCANCODE_A]);
+      cc.up = static_cast<float>(st[SDL_SCANCODE_R] - st[SDL_SCANCODE_F]);
+      cc.fast = st[SDL_SCANCODE_LSHIFT];
+    }
+
+    float alpha = 1.0f;
+    if (!paused) {
+      acc += frame_dt;
+      while (acc >= dt) {
+        DriverInputs in = keys.update(ks, cur.speed, dt);
+        if (o.offscreen || o.throttle > 0) {
+          in.throttle = std::max(in.throttle, o.throttle);
+          in.steer_angle += units::deg_to_rad(o.steer_deg);
+        }
+        prev = cur;
+        const uint32_t status = sim.step(in);
+        cur = sim.snapshot();
+        acc -= dt;
+        if (status != kStepOk) {  // the car left the world: put it back where it last was sound
+          std::fprintf(stderr, "apex drive: %s; car reset\n", describe_status(status, cur).c_str());
+          sim.reset_car(sim.last_valid_pose());
+          prev = cur = sim.snapshot();
+          acc = 0;
+          renderer.reset_history();
+        }
+      }
+      alpha = static_cast<float>(acc / dt);
+      advance_spin(spin, prev, cur, alpha, static_cast<float>(frame_dt));
+      time_of_day = std::fmod(time_of_day + renderer.settings().day_speed * frame_dt + 24.0, 24.0);
+    }
+    FrameView view;
+    view.car = interpolate_pose(prev, cur, alpha, spin);
+    view.time_of_day = static_cast<float>(time_of_day);
+    CameraSubject subject{view.car.position, view.car.orientation,
+                          (prev.chassis.velocity + alpha * (cur.chassis.velocity - prev.chassis.velocity)).cast<float>()};
+    view.camera = rig.update(paused ? 0.0f : static_cast<float>(frame_dt), subject, cc);
+    view.camera.fov_deg = renderer.settings().fov_deg;
+    const auto r0 = std::chrono::steady_clock::now();
+    renderer.render(view, window.width(), window.height());
+    if (o.bench) glFinish();
+    const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - r0).count();
+    frame_ms_avg = frame ? 0.9 * frame_ms_avg + 0.1 * ms : ms;
+    if (frame >= 10) bench_total_ms += ms;  // the first frames build the cube map and warm the driver
+
+    const bool last_frame = o.offscreen && frame + 1 >= o.frames;
+    if (want_shot || (!o.screenshot_dir.empty() && (last_frame || (o.every > 0 && frame % o.every == 0)))) {
+      const std::string dir = o.screenshot_dir.empty() ? "screenshots" : o.screenshot_dir;
+      std::filesystem::create_directories(dir);
+      const std::string path = o.offscreen ? dir + "/frame_" + std::to_string(frame) + ".png" : timestamp_name(dir, shots++);
+      std::string err;
+      if (window.save_png(path, err)) std::printf("apex drive: wrote %s\n", path.c_str());
+      else std::fprintf(stderr, "apex drive: %s\n", err.c_str());
+      want_shot = false;
+    }
+    ImGui_ImplOpenGL3_NewFrame();
+    ImGui_ImplSDL2_NewFrame();
+    ImGui::NewFrame();
+    if (info && !o.offscreen) {
+      ImGui::SetNextWindowPos(ImVec2(8, 8));
+      ImGui::Begin("info", nullptr, ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_AlwaysAutoResize |
+                                        ImGuiWindowFlags_NoBackground | ImGuiWindowFlags_NoInputs);
+      ImGui::Text("%5.1f km/h  gear %d%s  %4.0f rpm  | %s camera | %02d:%02d | %.1f ms", units::m_per_s_to_kmh(cur.speed),
+                  cur.gear, keys.reverse() ? " (R)" : "", units::rad_per_s_to_rpm(cur.engine_speed), rig.mode_name(),
+                  static_cast<int>(time_of_day), static_cast<int>(std::fmod(time_of_day, 1.0) * 60), frame_ms_avg);
+      ImGui::End();
+    }
+    if (paused) {
+      ImGuiIO& io = ImGui::GetIO();
+      ImGui::SetNextWindowPos(ImVec2(io.DisplaySize.x * 0.5f, io.DisplaySize.y * 0.5f), ImGuiCond_Always, ImVec2(0.5f, 0.5f));
+      ImGui::Begin("Paused", nullptr, ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_AlwaysAutoResize);
+      if (ImGui::Button("Resume", ImVec2(200, 0))) paused = false;
+      if (ImGui::Button("Reset car", ImVec2(200, 0))) {
+        sim.reset_car(sim.last_valid_pose());
+        prev = cur = sim.snapshot();
+        acc = 0;
+        rig.snap({cur.chassis.position.cast<float>(), cur.chassis.orientation.cast<float>(), {0, 0, 0}});
+        renderer.reset_history();
+        paused = false;
+      }
+      if (ImGui::Button("Quit", ImVec2(200, 0))) running = false;
+      ImGui::TextDisabled("Esc resumes");
+      ImGui::End();
+    }
+    ImGui::Render();
+    ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+    window.swap();
+    ++frame;
+    if (last_frame) running = false;
+  }
+  if (o.bench && frame > 10)
+    std::printf("apex drive: %d frames at %dx%d, mean %.2f ms per frame (frames 10..%d, glFinish each)\n", frame,
+                window.width(), window.height(), bench_total_ms / (frame - 10), frame - 1);
+  ImGui_ImplOpenGL3_Shutdown();
+  ImGui_ImplSDL2_Shutdown();
+  ImGui::DestroyContext();
+  return rc;
+}
+
+int drive_checked(const DriveOptions& o) {
+  try {
+    return drive(o);
+  } catch (const PlatformError& e) {
+    std::fprintf(stderr, "apex drive: %s\n", e.what());
+    return 2;
+  } catch (const RenderError& e) {
+    std::fprintf(stderr, "apex drive: %s\n", e.what());
+    return 2;
+  }
+}
+
+}  // namespace
+
+Command add_drive_command(CLI::App& app) {
+  auto o = std::make_shared<DriveOptions>();
+  CLI::App* cmd = app.add_subcommand("drive", "the driving window (SDL2 + OpenGL 3.3): arrows drive, Esc pauses");
+  o->sim.add_to(*cmd);
+  o->track.add_to(*cmd);
+  cmd->add_option("--settings", o->settings, "render settings TOML (default params/render/default.toml)");
+  cmd->add_flag("--slow", o->slow, "the slow-machine preset (software rendering)");
+  cmd->add_flag("--offscreen", o->offscreen, "no window: SDL offscreen driver (EGL); needs --frames");
+  cmd->add_option("--frames", o->frames, "render this many frames, then exit")->check(CLI::Range(1, 1000000));
+  cmd->add_option("--screenshot", o->screenshot_dir, "folder for PNGs (the last frame, and F12 presses)");
+  cmd->add_option("--every", o->every, "also write every K-th frame")->check(CLI::Range(1, 1000000));
+  cmd->add_option("--width", o->width, "window width [px]")->capture_default_str()->check(CLI::Range(64, 16384));
+  cmd->add_option("--height", o->height, "window height [px]")->capture_default_str()->check(CLI::Range(64, 16384));
+  cmd->add_flag("--fullscreen", o->fullscreen, "start fullscreen (F11 toggles)");
+  cmd->add_flag("--no-vsync", o->no_vsync, "do not wait for the display's refresh");
+  cmd->add_option("--time", o->time_of_day, "time of day [h], 0..24")->check(CLI::Range(0.0, 24.0));
+  cmd->add_option("--day-speed", o->day_speed, "day-night cycle speed [h per s of real time]");
+  cmd->add_option("--camera", o->camera, "chase, bumper, orbit or free")->capture_default_str();
+  cmd->add_option("--throttle", o->throttle, "constant throttle 0..1 (offscreen runs)")->check(CLI::Range(0.0, 1.0));
+  cmd->add_option("--steer-deg", o->steer_deg, "constant road-wheel steer [deg] added (offscreen runs)");
+  cmd->add_option("--speed-kmh", o->speed_kmh, "start rolling at this speed [km/h] in 3rd gear");
+  cmd->add_flag("--bench", o->bench, "glFinish each frame and print the mean frame time");
+  return [o] { return drive_checked(*o); };
+}
+
+}  // namespace apex

@@ -1,0 +1,109 @@
+// SDL2 + GLEW context set-up after RECIPES.md section 3 (tested on Mesa llvmpipe, GLX and EGL).
+#include "platform/window.h"
+
+#include <GL/glew.h>
+#include <stb_image_write.h>
+
+#include <algorithm>
+#include <cstdlib>
+
+namespace apex {
+
+bool display_available() {
+  const char* x = std::getenv("DISPLAY");
+  const char* w = std::getenv("WAYLAND_DISPLAY");
+  return (x && *x) || (w && *w);
+}
+
+Window::Window(const WindowOptions& o) : offscreen_(o.offscreen), fullscreen_(o.fullscreen) {
+  if (o.offscreen) setenv("SDL_VIDEODRIVER", "offscreen", 1);
+  if (SDL_Init(SDL_INIT_VIDEO | SDL_INIT_EVENTS) != 0)
+    throw PlatformError(std::string("SDL_Init(video) failed: ") + SDL_GetError());
+  SDL_GL_SetAttribute(SDL_GL_CONTEXT_MAJOR_VERSION, 3);
+  SDL_GL_SetAttribute(SDL_GL_CONTEXT_MINOR_VERSION, 3);
+  SDL_GL_SetAttribute(SDL_GL_CONTEXT_PROFILE_MASK, SDL_GL_CONTEXT_PROFILE_CORE);
+  SDL_GL_SetAttribute(SDL_GL_DOUBLEBUFFER, 1);
+  SDL_GL_SetAttribute(SDL_GL_DEPTH_SIZE, 24);
+  Uint32 flags = SDL_WINDOW_OPENGL | SDL_WINDOW_RESIZABLE;
+  if (o.fullscreen) flags |= SDL_WINDOW_FULLSCREEN_DESKTOP;
+  window_ = SDL_CreateWindow(o.title.c_str(), SDL_WINDOWPOS_CENTERED, SDL_WINDOWPOS_CENTERED, o.width, o.height, flags);
+  if (!window_) {
+    const std::string why = SDL_GetError();
+    SDL_Quit();
+    throw PlatformError("SDL_CreateWindow failed: " + why);
+  }
+  context_ = SDL_GL_CreateContext(window_);
+  if (!context_) {
+    const std::string why = SDL_GetError();
+    SDL_DestroyWindow(window_);
+    SDL_Quit();
+    throw PlatformError("OpenGL 3.3 core context failed: " + why);
+  }
+  glewExperimental = GL_TRUE;
+  const GLenum e = glewInit();
+  // Debian's GLEW is GLX-only: under EGL it reports GLEW_ERROR_NO_GLX_DISPLAY but has loaded every entry point.
+  if (e != GLEW_OK && !(e == GLEW_ERROR_NO_GLX_DISPLAY && glGenVertexArrays)) {
+    SDL_GL_DeleteContext(context_);
+    SDL_DestroyWindow(window_);
+    SDL_Quit();
+    throw PlatformError(std::string("glewInit failed: ") + reinterpret_cast<const char*>(glewGetErrorString(e)));
+  }
+  while (glGetError() != GL_NO_ERROR) {
+  }
+  set_vsync(o.vsync);
+}
+
+Window::~Window() {
+  if (context_) SDL_GL_DeleteContext(context_);
+  if (window_) SDL_DestroyWindow(window_);
+  SDL_Quit();
+}
+
+int Window::width() const {
+  int w = 0, h = 0;
+  SDL_GL_GetDrawableSize(window_, &w, &h);
+  return w;
+}
+
+int Window::height() const {
+  int w = 0, h = 0;
+  SDL_GL_GetDrawableSize(window_, &w, &h);
+  return h;
+}
+
+void Window::toggle_fullscreen() {
+  fullscreen_ = !fullscreen_;
+  SDL_SetWindowFullscreen(window_, fullscreen_ ? SDL_WINDOW_FULLSCREEN_DESKTOP : 0);
+}
+
+void Window::set_vsync(bool on) {
+  // Adaptive vsync first (tears only when late), then plain; ignore failure (offscreen has no vsync).
+  if (on && SDL_GL_SetSwapInterval(-1) == 0) return;
+  SDL_GL_SetSwapInterval(on ? 1 : 0);
+}
+
+void Window::swap() { SDL_GL_SwapWindow(window_); }
+
+std::vector<uint8_t> Window::read_back() const {
+  const int w = width(), h = height();
+  std::vector<uint8_t> px(static_cast<size_t>(w) * h * 4), flipped(px.size());
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);
+  glReadBuffer(GL_BACK);
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  glReadPixels(0, 0, w, h, GL_RGBA, GL_UNSIGNED_BYTE, px.data());
+  for (int y = 0; y < h; ++y)  // GL rows start at the bottom
+    std::copy_n(px.begin() + static_cast<long>(y) * w * 4, w * 4, flipped.begin() + static_cast<long>(h - 1 - y) * w * 4);
+  for (size_t i = 3; i < flipped.size(); i += 4) flipped[i] = 255;
+  return flipped;
+}
+
+bool Window::save_png(const std::string& path, std::string& error) const {
+  const std::vector<uint8_t> px = read_back();
+  if (!stbi_write_png(path.c_str(), width(), height(), 4, px.data(), width() * 4)) {
+    error = path + ": cannot write PNG (missing folder or no permission)";
+    return false;
+  }
+  return true;
+}
+
+}  // namespace apex

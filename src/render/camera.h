@@ -1,0 +1,56 @@
+// Cameras: chase (spring-damped), bumper, orbit and free (WASD + mouse look); C cycles. Plus the matrix helpers
+// (look-at, perspective) the renderer uses for every view.
+#pragma once
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+namespace apex {
+
+struct CameraPose {
+  Eigen::Vector3f eye{0, 0, 2}, target{1, 0, 2}, up{0, 0, 1};
+  float fov_deg = 60.0f;
+};
+
+Eigen::Matrix4f look_at(const Eigen::Vector3f& eye, const Eigen::Vector3f& target, const Eigen::Vector3f& up);
+/// OpenGL clip space (z in [-1, 1]).
+Eigen::Matrix4f perspective(float fov_y_deg, float aspect, float near_m, float far_m);
+Eigen::Matrix4f orthographic(float half_w, float half_h, float near_m, float far_m);
+
+/// What a camera follows: the car body's pose and velocity (world).
+struct CameraSubject {
+  Eigen::Vector3f position{0, 0, 0};
+  Eigen::Quaternionf orientation = Eigen::Quaternionf::Identity();
+  Eigen::Vector3f velocity{0, 0, 0};
+};
+
+/// Free-camera and orbit controls for one frame.
+struct CameraControls {
+  float forward = 0, right = 0, up = 0;  ///< [-1..1] WASD (+ R/F)
+  float yaw_delta = 0, pitch_delta = 0;  ///< [rad] mouse look
+  bool fast = false;                     ///< shift
+};
+
+class CameraRig {
+ public:
+  enum class Mode { kChase = 0, kBumper, kOrbit, kFree, kCount };
+
+  Mode mode() const { return mode_; }
+  const char* mode_name() const;
+  void set_mode(Mode m);
+  void cycle() { set_mode(static_cast<Mode>((static_cast<int>(mode_) + 1) % static_cast<int>(Mode::kCount))); }
+  /// Snaps the chase camera behind the subject (after a reset).
+  void snap(const CameraSubject& s);
+  /// Advances the camera by dt [s] of real time.
+  CameraPose update(float dt, const CameraSubject& s, const CameraControls& c);
+
+ private:
+  Mode mode_ = Mode::kChase;
+  bool initialised_ = false;
+  Eigen::Vector3f chase_eye_{0, 0, 0}, chase_vel_{0, 0, 0}, look_{0, 0, 0};
+  float orbit_angle_ = 0.6f;
+  Eigen::Vector3f free_pos_{0, 0, 0};
+  float free_yaw_ = 0, free_pitch_ = -0.2f;
+  CameraPose last_;
+};
+
+}  // namespace apex

@@ -1,0 +1,59 @@
+// Post-processing: bright pass (half resolution), separable Gaussian bloom, then one composite pass doing
+// motion blur along the velocity buffer, bloom, exposure, tone mapping and sRGB encoding.
+#include "render/renderer.h"
+
+namespace apex {
+
+void Renderer::post(int w, int h) {
+  glDisable(GL_DEPTH_TEST);
+  glDisable(GL_CULL_FACE);
+  glBindVertexArray(empty_vao_);
+  if (settings_.bloom) {
+    bloom_a_.bind();
+    bright_.use();
+    glActiveTexture(GL_TEXTURE0);
+    glBindTexture(GL_TEXTURE_2D, hdr_.color);
+    bright_.set("u_src", 0);
+    bright_.set("u_threshold", settings_.bloom_threshold);
+    bright_.set("u_exposure", settings_.exposure);
+    bright_.set("u_texel", Eigen::Vector2f(1.0f / hdr_.width, 1.0f / hdr_.height));
+    glDrawArrays(GL_TRIANGLES, 0, 3);
+    blur_.use();
+    blur_.set("u_src", 0);
+    for (int i = 0; i < settings_.bloom_passes; ++i) {
+      // Each pass widens the kernel (spacing i + 1 texels) so a few passes spread light far at half resolution.
+      const float spacing = 1.0f + i;
+      bloom_b_.bind();
+      glBindTexture(GL_TEXTURE_2D, bloom_a_.color);
+      blur_.set("u_step", Eigen::Vector2f(spacing / bloom_a_.width, 0));
+      glDrawArrays(GL_TRIANGLES, 0, 3);
+      bloom_a_.bind();
+      glBindTexture(GL_TEXTURE_2D, bloom_b_.color);
+      blur_.set("u_step", Eigen::Vector2f(0, spacing / bloom_a_.height));
+      glDrawArrays(GL_TRIANGLES, 0, 3);
+    }
+  }
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  glViewport(0, 0, w, h);
+  composite_.use();
+  glActiveTexture(GL_TEXTURE0);
+  glBindTexture(GL_TEXTURE_2D, hdr_.color);
+  glActiveTexture(GL_TEXTURE1);
+  glBindTexture(GL_TEXTURE_2D, bloom_a_.color);
+  glActiveTexture(GL_TEXTURE2);
+  glBindTexture(GL_TEXTURE_2D, hdr_.velocity);
+  composite_.set("u_scene", 0);
+  composite_.set("u_bloom", 1);
+  composite_.set("u_velocity", 2);
+  composite_.set("u_bloom_on", settings_.bloom ? 1 : 0);
+  composite_.set("u_bloom_strength", settings_.bloom_strength);
+  composite_.set("u_motion_blur", settings_.motion_blur && have_prev_ ? 1 : 0);
+  composite_.set("u_blur_strength", settings_.motion_blur_strength);
+  composite_.set("u_blur_samples", settings_.motion_blur_samples);
+  composite_.set("u_exposure", settings_.exposure);
+  composite_.set("u_tone_mapper", settings_.tone_mapper == ToneMapper::kAces ? 0 : 1);
+  glDrawArrays(GL_TRIANGLES, 0, 3);
+  glActiveTexture(GL_TEXTURE0);
+}
+
+}  // namespace apex

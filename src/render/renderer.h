@@ -1,0 +1,103 @@
+// The renderer: reads a FrameView (camera, interpolated car pose, time of day) and draws the track and the car
+// with sun shadows, normal maps, a dynamic environment cube map, an O'Neil sky, HDR bloom, tone mapping, camera
+// and per-object motion blur, into the current default framebuffer. Knows nothing of ODE or the simulation.
+#pragma once
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <array>
+#include <memory>
+#include <string>
+
+#include "assets/mesh_data.h"
+#include "render/camera.h"
+#include "render/gpu_mesh.h"
+#include "render/settings.h"
+#include "render/shader.h"
+#include "render/sky.h"
+#include "render/targets.h"
+#include "render/texture.h"
+
+namespace apex {
+
+/// Where the car model sits relative to the simulated chassis, and the wheels' size.
+struct CarModelPlacement {
+  Eigen::Vector3f body_offset{0, 0, 0};  ///< [m] model origin in the chassis (CG) frame
+  float wheel_scale = 1.0f;              ///< tire radius / model wheel radius
+};
+
+struct WheelPose {
+  Eigen::Vector3f center{0, 0, 0};  ///< [m] world
+  float steer = 0.0f;               ///< [rad] positive left
+  float spin_angle = 0.0f;          ///< [rad] rolling angle, positive rolling forward
+  bool left = true;
+};
+
+struct CarPose {
+  Eigen::Vector3f position{0, 0, 0};  ///< [m] chassis CG, world
+  Eigen::Quaternionf orientation = Eigen::Quaternionf::Identity();
+  std::array<WheelPose, 4> wheels;
+  bool braking = false;
+};
+
+struct FrameView {
+  CameraPose camera;
+  CarPose car;
+  float time_of_day = 14.0f;  ///< [h]
+};
+
+struct RenderStats {
+  double cpu_ms = 0;  ///< [ms] CPU time of the last render() call (GL work is asynchronous)
+  int env_updates = 0;
+};
+
+class Renderer {
+ public:
+  /// Compiles the shaders in `shader_dir` and uploads the meshes; throws RenderError naming the file.
+  Renderer(const RenderSettings& settings, const std::string& shader_dir, const MeshData& track,
+           const MeshData& car_body, const MeshData& wheel, const CarModelPlacement& placement);
+  ~Renderer();
+
+  RenderSettings& settings() { return settings_; }
+  const SkyState& sky() const { return sky_; }
+  /// Draws one frame into the default framebuffer of size w x h [px].
+  void render(const FrameView& view, int w, int h);
+  /// Forget the previous frame's matrices (no motion blur across a cut, e.g. after a reset or camera change).
+  void reset_history() { have_prev_ = false; }
+  /// Forces the environment cube map to be redrawn on the next frame.
+  void invalidate_environment() { env_age_ = 1 << 20; }
+  const RenderStats& stats() const { return stats_; }
+
+ private:
+  struct DrawCtx;
+  void ensure_targets(int w, int h);
+  void draw_shadow(const FrameView& v);
+  void draw_environment(const FrameView& v);
+  void draw_scene(const DrawCtx& ctx, bool with_car);
+  void draw_sky(const DrawCtx& ctx);
+  void draw_mesh(const GpuMesh& mesh, const Eigen::Matrix4f& model, const Eigen::Matrix4f& prev_model, bool car);
+  void post(int w, int h);
+  void set_sky_uniforms(const Shader& s) const;
+  std::array<Eigen::Matrix4f, 5> car_matrices(const CarPose& c) const;
+
+  RenderSettings settings_;
+  CarModelPlacement placement_;
+  TextureCache textures_;
+  std::unique_ptr<GpuMesh> track_, body_, wheel_;
+  Shader mesh_, shadow_, sky_shader_, bright_, blur_, composite_;
+  RenderTarget hdr_, bloom_a_, bloom_b_;
+  ShadowMap shadow_map_;
+  EnvCube env_;
+  GLuint empty_vao_ = 0;
+  SkyParams sky_params_;
+  SkyState sky_;
+  Eigen::Matrix4f light_view_proj_ = Eigen::Matrix4f::Identity();
+  Eigen::Matrix4f prev_view_proj_ = Eigen::Matrix4f::Identity(), prev_sky_view_proj_ = Eigen::Matrix4f::Identity();
+  std::array<Eigen::Matrix4f, 5> prev_car_{};
+  bool have_prev_ = false;
+  int env_age_ = 1 << 20;
+  int env_size_ = 0;
+  RenderStats stats_;
+  const Shader* active_ = nullptr;
+};
+
+}  // namespace apex
