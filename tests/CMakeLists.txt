@@ -28,3 +28,12 @@ apex_test(test_surfaces scenario test_surfaces.cpp)
 add_test(NAME Architecture.ModuleFences COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_fences.sh ${PROJECT_SOURCE_DIR}/src)
 set_tests_properties(Architecture.ModuleFences PROPERTIES LABELS unit)
 apex_test(test_lap scenario test_lap.cpp)
+
+# Render tests: real frames under SDL's offscreen driver (EGL + llvmpipe), no display or GPU needed.
+if(APEX_BUILD_APP)
+  add_executable(test_render test_render.cpp)
+  target_link_libraries(test_render PRIVATE apex_render apex_platform apex_assets apex_io GTest::gtest_main)
+  target_compile_definitions(test_render PRIVATE APEX_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  gtest_discover_tests(test_render PROPERTIES LABELS render ENVIRONMENT "SDL_VIDEODRIVER=offscreen;LP_NUM_THREADS=2"
+                       DISCOVERY_TIMEOUT 30)
+endif()

@@ -63,9 +63,11 @@ void CameraRig::set_mode(Mode m) {
 
 void CameraRig::snap(const CameraSubject& s) {
   const Eigen::Vector3f fwd = s.orientation * Eigen::Vector3f::UnitX();
-  chase_eye_ = s.position - 6.0f * Eigen::Vector3f(fwd.x(), fwd.y(), 0).normalized() + Eigen::Vector3f(0, 0, 2.0f);
-  chase_vel_.setZero();
-  look_ = s.position;
+  const Eigen::Vector3f flat = Eigen::Vector3f(fwd.x(), fwd.y(), 0).normalized();
+  // Exactly where the spring rests, moving with the subject: no swing-in (and no motion blur) on the first frame.
+  chase_eye_ = s.position - 6.5f * flat + Eigen::Vector3f(0, 0, 2.0f);
+  chase_vel_ = s.velocity;
+  look_ = s.position + Eigen::Vector3f(0, 0, 0.6f) + 2.0f * flat;
   initialised_ = true;
 }
 

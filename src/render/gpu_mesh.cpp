@@ -37,10 +37,27 @@ GpuMesh::GpuMesh(const MeshData& m, TextureCache& textures) {
     glEnableVertexAttribArray(a);
     glVertexAttribPointer(a, comps[a], GL_FLOAT, GL_FALSE, 0, nullptr);
   }
+  // One draw per material: the parts (often hundreds of nodes) are regrouped by material. Software GL runs the
+  // vertex shader over each draw's whole index range, so per-node draws cost the full vertex count each.
+  const int nmat = std::max<int>(1, static_cast<int>(m.materials.size()));
+  std::vector<std::vector<uint32_t>> by_mat(nmat);
+  if (m.parts.empty()) by_mat[0] = m.indices;
+  for (const MeshPart& p : m.parts) {
+    const int k = std::clamp(p.material, 0, nmat - 1);
+    by_mat[k].insert(by_mat[k].end(), m.indices.begin() + p.first_index,
+                     m.indices.begin() + p.first_index + p.index_count);
+  }
+  std::vector<uint32_t> indices;
+  indices.reserve(m.indices.size());
+  for (int k = 0; k < nmat; ++k) {
+    if (by_mat[k].empty()) continue;
+    parts_.push_back({k, static_cast<uint32_t>(indices.size()), static_cast<uint32_t>(by_mat[k].size())});
+    indices.insert(indices.end(), by_mat[k].begin(), by_mat[k].end());
+  }
   glGenBuffers(1, &ebo_);
   glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, ebo_);
-  glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(m.indices.size() * sizeof(uint32_t)),
-               m.indices.data(), GL_STATIC_DRAW);
+  glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(indices.size() * sizeof(uint32_t)), indices.data(),
+               GL_STATIC_DRAW);
   glBindVertexArray(0);
   triangles_ = m.triangle_count();
 
@@ -61,9 +78,6 @@ GpuMesh::GpuMesh(const MeshData& m, TextureCache& textures) {
     g.normal = textures.solid(0x8080ffffu);
     materials_.push_back(g);
   }
-  for (const MeshPart& p : m.parts)
-    parts_.push_back({std::clamp(p.material, 0, static_cast<int>(materials_.size()) - 1), p.first_index, p.index_count});
-  if (parts_.empty()) parts_.push_back({0, 0, static_cast<uint32_t>(m.indices.size())});
 }
 
 GpuMesh::~GpuMesh() {

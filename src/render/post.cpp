@@ -1,8 +1,19 @@
 // Post-processing: bright pass (half resolution), separable Gaussian bloom, then one composite pass doing
 // motion blur along the velocity buffer, bloom, exposure, tone mapping and sRGB encoding.
+#include <algorithm>
+
 #include "render/renderer.h"
 
 namespace apex {
+
+float Renderer::exposure() const {
+  if (!settings_.auto_exposure) return settings_.exposure;
+  // Eye adaptation, a crude one: the exposure rises as the light from the sky and sun falls (dusk, night),
+  // so the headlit road is readable; daylight (ambient luminance ~0.4 and up) keeps the set exposure.
+  auto lum = [](const Eigen::Vector3f& c) { return 0.2126f * c.x() + 0.7152f * c.y() + 0.0722f * c.z(); };
+  const float light = lum(sky_.ambient_sky) + 0.1f * lum(sky_.sun_color);
+  return settings_.exposure * std::clamp(0.4f / std::max(light, 1e-4f), 1.0f, 6.0f);
+}
 
 void Renderer::post(int w, int h) {
   glDisable(GL_DEPTH_TEST);
@@ -15,7 +26,7 @@ void Renderer::post(int w, int h) {
     glBindTexture(GL_TEXTURE_2D, hdr_.color);
     bright_.set("u_src", 0);
     bright_.set("u_threshold", settings_.bloom_threshold);
-    bright_.set("u_exposure", settings_.exposure);
+    bright_.set("u_exposure", exposure());
     bright_.set("u_texel", Eigen::Vector2f(1.0f / hdr_.width, 1.0f / hdr_.height));
     glDrawArrays(GL_TRIANGLES, 0, 3);
     blur_.use();
@@ -50,10 +61,19 @@ void Renderer::post(int w, int h) {
   composite_.set("u_motion_blur", settings_.motion_blur && have_prev_ ? 1 : 0);
   composite_.set("u_blur_strength", settings_.motion_blur_strength);
   composite_.set("u_blur_samples", settings_.motion_blur_samples);
-  composite_.set("u_exposure", settings_.exposure);
+  composite_.set("u_exposure", exposure());
   composite_.set("u_tone_mapper", settings_.tone_mapper == ToneMapper::kAces ? 0 : 1);
   glDrawArrays(GL_TRIANGLES, 0, 3);
   glActiveTexture(GL_TEXTURE0);
+}
+
+std::vector<float> Renderer::read_hdr() const {
+  std::vector<float> px(static_cast<size_t>(hdr_.width) * hdr_.height * 4);
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, hdr_.fbo);
+  glReadBuffer(GL_COLOR_ATTACHMENT0);
+  glReadPixels(0, 0, hdr_.width, hdr_.height, GL_RGBA, GL_FLOAT, px.data());
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);
+  return px;
 }
 
 }  // namespace apex

@@ -4,6 +4,8 @@
 
 #include <chrono>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 
 namespace apex {
 
@@ -263,11 +265,22 @@ void Renderer::render(const FrameView& v, int w, int h) {
   if (!have_prev_) prev_car_ = cm;
 
   if (settings_.shadows) draw_shadow(v);
+  const bool prof = std::getenv("APEX_RENDER_PROFILE") != nullptr;
+  auto mark = [&](const char* what) {
+    if (!prof) return;
+    glFinish();
+    static auto t = std::chrono::steady_clock::now();
+    const auto n = std::chrono::steady_clock::now();
+    std::fprintf(stderr, "%s %.1f ms\n", what, std::chrono::duration<double, std::milli>(n - t).count());
+    t = n;
+  };
+  mark("start");
   if (++env_age_ >= settings_.reflection_interval || !settings_.reflections) {
     // Without reflections the cube still holds the sky (16 px) for the paint's ambient specular.
     if (settings_.reflections || env_age_ > 30) draw_environment(v), env_age_ = 0;
   }
 
+  mark("shadow+env");
   DrawCtx ctx;
   const float aspect = static_cast<float>(hdr_.width) / static_cast<float>(hdr_.height);
   ctx.view = look_at(v.camera.eye, v.camera.target, v.camera.up);
@@ -286,7 +299,9 @@ void Renderer::render(const FrameView& v, int w, int h) {
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
   draw_sky(ctx);
   draw_scene(ctx, true);
+  mark("scene");
   post(w, h);
+  mark("post");
 
   prev_view_proj_ = ctx.view_proj;
   prev_sky_view_proj_ = sky_vp;

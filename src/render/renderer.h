@@ -7,6 +7,7 @@
 #include <array>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "assets/mesh_data.h"
 #include "render/camera.h"
@@ -66,6 +67,10 @@ class Renderer {
   /// Forces the environment cube map to be redrawn on the next frame.
   void invalidate_environment() { env_age_ = 1 << 20; }
   const RenderStats& stats() const { return stats_; }
+  /// The last frame's HDR scene colour (RGBA float, bottom row first), for tests that look for NaN and range.
+  std::vector<float> read_hdr() const;
+  int hdr_width() const { return hdr_.width; }
+  int hdr_height() const { return hdr_.height; }
 
  private:
   struct DrawCtx;
@@ -76,6 +81,7 @@ class Renderer {
   void draw_sky(const DrawCtx& ctx);
   void draw_mesh(const GpuMesh& mesh, const Eigen::Matrix4f& model, const Eigen::Matrix4f& prev_model, bool car);
   void post(int w, int h);
+  float exposure() const;
   void set_sky_uniforms(const Shader& s) const;
   std::array<Eigen::Matrix4f, 5> car_matrices(const CarPose& c) const;
 

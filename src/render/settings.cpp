@@ -48,6 +48,7 @@ RenderSettings load_render_settings(const std::string& path, const RenderSetting
   if (auto o = t.optional_string_enum("tone_mapper", {"aces", "reinhard"}))
     s.tone_mapper = *o == "aces" ? ToneMapper::kAces : ToneMapper::kReinhard;
   f("exposure", s.exposure, Range::greater_than(0));
+  b("auto_exposure", s.auto_exposure);
   b("sky_scattering", s.sky_scattering);
   i("sky_samples", s.sky_samples, Range::closed(1, 32));
   f("time_of_day_h", s.time_of_day, Range::closed(0, 24));

@@ -25,6 +25,7 @@ struct RenderSettings {
   int motion_blur_samples = 10;
   ToneMapper tone_mapper = ToneMapper::kAces;
   float exposure = 1.0f;             ///< [-] multiplies the HDR image before tone mapping
+  bool auto_exposure = true;         ///< eye adaptation to the sky's brightness (up to 6x at night)
   bool sky_scattering = true;        ///< O'Neil sky; off: a flat gradient
   int sky_samples = 5;               ///< integration samples along each view ray
   float time_of_day = 14.0f;         ///< [h] local solar time

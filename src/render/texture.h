@@ -9,6 +9,9 @@
 
 namespace apex {
 
+/// True under Mesa's software rasterizers (llvmpipe, softpipe), where some features are disproportionately slow.
+bool software_gl();
+
 class TextureCache {
  public:
   TextureCache() = default;
