@@ -4,7 +4,13 @@ set -euo pipefail
 APEX_PACKAGES=(build-essential cmake pkg-config git
   libode-dev libeigen3-dev libtomlplusplus-dev libcli11-dev
   libgtest-dev libgmock-dev libbenchmark-dev
-  libassimp-dev libstb-dev)
+  libassimp-dev libstb-dev
+  libsdl2-dev        # apex drive: window, GL context, events (APEX_BUILD_APP)
+  libglew-dev        # apex drive: OpenGL 3.3 core entry points
+  libimgui-dev       # apex drive: pause menu and info overlay (Dear ImGui 1.86 with SDL2/OpenGL3 backends)
+  libgl1-mesa-dri    # render tests and --offscreen: Mesa llvmpipe software rasterizer
+  libegl-mesa0       # render tests and --offscreen: EGL for SDL's offscreen video driver
+)
 missing=()
 for p in "${APEX_PACKAGES[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

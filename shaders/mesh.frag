@@ -67,9 +67,12 @@ void main() {
   if (u_headlights == 1 && u_is_car == 0) {
     vec3 d = v_world - u_head_pos;
     float dl = length(d);
-    float cone = smoothstep(0.80, 0.95, dot(d / dl, u_head_dir));
+    // A beam concentrated on its axis (aimed a few degrees down), so the road 10-40 m ahead is lit and the
+    // road just in front of the bumper is not blown out; inverse-square falloff.
+    float c = max(dot(d / dl, u_head_dir), 0.0);
+    float cone = pow(c, 30.0) * smoothstep(0.5, 0.7, c);
     float lit = max(dot(n, -d / dl), 0.0);
-    color += albedo * vec3(1.0, 0.95, 0.85) * 250.0 * cone * lit / (1.0 + dl * dl);
+    color += albedo * vec3(1.0, 0.95, 0.85) * 400.0 * cone * lit / (1.0 + dl * dl);
   }
   if (u_kind == 1 || u_kind == 2) {
     vec3 refl = u_ambient_sky;

@@ -34,6 +34,8 @@ if(APEX_BUILD_APP)
   add_executable(test_render test_render.cpp)
   target_link_libraries(test_render PRIVATE apex_render apex_platform apex_assets apex_io GTest::gtest_main)
   target_compile_definitions(test_render PRIVATE APEX_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-  gtest_discover_tests(test_render PROPERTIES LABELS render ENVIRONMENT "SDL_VIDEODRIVER=offscreen;LP_NUM_THREADS=2"
-                       DISCOVERY_TIMEOUT 30)
+  # One process for all of them: the track and shaders load once (~3 s) instead of once per test.
+  add_test(NAME Render.OffscreenFrames COMMAND test_render)
+  set_tests_properties(Render.OffscreenFrames PROPERTIES LABELS render TIMEOUT 120
+                       ENVIRONMENT "SDL_VIDEODRIVER=offscreen;LP_NUM_THREADS=2")
 endif()

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Module fences (ARCHITECTURE "The shape in one picture"): ODE is included only under src/physics, assimp only
-# under src/assets, and the simulation core, io and assets include no SDL, OpenGL or OpenAL header.
+# under src/assets, and the simulation core, io and assets include no SDL, OpenGL or OpenAL header; the core
+# includes nothing from render/, platform/ or app/, and render/ and platform/ do not reach into physics/.
 set -u
 src="${1:?usage: check_fences.sh SRC_DIR}"
 fail=0
@@ -16,6 +17,18 @@ for d in $core_dirs; do
   [ -d "$src/$d" ] || continue
   hits=$(grep -rnE '#include[[:space:]]*<(SDL|GL/|GL\b|AL/|imgui)' "$src/$d" || true)
   if [ -n "$hits" ]; then echo "fence broken: SDL/GL/OpenAL/ImGui in src/$d:"; echo "$hits"; fail=1; fi
+done
+# The renderer and platform read the simulation's snapshots but never ODE, and nothing below app/ includes
+# them (the core does not know it is drawn).
+for d in $core_dirs; do
+  [ -d "$src/$d" ] || continue
+  hits=$(grep -rnE '#include[[:space:]]*"(render|platform|app)/' "$src/$d" || true)
+  if [ -n "$hits" ]; then echo "fence broken: src/$d includes render/, platform/ or app/:"; echo "$hits"; fail=1; fi
+done
+for d in render platform; do
+  [ -d "$src/$d" ] || continue
+  hits=$(grep -rnE '#include[[:space:]]*"(physics|app)/' "$src/$d" || true)
+  if [ -n "$hits" ]; then echo "fence broken: src/$d includes physics/ or app/:"; echo "$hits"; fail=1; fi
 done
 [ $fail -eq 0 ] && echo "fences hold"
 exit $fail

@@ -211,7 +211,7 @@ void Renderer::draw_scene(const DrawCtx& ctx, bool with_car) {
   const Eigen::Vector3f lamp = car.position + car.orientation * Eigen::Vector3f(2.1f, 0, 0.0f);
   mesh_.set("u_headlights", lights ? 1 : 0);
   mesh_.set("u_head_pos", lamp);
-  mesh_.set("u_head_dir", (fwd - 0.08f * (car.orientation * Eigen::Vector3f::UnitZ())).normalized());
+  mesh_.set("u_head_dir", (fwd - 0.04f * (car.orientation * Eigen::Vector3f::UnitZ())).normalized());
   mesh_.set("u_braking", car.braking ? 1 : 0);
   glActiveTexture(GL_TEXTURE2);
   glBindTexture(GL_TEXTURE_2D, shadow_map_.depth);
