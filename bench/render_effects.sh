@@ -4,6 +4,7 @@
 # frames 10..N-1 (the first frames build the cube map and compile shaders). Usage:
 #   bench/render_effects.sh [BUILD_DIR] [FRAMES]     (default build/release, 30)
 set -euo pipefail
+renderer=unknown
 build="${1:-build/release}"
 frames="${2:-30}"
 apex="$build/src/apex"
@@ -15,11 +16,12 @@ run() {  # name, settings lines...
   local out
   out=$(SDL_VIDEODRIVER=offscreen "$apex" drive --offscreen --bench --frames "$frames" --width 1280 --height 720 \
         --no-vsync --settings "$tmp/s.toml" --speed-kmh 100 --throttle 0.5 2>&1 | grep "mean" || true)
-  printf '| %-22s | %s |\n' "$name" "$(echo "$out" | sed -E 's/.*mean ([0-9.]+) ms.*/\1/')"
+  printf '| %-22s | %s | %s |\n' "$name" "$(echo "$out" | sed -E 's/.*median ([0-9.]+) ms.*/\1/')" \
+    "$(echo "$out" | sed -E 's/.*min ([0-9.]+) ms.*/\1/')"
+  renderer=$(echo "$out" | sed -E 's/.*[0-9]x[0-9]+ \((.*)\), mean.*/\1/')
 }
-echo "renderer: $(SDL_VIDEODRIVER=offscreen glxinfo -B 2>/dev/null | grep 'renderer string' | sed 's/.*: //' || echo unknown)"
-echo "| settings               | ms per frame |"
-echo "|------------------------|--------------|"
+echo "| settings               | median ms | min ms |"
+echo "|------------------------|-----------|--------|"
 run "all effects on"
 run "shadows off" "shadows = false"
 run "normal mapping off" "normal_mapping = false"
@@ -30,3 +32,4 @@ run "sky scattering off" "sky_scattering = false"
 run "all off" "shadows = false" "normal_mapping = false" "reflections = false" "bloom = false" \
     "motion_blur = false" "sky_scattering = false"
 run "slow preset" 'preset = "slow"'
+echo "renderer: $renderer; $(nproc) cores; $(lscpu | sed -n 's/^Model name: *//p')"

@@ -72,7 +72,7 @@ void main() {
     float c = max(dot(d / dl, u_head_dir), 0.0);
     float cone = pow(c, 30.0) * smoothstep(0.5, 0.7, c);
     float lit = max(dot(n, -d / dl), 0.0);
-    color += albedo * vec3(1.0, 0.95, 0.85) * 400.0 * cone * lit / (1.0 + dl * dl);
+    color += albedo * vec3(1.0, 0.95, 0.85) * 200.0 * cone * lit / (1.0 + dl * dl);
   }
   if (u_kind == 1 || u_kind == 2) {
     vec3 refl = u_ambient_sky;

@@ -65,7 +65,9 @@ class Render : public ::testing::Test {
     track_ = std::make_unique<LoadedTrack>(load_track(test::source_path("tracks/apex_park/apex_park.gltf"), to));
     const MeshData body = import_mesh(test::source_path("models/apex_car/apex_car.gltf"));
     const MeshData wheel = import_mesh(test::source_path("models/apex_car/wheel.gltf"));
-    renderer_ = std::make_unique<Renderer>(RenderSettings{}, test::source_path("shaders"), track_->mesh, body, wheel,
+    RenderSettings rs;
+    rs.anisotropy = 1;  // llvmpipe: 5x cheaper frames; the properties tested do not depend on it
+    renderer_ = std::make_unique<Renderer>(rs, test::source_path("shaders"), track_->mesh, body, wheel,
                                            car_model_placement(*car_));
     sim_ = std::make_unique<Simulation>(*car_, track_->track.ground, SimSettings{});
   }

@@ -7,9 +7,11 @@
 #include <imgui_impl_opengl3.h>
 #include <imgui_impl_sdl.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <ctime>
 #include <filesystem>
 #include <memory>
@@ -128,6 +130,7 @@ int drive(const DriveOptions& o) {
   CameraControls cc;
   auto last = std::chrono::steady_clock::now();
   double frame_ms_avg = 0, bench_total_ms = 0;
+  std::vector<double> bench_ms;
   while (running) {
     const auto now = std::chrono::steady_clock::now();
     double frame_dt = o.offscreen ? 1.0 / 60.0 : std::chrono::duration<double>(now - last).count();
@@ -214,12 +217,17 @@ int drive(const DriveOptions& o) {
                           (prev.chassis.velocity + alpha * (cur.chassis.velocity - prev.chassis.velocity)).cast<float>()};
     view.camera = rig.update(paused ? 0.0f : static_cast<float>(frame_dt), subject, cc);
     view.camera.fov_deg = renderer.settings().fov_deg;
+    if (std::getenv("APEX_DEBUG_CAMERA"))
+      std::fprintf(stderr, "frame %d eye %.4f %.4f %.4f target %.4f %.4f %.4f car %.4f %.4f %.4f\n", frame,
+                   view.camera.eye.x(), view.camera.eye.y(), view.camera.eye.z(), view.camera.target.x(),
+                   view.camera.target.y(), view.camera.target.z(), view.car.position.x(), view.car.position.y(),
+                   view.car.position.z());
     const auto r0 = std::chrono::steady_clock::now();
     renderer.render(view, window.width(), window.height());
     if (o.bench) glFinish();
     const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - r0).count();
     frame_ms_avg = frame ? 0.9 * frame_ms_avg + 0.1 * ms : ms;
-    if (frame >= 10) bench_total_ms += ms;  // the first frames build the cube map and warm the driver
+    if (frame >= 10) bench_total_ms += ms, bench_ms.push_back(ms);  // the first frames warm the driver
 
     const bool last_frame = o.offscreen && frame + 1 >= o.frames;
     if (want_shot || (!o.screenshot_dir.empty() && (last_frame || (o.every > 0 && frame % o.every == 0)))) {
@@ -266,9 +274,14 @@ int drive(const DriveOptions& o) {
     ++frame;
     if (last_frame) running = false;
   }
-  if (o.bench && frame > 10)
-    std::printf("apex drive: %d frames at %dx%d, mean %.2f ms per frame (frames 10..%d, glFinish each)\n", frame,
-                window.width(), window.height(), bench_total_ms / (frame - 10), frame - 1);
+  if (o.bench && frame > 10) {
+    // The minimum and median resist other load on a shared machine better than the mean.
+    std::sort(bench_ms.begin(), bench_ms.end());
+    std::printf("apex drive: %d frames at %dx%d (%s), mean %.2f ms, median %.2f ms, min %.2f ms per frame "
+                "(frames 10..%d, glFinish each)\n", frame, window.width(), window.height(),
+                reinterpret_cast<const char*>(glGetString(GL_RENDERER)), bench_total_ms / (frame - 10),
+                bench_ms[bench_ms.size() / 2], bench_ms.front(), frame - 1);
+  }
   ImGui_ImplOpenGL3_Shutdown();
   ImGui_ImplSDL2_Shutdown();
   ImGui::DestroyContext();

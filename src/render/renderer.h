@@ -87,7 +87,7 @@ class Renderer {
 
   RenderSettings settings_;
   CarModelPlacement placement_;
-  TextureCache textures_;
+  TextureCache textures_{settings_.anisotropy};
   std::unique_ptr<GpuMesh> track_, body_, wheel_;
   Shader mesh_, shadow_, sky_shader_, bright_, blur_, composite_;
   RenderTarget hdr_, bloom_a_, bloom_b_;

@@ -14,6 +14,7 @@ RenderSettings RenderSettings::slow_machine() {
   s.motion_blur_samples = 6;
   s.sky_samples = 3;
   s.render_scale = 0.75f;
+  s.anisotropy = 1;
   return s;
 }
 
@@ -56,6 +57,7 @@ RenderSettings load_render_settings(const std::string& path, const RenderSetting
   b("headlights", s.headlights);
   f("fov_deg", s.fov_deg, Range::closed(10, 150));
   f("render_scale", s.render_scale, Range::closed(0.25, 2));
+  i("anisotropy", s.anisotropy, Range::closed(1, 16));
   t.finish();
   return s;
 }

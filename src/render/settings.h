@@ -33,9 +33,11 @@ struct RenderSettings {
   bool headlights = true;            ///< at night (sun below 4 deg)
   float fov_deg = 60.0f;             ///< vertical field of view
   float render_scale = 1.0f;         ///< scene resolution relative to the window
+  int anisotropy = 8;                ///< texture anisotropic filtering (1 = off: trilinear with a sharpening
+                                     ///< LOD bias; llvmpipe pays ~5x frame time for 8)
 
   /// The preset for slow machines (software rendering): small shadow map, reflections every 8 frames at 64 px,
-  /// bloom with one pass, fewer sky and blur samples, 75 % resolution.
+  /// bloom with one pass, fewer sky and blur samples, 75 % resolution, no anisotropic filtering.
   static RenderSettings slow_machine();
 };
 

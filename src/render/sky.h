@@ -9,7 +9,7 @@ namespace apex {
 struct SkyParams {
   float latitude_deg = 45.0f;
   float declination_deg = 12.0f;  ///< the sun's declination (late April / mid August)
-  float kr = 0.0025f, km = 0.0010f, sun_brightness = 20.0f;
+  float kr = 0.0025f, km = 0.0010f, sun_brightness = 14.0f;
   float mie_g = 0.98f;  ///< asymmetry with cos = dot(sun, view dir): positive peaks towards the sun (O'Neil: -0.99 with the
                         ///< reversed view vector)
   Eigen::Vector3f wavelength{0.650f, 0.570f, 0.475f};  ///< [um] red, green, blue

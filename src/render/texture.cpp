@@ -3,14 +3,9 @@
 #include <stb_image.h>
 
 #include <cstdio>
-#include <cstring>
 
 namespace apex {
 
-bool software_gl() {
-  const char* r = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
-  return r && (std::strstr(r, "llvmpipe") || std::strstr(r, "softpipe") || std::strstr(r, "SWR"));
-}
 
 TextureCache::~TextureCache() {
   for (auto& [k, t] : files_)
@@ -54,8 +49,10 @@ GLuint TextureCache::get(const std::string& path, bool srgb, unsigned fallback_r
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_REPEAT);
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_REPEAT);
-  // Anisotropic filtering: 4x where the driver has it, except under llvmpipe, where it costs ~20x per fetch.
-  if (GLEW_EXT_texture_filter_anisotropic && !software_gl()) glTexParameterf(GL_TEXTURE_2D, GL_TEXTURE_MAX_ANISOTROPY_EXT, 4.0f);
+  if (anisotropy_ > 1 && GLEW_EXT_texture_filter_anisotropic)
+    glTexParameterf(GL_TEXTURE_2D, GL_TEXTURE_MAX_ANISOTROPY_EXT, static_cast<float>(anisotropy_));
+  else
+    glTexParameterf(GL_TEXTURE_2D, GL_TEXTURE_LOD_BIAS, -0.5f);
   files_[key] = t;
   return t;
 }

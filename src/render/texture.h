@@ -9,12 +9,10 @@
 
 namespace apex {
 
-/// True under Mesa's software rasterizers (llvmpipe, softpipe), where some features are disproportionately slow.
-bool software_gl();
-
 class TextureCache {
  public:
-  TextureCache() = default;
+  /// `anisotropy` 1 = trilinear only (with a -0.5 LOD bias so grazing ground keeps some detail).
+  explicit TextureCache(int anisotropy = 8) : anisotropy_(anisotropy) {}
   ~TextureCache();
   TextureCache(const TextureCache&) = delete;
   TextureCache& operator=(const TextureCache&) = delete;
@@ -28,6 +26,7 @@ class TextureCache {
  private:
   std::map<std::string, GLuint> files_;
   std::map<unsigned, GLuint> solids_;
+  int anisotropy_ = 8;
 };
 
 }  // namespace apex
