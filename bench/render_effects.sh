@@ -1,5 +1,7 @@
 #!/usr/bin/env bash
 # Frame time per effect at 1280x720: all effects on, each one off in turn, all off, and the slow preset.
+# Rows use anisotropy = 1 (under llvmpipe anisotropic filtering alone costs several times a frame; it has its
+# own row), so the effects' costs are visible.
 # Offscreen (SDL offscreen driver: EGL, Mesa llvmpipe without a GPU), glFinish after every frame, the mean over
 # frames 10..N-1 (the first frames build the cube map and compile shaders). Usage:
 #   bench/render_effects.sh [BUILD_DIR] [FRAMES]     (default build/release, 30)
@@ -12,7 +14,7 @@ tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 run() {  # name, settings lines...
   local name="$1"; shift
-  printf '%s\n' "$@" > "$tmp/s.toml"
+  { [[ "$*" == *anisotropy* ]] || echo "anisotropy = 1"; printf '%s\n' "$@"; } > "$tmp/s.toml"
   local out
   out=$(SDL_VIDEODRIVER=offscreen "$apex" drive --offscreen --bench --frames "$frames" --width 1280 --height 720 \
         --no-vsync --settings "$tmp/s.toml" --speed-kmh 100 --throttle 0.5 2>&1 | grep "mean" || true)
@@ -32,4 +34,5 @@ run "sky scattering off" "sky_scattering = false"
 run "all off" "shadows = false" "normal_mapping = false" "reflections = false" "bloom = false" \
     "motion_blur = false" "sky_scattering = false"
 run "slow preset" 'preset = "slow"'
+run "all on, anisotropy 8" "anisotropy = 8"
 echo "renderer: $renderer; $(nproc) cores; $(lscpu | sed -n 's/^Model name: *//p')"
