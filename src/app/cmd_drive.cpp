@@ -11,7 +11,6 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
 #include <ctime>
 #include <filesystem>
 #include <memory>
@@ -217,11 +216,6 @@ int drive(const DriveOptions& o) {
                           (prev.chassis.velocity + alpha * (cur.chassis.velocity - prev.chassis.velocity)).cast<float>()};
     view.camera = rig.update(paused ? 0.0f : static_cast<float>(frame_dt), subject, cc);
     view.camera.fov_deg = renderer.settings().fov_deg;
-    if (std::getenv("APEX_DEBUG_CAMERA"))
-      std::fprintf(stderr, "frame %d eye %.4f %.4f %.4f target %.4f %.4f %.4f car %.4f %.4f %.4f\n", frame,
-                   view.camera.eye.x(), view.camera.eye.y(), view.camera.eye.z(), view.camera.target.x(),
-                   view.camera.target.y(), view.camera.target.z(), view.car.position.x(), view.car.position.y(),
-                   view.car.position.z());
     const auto r0 = std::chrono::steady_clock::now();
     renderer.render(view, window.width(), window.height());
     if (o.bench) glFinish();
