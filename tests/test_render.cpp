@@ -319,6 +319,19 @@ TEST_F(Render, NightIsDarkWithHeadlightsOnTheRoad) {
       << "headlights light the road ahead";
 }
 
+TEST_F(Render, WholeDayCycleStaysFiniteAndNightDarkerThanDay) {
+  // Every hour of a day, all effects on: the scattering integral's exponentials (sun below the horizon)
+  // must not overflow into NaN or infinity anywhere in the frame.
+  double day = 0, night = 1e9;
+  for (float h = 0.0f; h < 24.0f; h += 1.0f) {
+    const Image img = frame(chase_view(h));
+    for (float v : renderer_->read_hdr()) ASSERT_TRUE(std::isfinite(v) && v >= 0.0f) << "at " << h << " h";
+    if (h == 13.0f) day = img.mean(3, 0, 0, kW, kH / 3);
+    if (h == 0.0f) night = img.mean(3, 0, 0, kW, kH / 3);
+  }
+  EXPECT_LT(night, 0.3 * day);
+}
+
 TEST(Sky, ModelNoonBluerBrighterThanSunsetAndSunriseRed) {
   const SkyParams p;
   const Eigen::Vector3f noon_sun = sun_direction(12.0f, p);
