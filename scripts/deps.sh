@@ -4,10 +4,16 @@ set -euo pipefail
 APEX_PACKAGES=(build-essential cmake pkg-config git
   libode-dev libeigen3-dev libtomlplusplus-dev libcli11-dev
   libgtest-dev libgmock-dev libbenchmark-dev
-  libhdf5-dev   # telemetry as HDF5 (io/telemetry: .h5 files that h5py, pandas, MATLAB open)
-  gnuplot-nox   # apex plot draws its PNG and SVG files with gnuplot
+  libhdf5-dev        # telemetry as HDF5 (io/telemetry: .h5 files that h5py, pandas, MATLAB open)
+  gnuplot-nox        # apex plot draws its PNG and SVG files with gnuplot
   libassimp-dev libstb-dev
-  libsdl2-dev libopenal-dev)
+  libsdl2-dev        # apex drive, calibrate, wheels: window, GL context, events, joysticks, haptics (APEX_BUILD_APP)
+  libopenal-dev      # car sound (apex drive, apex sound)
+  libglew-dev        # apex drive: OpenGL 3.3 core entry points
+  libimgui-dev       # apex drive: pause menu and info overlay (Dear ImGui 1.86 with SDL2/OpenGL3 backends)
+  libgl1-mesa-dri    # render tests and --offscreen: Mesa llvmpipe software rasterizer
+  libegl-mesa0       # render tests and --offscreen: EGL for SDL's offscreen video driver
+)
 missing=()
 for p in "${APEX_PACKAGES[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

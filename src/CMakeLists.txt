@@ -63,24 +63,7 @@ add_library(apex_assets STATIC
 target_include_directories(apex_assets PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(apex_assets PUBLIC apex_io PRIVATE assimp::assimp)
 
-# Wheels, pedals and force feedback through SDL2's joystick and haptic APIs (no video).
-add_library(apex_input STATIC
-  input/haptic.cpp
-  input/sdl_wheel.cpp
-  input/calibrate.cpp
-)
-target_include_directories(apex_input PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(apex_input PUBLIC apex_sim PRIVATE SDL2::SDL2)
-
-# Car sound through OpenAL (synthesised loops; a silent device when there is no sound card).
-add_library(apex_audio STATIC
-  audio/synth.cpp
-  audio/car_audio.cpp
-)
-target_include_directories(apex_audio PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(apex_audio PUBLIC apex_sim PRIVATE OpenAL::OpenAL)
-
-# The one binary. Headless verbs only link the libraries above (no SDL, GL, OpenAL).
+# The one binary. Without APEX_BUILD_APP it has only the headless verbs and links no SDL, GL or OpenAL.
 add_executable(apex
   app/main.cpp
   app/cmd_run.cpp
@@ -89,8 +72,6 @@ add_executable(apex
   app/cmd_bench.cpp
   app/cmd_track.cpp
   app/track_options.cpp
-  app/cmd_calibrate.cpp
-  app/cmd_sound.cpp
   app/cmd_bench_stability.cpp
   app/paths.cpp
   app/sim_options.cpp
@@ -103,5 +84,49 @@ add_executable(apex
   app/cmd_plot.cpp
 )
 find_package(Threads REQUIRED)
-target_link_libraries(apex PRIVATE apex_assets apex_audio apex_input apex_io CLI11::CLI11 SDL2::SDL2 Threads::Threads)
+target_link_libraries(apex PRIVATE apex_assets apex_io CLI11::CLI11 Threads::Threads)
 target_compile_definitions(apex PRIVATE APEX_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# The window, the renderer, wheels, sound: `apex drive`, `calibrate`, `sound` (APEX_BUILD_APP). The libraries
+# above never see SDL, GL or OpenAL.
+if(APEX_BUILD_APP)
+  # Wheels, pedals and force feedback through SDL2's joystick and haptic APIs (no video).
+  add_library(apex_input STATIC
+    input/haptic.cpp
+    input/sdl_wheel.cpp
+    input/calibrate.cpp
+  )
+  target_include_directories(apex_input PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(apex_input PUBLIC apex_sim PRIVATE SDL2::SDL2)
+
+  # Car sound through OpenAL (synthesised loops; a silent device when there is no sound card).
+  add_library(apex_audio STATIC
+    audio/synth.cpp
+    audio/car_audio.cpp
+  )
+  target_include_directories(apex_audio PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(apex_audio PUBLIC apex_sim PRIVATE OpenAL::OpenAL)
+
+  add_library(apex_platform STATIC platform/window.cpp)
+  target_include_directories(apex_platform PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(apex_platform PUBLIC SDL2::SDL2 GLEW::GLEW OpenGL::GL PRIVATE PkgConfig::STB)
+
+  add_library(apex_render STATIC
+    render/shader.cpp
+    render/texture.cpp
+    render/targets.cpp
+    render/gpu_mesh.cpp
+    render/settings.cpp
+    render/sky.cpp
+    render/camera.cpp
+    render/renderer.cpp
+    render/post.cpp
+    render/snapshot_pose.cpp
+  )
+  target_include_directories(apex_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(apex_render PUBLIC apex_io apex_sim GLEW::GLEW OpenGL::GL PRIVATE PkgConfig::STB)
+
+  target_sources(apex PRIVATE app/cmd_drive.cpp app/keyboard_driver.cpp app/cmd_calibrate.cpp app/cmd_sound.cpp)
+  target_link_libraries(apex PRIVATE apex_render apex_platform apex_input apex_audio imgui_backends SDL2::SDL2)
+  target_compile_definitions(apex PRIVATE APEX_HAVE_DRIVE=1)
+endif()

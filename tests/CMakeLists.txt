@@ -29,14 +29,6 @@ add_test(NAME Architecture.ModuleFences COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/chec
 set_tests_properties(Architecture.ModuleFences PROPERTIES LABELS unit)
 apex_test(test_lap scenario test_lap.cpp)
 apex_test(test_force_feedback scenario test_force_feedback.cpp)
-apex_test(test_input input test_input.cpp)
-target_link_libraries(test_input PRIVATE apex_input SDL2::SDL2)
-apex_test(test_audio audio test_audio.cpp)
-target_link_libraries(test_audio PRIVATE apex_audio)
-
-# apex sound renders a launch into a complete WAV (RIFF header + 48 kHz stereo int16 for the whole run).
-add_test(NAME Audio.SoundVerbWritesAWav COMMAND sh -c "$<TARGET_FILE:apex> sound --launch-s 1.5 --stop-s 0.5 --out sound_test.wav && test $(stat -c %s sound_test.wav) -eq $((44 + 2 * 48000 * 4))")
-set_tests_properties(Audio.SoundVerbWritesAWav PROPERTIES LABELS audio TIMEOUT 60)
 apex_test(test_keyboard input test_keyboard.cpp)
 apex_test(test_maneuvers scenario test_maneuvers.cpp)
 apex_test(test_weight_transfer scenario test_weight_transfer.cpp)
@@ -56,3 +48,23 @@ set_tests_properties(Plot.ValidPngAndSvgWithTheChannels PROPERTIES LABELS scenar
 # apex telemetry: statistics per channel and per lap.
 add_test(NAME Telemetry.SummaryPerChannelAndLap COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/telemetry_summary_test.sh $<TARGET_FILE:apex>)
 set_tests_properties(Telemetry.SummaryPerChannelAndLap PROPERTIES LABELS unit TIMEOUT 30)
+
+# Render tests: real frames under SDL's offscreen driver (EGL + llvmpipe), no display or GPU needed.
+if(APEX_BUILD_APP)
+  # Wheels and pedals through SDL virtual joysticks; sound through OpenAL Soft's loopback device.
+  apex_test(test_input input test_input.cpp)
+  target_link_libraries(test_input PRIVATE apex_input SDL2::SDL2)
+  apex_test(test_audio audio test_audio.cpp)
+  target_link_libraries(test_audio PRIVATE apex_audio)
+  # apex sound renders a launch into a complete WAV (RIFF header + 48 kHz stereo int16 for the whole run).
+  add_test(NAME Audio.SoundVerbWritesAWav COMMAND sh -c "$<TARGET_FILE:apex> sound --launch-s 1.5 --stop-s 0.5 --out sound_test.wav && test $(stat -c %s sound_test.wav) -eq $((44 + 2 * 48000 * 4))")
+  set_tests_properties(Audio.SoundVerbWritesAWav PROPERTIES LABELS audio TIMEOUT 60)
+
+  add_executable(test_render test_render.cpp)
+  target_link_libraries(test_render PRIVATE apex_render apex_platform apex_assets apex_io GTest::gtest_main)
+  target_compile_definitions(test_render PRIVATE APEX_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  # One process for all of them: the track and shaders load once (~3 s) instead of once per test.
+  add_test(NAME Render.OffscreenFrames COMMAND test_render)
+  set_tests_properties(Render.OffscreenFrames PROPERTIES LABELS render TIMEOUT 120
+                       ENVIRONMENT "SDL_VIDEODRIVER=offscreen;LP_NUM_THREADS=2")
+endif()

@@ -17,13 +17,16 @@ int main(int argc, char** argv) {
       {"demo", apex::add_demo_command(app)},
       {"bench", apex::add_bench_command(app)},
       {"track", apex::add_track_command(app)},
-      {"calibrate", apex::add_calibrate_command(app)},
-      {"sound", apex::add_sound_command(app)},
       {"validate", apex::add_validate_command(app)},
       {"sweep", apex::add_sweep_command(app)},
       {"telemetry", apex::add_telemetry_command(app)},
       {"plot", apex::add_plot_command(app)},
   };
+#ifdef APEX_HAVE_DRIVE
+  commands["drive"] = apex::add_drive_command(app);
+  commands["calibrate"] = apex::add_calibrate_command(app);
+  commands["sound"] = apex::add_sound_command(app);
+#endif
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
