@@ -16,14 +16,20 @@
 #include <memory>
 
 #include "app/commands.h"
-#include "app/keyboard_driver.h"
 #include "app/paths.h"
 #include "app/sim_options.h"
 #include "app/track_options.h"
 #include "assets/mesh_import.h"
 #include "core/error.h"
 #include "core/units.h"
+#include "audio/car_audio.h"
+#include "input/haptic.h"
+#include "input/sdl_wheel.h"
 #include "io/car_loader.h"
+#include "io/keyboard_loader.h"
+#include "io/wheel_loader.h"
+#include "sim/force_feedback.h"
+#include "sim/keyboard_driver.h"
 #include "platform/window.h"
 #include "render/renderer.h"
 #include "render/snapshot_pose.h"
@@ -35,7 +41,7 @@ namespace {
 struct DriveOptions {
   SimOptions sim;
   TrackOptions track;
-  std::string settings, screenshot_dir, camera = "chase";
+  std::string settings, screenshot_dir, camera = "chase", keys, wheel;
   bool offscreen = false, slow = false, no_vsync = false, fullscreen = false, bench = false;
   int frames = 0, every = 0, width = 1280, height = 720;
   double time_of_day = -1, day_speed = -1000, throttle = 0, speed_kmh = 0, steer_deg = 0;
@@ -54,6 +60,21 @@ std::string timestamp_name(const std::string& dir, int n) {
   const std::time_t t = std::time(nullptr);
   std::strftime(b, sizeof b, "apex_%Y%m%d_%H%M%S", std::localtime(&t));
   return dir + "/" + b + "_" + std::to_string(n) + ".png";
+}
+
+// SDL keycodes per action from keyboard.toml; an unknown name is an error at its line.
+std::array<std::vector<SDL_Keycode>, kNumKeyActions> resolve_keys(const KeyBindings& b) {
+  std::array<std::vector<SDL_Keycode>, kNumKeyActions> out;
+  for (int a = 0; a < kNumKeyActions; ++a)
+    for (size_t i = 0; i < b.keys[a].size(); ++i) {
+      const SDL_Keycode k = SDL_GetKeyFromName(b.keys[a][i].c_str());
+      if (k == SDLK_UNKNOWN) {
+        throw InputError(Error{b.file, b.lines[a][i], std::string("keys.") + kKeyActionNames[a],
+                               "unknown key name \"" + b.keys[a][i] + "\" (SDL key names: \"Up\", \"Space\", \"A\", ...)"});
+      }
+      out[a].push_back(k);
+    }
+  return out;
 }
 
 struct Toggle {
@@ -118,8 +139,28 @@ int drive(const DriveOptions& o) {
   ImGui_ImplSDL2_InitForOpenGL(window.sdl(), window.gl_context());
   ImGui_ImplOpenGL3_Init("#version 330");
 
-  KeyboardDriver keys(car.steering.max_steer);
-  KeyboardState ks;
+  // Keyboard (params/input/keyboard.toml), a wheel set if one is plugged in (params/input/wheel.toml), force
+  // feedback to it, and the car's sound (silent with a warning when there is no audio device).
+  const KeyBindings bindings = load_key_bindings(o.keys.empty() ? data_path("params/input/keyboard.toml") : o.keys);
+  const auto keycodes = resolve_keys(bindings);
+  KeyboardSteering ksteer = bindings.steering;
+  ksteer.lock = car.steering.max_steer * car.steering.steering_ratio;  // the car's own rim lock
+  KeyboardDriver keys(ksteer);
+  bool held[kNumKeyActions] = {};
+  const auto is = [&](int a, SDL_Keycode k) {
+    return std::find(keycodes[a].begin(), keycodes[a].end(), k) != keycodes[a].end();
+  };
+  SDL_InitSubSystem(SDL_INIT_JOYSTICK | SDL_INIT_HAPTIC);
+  const WheelMapping wheel_map = load_wheel_mapping(o.wheel.empty() ? data_path("params/input/wheel.toml") : o.wheel);
+  SdlWheel wheelset(wheel_map);
+  const bool wheel_given = !o.wheel.empty();
+  WheelMapState wheel_state;
+  FfbState ffb_state;
+  FfbOutput ffb_out(wheelset.haptic(), wheel_map.ffb.max_torque);
+  double ffb_torque = 0.0, last_rim = 0.0;
+  std::unique_ptr<AudioDevice> audio_dev = AudioDevice::open_default();
+  if (audio_dev->silent()) std::fprintf(stderr, "apex drive: %s\n", audio_dev->warning().c_str());
+  CarAudio audio(*audio_dev, CarAudioSettings{}, car);
   SimSnapshot prev = sim.snapshot(), cur = sim.snapshot();
   std::array<float, 4> spin{};
   const double dt = sim.dt();
@@ -139,6 +180,7 @@ int drive(const DriveOptions& o) {
     SDL_Event e;
     while (SDL_PollEvent(&e)) {
       ImGui_ImplSDL2_ProcessEvent(&e);
+      wheelset.handle_event(&e);
       if (e.type == SDL_QUIT) running = false;
       if (e.type == SDL_MOUSEMOTION && mouse_look) {
         cc.yaw_delta += 0.003f * e.motion.xrel;
@@ -147,19 +189,21 @@ int drive(const DriveOptions& o) {
       if (e.type != SDL_KEYDOWN && e.type != SDL_KEYUP) continue;
       const bool down = e.type == SDL_KEYDOWN;
       const SDL_Keycode k = e.key.keysym.sym;
-      if (k == SDLK_UP) ks.up = down;
-      if (k == SDLK_DOWN) ks.down = down;
-      if (k == SDLK_LEFT) ks.left = down;
-      if (k == SDLK_RIGHT) ks.right = down;
-      if (k == SDLK_SPACE) ks.handbrake = down;
+      for (int a = 0; a < kNumKeyActions; ++a)
+        if (is(a, k)) held[a] = down;
       if (!down || e.key.repeat) continue;
-      if (k == SDLK_ESCAPE) paused = !paused;
+      if (is(kActPause, k)) paused = !paused;
       if (k == SDLK_F11) window.toggle_fullscreen();
       if (k == SDLK_F12) want_shot = true;
       if (k == SDLK_F3) info = !info;
-      if (k == SDLK_c) rig.cycle(), renderer.reset_history();
-      if (k == SDLK_g) keys.toggle_reverse();
-      if (k == SDLK_TAB) {
+      if (is(kActCameraCycle, k)) rig.cycle(), renderer.reset_history();
+      if (is(kActReset, k) && rig.mode() != CameraRig::Mode::kFree) {
+        sim.reset_car(sim.last_valid_pose());
+        prev = cur = sim.snapshot();
+        acc = 0;
+        renderer.reset_history();
+      }
+      if (is(kActMouseLook, k)) {
         mouse_look = !mouse_look;
         if (mouse_look && rig.mode() != CameraRig::Mode::kFree) rig.set_mode(CameraRig::Mode::kFree);
         SDL_SetRelativeMouseMode(mouse_look ? SDL_TRUE : SDL_FALSE);
@@ -188,7 +232,17 @@ int drive(const DriveOptions& o) {
     if (!paused) {
       acc += frame_dt;
       while (acc >= dt) {
-        DriverInputs in = keys.update(ks, cur.speed, dt);
+        DriverInputs in = keys.update(held, cur.speed, dt);
+        if (wheelset.connected(wheel_map.steering.device)) {
+          // A wheel set drives steering and pedals; the keyboard keeps the gearbox mode and the other keys.
+          const DriverInputs w = map_wheel(wheel_map, wheelset.read(), wheel_state, keys.automatic());
+          in.steering_wheel_angle = w.steering_wheel_angle;
+          in.throttle = w.throttle, in.brake = w.brake, in.clutch = w.clutch;
+          in.handbrake = std::max(in.handbrake, w.handbrake);
+          in.shift_up = in.shift_up || w.shift_up;
+          in.shift_down = in.shift_down || w.shift_down;
+          if (w.gear != kGearKeep) in.gear = w.gear, in.automatic = false;
+        }
         if (o.offscreen || o.throttle > 0) {
           in.throttle = std::max(in.throttle, o.throttle);
           in.steer_angle += units::deg_to_rad(o.steer_deg);
@@ -205,6 +259,12 @@ int drive(const DriveOptions& o) {
           renderer.reset_history();
         }
       }
+      // Force feedback once per frame from the latest tire forces.
+      const double rim = cur.inputs.steering_wheel_angle;
+      FfbInput fi{cur.steering_wheel_torque, rim, frame_dt > 0 ? (rim - last_rim) / frame_dt : 0.0, cur.speed};
+      last_rim = rim;
+      ffb_torque = ffb_output(wheel_map.ffb, ffb_state, fi, frame_dt);
+      ffb_out.send(ffb_torque);
       alpha = static_cast<float>(acc / dt);
       advance_spin(spin, prev, cur, alpha, static_cast<float>(frame_dt));
       time_of_day = std::fmod(time_of_day + renderer.settings().day_speed * frame_dt + 24.0, 24.0);
@@ -216,6 +276,14 @@ int drive(const DriveOptions& o) {
                           (prev.chassis.velocity + alpha * (cur.chassis.velocity - prev.chassis.velocity)).cast<float>()};
     view.camera = rig.update(paused ? 0.0f : static_cast<float>(frame_dt), subject, cc);
     view.camera.fov_deg = renderer.settings().fov_deg;
+    {
+      const Vec3 ear = view.camera.eye.cast<double>();
+      const Vec3 fwd = (view.camera.target - view.camera.eye).cast<double>().normalized();
+      audio.update(cur, held[kActHorn] || (wheel_map.horn.mapped() && wheelset.read().button(wheel_map.horn.device, wheel_map.horn.button)),
+                   ear, fwd.allFinite() ? fwd : Vec3::UnitX());
+    }
+    for (const std::string& msg : wheelset.take_messages())
+      if (wheel_given || msg.rfind("no device", 0) != 0) std::printf("apex drive: wheel %s\n", msg.c_str());
     const auto r0 = std::chrono::steady_clock::now();
     renderer.render(view, window.width(), window.height());
     if (o.bench) glFinish();
@@ -241,8 +309,12 @@ int drive(const DriveOptions& o) {
       ImGui::Begin("info", nullptr, ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_AlwaysAutoResize |
                                         ImGuiWindowFlags_NoBackground | ImGuiWindowFlags_NoInputs);
       ImGui::Text("%5.1f km/h  gear %d%s  %4.0f rpm  | %s camera | %02d:%02d | %.1f ms", units::m_per_s_to_kmh(cur.speed),
-                  cur.gear, keys.reverse() ? " (R)" : "", units::rad_per_s_to_rpm(cur.engine_speed), rig.mode_name(),
+                  cur.gear, keys.automatic() ? " auto" : " manual", units::rad_per_s_to_rpm(cur.engine_speed), rig.mode_name(),
                   static_cast<int>(time_of_day), static_cast<int>(std::fmod(time_of_day, 1.0) * 60), frame_ms_avg);
+      if (wheelset.connected(wheel_map.steering.device)) {
+        ImGui::Text("wheel: FFB %+5.2f N m (clipping %.1f %%)%s", ffb_torque, 100.0 * ffb_state.clipping_fraction(),
+                    ffb_out.message().empty() ? "" : ("  " + ffb_out.message()).c_str());
+      }
       ImGui::End();
     }
     if (paused) {
@@ -317,6 +389,8 @@ Command add_drive_command(CLI::App& app) {
   cmd->add_option("--throttle", o->throttle, "constant throttle 0..1 (offscreen runs)")->check(CLI::Range(0.0, 1.0));
   cmd->add_option("--steer-deg", o->steer_deg, "constant road-wheel steer [deg] added (offscreen runs)");
   cmd->add_option("--speed-kmh", o->speed_kmh, "start rolling at this speed [km/h] in 3rd gear");
+  cmd->add_option("--keys", o->keys, "keyboard bindings (default params/input/keyboard.toml)");
+  cmd->add_option("--wheel", o->wheel, "wheel mapping (default params/input/wheel.toml; used when the device is plugged in)");
   cmd->add_flag("--bench", o->bench, "glFinish each frame and print the mean frame time");
   return [o] { return drive_checked(*o); };
 }
