@@ -16,6 +16,7 @@
 #include <memory>
 
 #include "app/commands.h"
+#include "app/hud.h"
 #include "app/paths.h"
 #include "app/sim_options.h"
 #include "app/track_options.h"
@@ -42,7 +43,8 @@ struct DriveOptions {
   SimOptions sim;
   TrackOptions track;
   std::string settings, screenshot_dir, camera = "chase", keys, wheel;
-  bool offscreen = false, slow = false, no_vsync = false, fullscreen = false, bench = false;
+  bool offscreen = false, slow = false, no_vsync = false, fullscreen = false, bench = false, hud = true, mph = false;
+  bool telemetry = false;
   int frames = 0, every = 0, width = 1280, height = 720;
   double time_of_day = -1, day_speed = -1000, throttle = 0, speed_kmh = 0, steer_deg = 0;
 };
@@ -157,7 +159,8 @@ int drive(const DriveOptions& o) {
   WheelMapState wheel_state;
   FfbState ffb_state;
   FfbOutput ffb_out(wheelset.haptic(), wheel_map.ffb.max_torque);
-  double ffb_torque = 0.0, last_rim = 0.0;
+  double ffb_torque = 0.0, last_rim = 0.0, step_us = 0.0;
+  bool hud = o.hud, telemetry = o.telemetry;
   std::unique_ptr<AudioDevice> audio_dev = AudioDevice::open_default();
   if (audio_dev->silent()) std::fprintf(stderr, "apex drive: %s\n", audio_dev->warning().c_str());
   CarAudio audio(*audio_dev, CarAudioSettings{}, car);
@@ -196,6 +199,8 @@ int drive(const DriveOptions& o) {
       if (k == SDLK_F11) window.toggle_fullscreen();
       if (k == SDLK_F12) want_shot = true;
       if (k == SDLK_F3) info = !info;
+      if (k == SDLK_F1) telemetry = !telemetry;
+      if (k == SDLK_F2) hud = !hud;
       if (is(kActCameraCycle, k)) rig.cycle(), renderer.reset_history();
       if (is(kActReset, k) && rig.mode() != CameraRig::Mode::kFree) {
         sim.reset_car(sim.last_valid_pose());
@@ -248,7 +253,9 @@ int drive(const DriveOptions& o) {
           in.steer_angle += units::deg_to_rad(o.steer_deg);
         }
         prev = cur;
+        const auto s0 = std::chrono::steady_clock::now();
         const uint32_t status = sim.step(in);
+        step_us = 0.98 * step_us + 0.02 * std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - s0).count();
         cur = sim.snapshot();
         acc -= dt;
         if (status != kStepOk) {  // the car left the world: put it back where it last was sound
@@ -292,15 +299,6 @@ int drive(const DriveOptions& o) {
     if (frame >= 10) bench_total_ms += ms, bench_ms.push_back(ms);  // the first frames warm the driver
 
     const bool last_frame = o.offscreen && frame + 1 >= o.frames;
-    if (want_shot || (!o.screenshot_dir.empty() && (last_frame || (o.every > 0 && frame % o.every == 0)))) {
-      const std::string dir = o.screenshot_dir.empty() ? "screenshots" : o.screenshot_dir;
-      std::filesystem::create_directories(dir);
-      const std::string path = o.offscreen ? dir + "/frame_" + std::to_string(frame) + ".png" : timestamp_name(dir, shots++);
-      std::string err;
-      if (window.save_png(path, err)) std::printf("apex drive: wrote %s\n", path.c_str());
-      else std::fprintf(stderr, "apex drive: %s\n", err.c_str());
-      want_shot = false;
-    }
     ImGui_ImplOpenGL3_NewFrame();
     ImGui_ImplSDL2_NewFrame();
     ImGui::NewFrame();
@@ -317,6 +315,14 @@ int drive(const DriveOptions& o) {
       }
       ImGui::End();
     }
+    HudInfo hi;
+    hi.mph = o.mph;
+    hi.ffb_torque = ffb_torque;
+    hi.ffb_clipping = ffb_state.clipping_fraction();
+    hi.physics_hz = 1.0 / dt;
+    hi.step_us = step_us;
+    if (hud) draw_gauges(cur, car, hi, static_cast<float>(window.width()), static_cast<float>(window.height()));
+    if (telemetry) draw_telemetry_overlay(cur, car, hi);
     if (paused) {
       ImGuiIO& io = ImGui::GetIO();
       ImGui::SetNextWindowPos(ImVec2(io.DisplaySize.x * 0.5f, io.DisplaySize.y * 0.5f), ImGuiCond_Always, ImVec2(0.5f, 0.5f));
@@ -336,6 +342,15 @@ int drive(const DriveOptions& o) {
     }
     ImGui::Render();
     ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+    if (want_shot || (!o.screenshot_dir.empty() && (last_frame || (o.every > 0 && frame % o.every == 0)))) {
+      const std::string dir = o.screenshot_dir.empty() ? "screenshots" : o.screenshot_dir;
+      std::filesystem::create_directories(dir);
+      const std::string path = o.offscreen ? dir + "/frame_" + std::to_string(frame) + ".png" : timestamp_name(dir, shots++);
+      std::string err;
+      if (window.save_png(path, err)) std::printf("apex drive: wrote %s\n", path.c_str());
+      else std::fprintf(stderr, "apex drive: %s\n", err.c_str());
+      want_shot = false;
+    }
     window.swap();
     ++frame;
     if (last_frame) running = false;
@@ -391,6 +406,9 @@ Command add_drive_command(CLI::App& app) {
   cmd->add_option("--speed-kmh", o->speed_kmh, "start rolling at this speed [km/h] in 3rd gear");
   cmd->add_option("--keys", o->keys, "keyboard bindings (default params/input/keyboard.toml)");
   cmd->add_option("--wheel", o->wheel, "wheel mapping (default params/input/wheel.toml; used when the device is plugged in)");
+  cmd->add_flag("!--no-hud", o->hud, "no speedometer and tachometer (F2 toggles)");
+  cmd->add_flag("--mph", o->mph, "speedometer in mph");
+  cmd->add_flag("--telemetry-overlay", o->telemetry, "start with the telemetry overlay open (F1 toggles)");
   cmd->add_flag("--bench", o->bench, "glFinish each frame and print the mean frame time");
   return [o] { return drive_checked(*o); };
 }

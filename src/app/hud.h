@@ -1,0 +1,22 @@
+// The HUD drawn with Dear ImGui over the rendered frame: speedometer and tachometer gauges (redline marked), gear,
+// km/h or mph; and the F1 telemetry overlay: per-wheel load bars, slips, friction-circle use, a g-g diagram,
+// force-feedback torque and clipping, physics rate and step cost.
+#pragma once
+#include "sim/simulation.h"
+
+namespace apex {
+
+struct HudInfo {
+  bool mph = false;
+  double ffb_torque = 0.0;       ///< [N m] at the device
+  double ffb_clipping = 0.0;     ///< [-] fraction of outputs the limiter bent
+  double physics_hz = 0.0;       ///< [Hz]
+  double step_us = 0.0;          ///< [us] mean cost of one physics step
+};
+
+/// Speedometer and tachometer in the lower right corner of a w x h display.
+void draw_gauges(const SimSnapshot& s, const CarParams& car, const HudInfo& info, float w, float h);
+/// The telemetry overlay window (F1).
+void draw_telemetry_overlay(const SimSnapshot& s, const CarParams& car, const HudInfo& info);
+
+}  // namespace apex
