@@ -11,21 +11,7 @@ namespace {
 
 apex::CarParams car() { return apex::load_car(std::string(APEX_SOURCE_DIR) + "/params/cars/corvette_c5.toml"); }
 
-void BM_ApexStep_1kHz_Cruise(benchmark::State& state) {
-  apex::SimSettings s;
-  s.rate_hz = 1000.0;
-  apex::Simulation sim(car(), apex::bench::bench_ground(), s);
-  sim.set_initial_speed(20.0, 3);
-  apex::DriverInputs in;
-  in.gear = 3;
-  in.throttle = 0.3;
-  for (auto _ : state) {
-    sim.step(in);
-    in.gear = apex::kGearKeep;
-  }
-  state.counters["real_time_factor"] =
-      benchmark::Counter(1e-3 * state.iterations(), benchmark::Counter::kIsRate);
-}
+void BM_ApexStep_1kHz_Cruise(benchmark::State& state) { apex::bench::cruise_1khz(state, car(), apex::bench::bench_ground()); }
 BENCHMARK(BM_ApexStep_1kHz_Cruise)->Unit(benchmark::kMicrosecond);
 
 void BM_BareOdeStep_1kHz(benchmark::State& state) {

@@ -25,28 +25,14 @@ apex::GroundMesh mesh_1m() {
   return g;
 }
 
-void cruise(benchmark::State& state, const apex::GroundMesh& ground) {
-  apex::SimSettings s;
-  s.rate_hz = 1000.0;
-  apex::Simulation sim(car(), ground, s);
-  sim.set_initial_speed(20.0, 3);
-  apex::DriverInputs in;
-  in.gear = 3;
-  in.throttle = 0.3;
-  for (auto _ : state) {
-    sim.step(in);
-    in.gear = apex::kGearKeep;
-  }
-  state.counters["triangles"] = static_cast<double>(ground.triangle_count());
-  state.counters["real_time_factor"] = benchmark::Counter(1e-3 * state.iterations(), benchmark::Counter::kIsRate);
+void BM_ApexStep_1kHz_Flat10k(benchmark::State& state) {
+  apex::bench::cruise_1khz(state, car(), apex::bench::bench_ground());
 }
-
-void BM_ApexStep_1kHz_Flat10k(benchmark::State& state) { cruise(state, apex::bench::bench_ground()); }
 BENCHMARK(BM_ApexStep_1kHz_Flat10k)->Unit(benchmark::kMicrosecond);
 
 void BM_ApexStep_1kHz_Mesh1M(benchmark::State& state) {
   static const apex::GroundMesh g = mesh_1m();
-  cruise(state, g);
+  apex::bench::cruise_1khz(state, car(), g);
 }
 BENCHMARK(BM_ApexStep_1kHz_Mesh1M)->Unit(benchmark::kMicrosecond);
 
