@@ -60,13 +60,13 @@ if(APEX_BUILD_APP)
   add_test(NAME Audio.SoundVerbWritesAWav COMMAND sh -c "$<TARGET_FILE:apex> sound --launch-s 1.5 --stop-s 0.5 --out sound_test.wav && test $(stat -c %s sound_test.wav) -eq $((44 + 2 * 48000 * 4))")
   set_tests_properties(Audio.SoundVerbWritesAWav PROPERTIES LABELS audio TIMEOUT 60)
 
-  # HUD: gauges visible in a frame apex drive renders offscreen.
+  # HUD: gauges and the rear-view mirror visible in a frame apex drive renders offscreen.
   add_executable(test_hud test_hud.cpp)
   target_link_libraries(test_hud PRIVATE GTest::gtest_main PkgConfig::STB)
   target_compile_definitions(test_hud PRIVATE APEX_BINARY="$<TARGET_FILE:apex>")
   add_dependencies(test_hud apex)
-  add_test(NAME Hud.GaugesShowInTheRenderedFrame COMMAND test_hud)
-  set_tests_properties(Hud.GaugesShowInTheRenderedFrame PROPERTIES LABELS render TIMEOUT 180)
+  add_test(NAME Hud.GaugesAndMirrorInTheRenderedFrame COMMAND test_hud)
+  set_tests_properties(Hud.GaugesAndMirrorInTheRenderedFrame PROPERTIES LABELS render TIMEOUT 180)
 
   add_executable(test_render test_render.cpp)
   target_link_libraries(test_render PRIVATE apex_render apex_platform apex_assets apex_io GTest::gtest_main)

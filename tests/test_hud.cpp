@@ -1,10 +1,12 @@
 // HUD: a frame rendered by apex drive (offscreen) shows the speedometer and tachometer in the lower right corner:
 // with the HUD that corner holds the gauges' bright dial marks and the orange needles, without it only the road.
+// The rear-view mirror sits at the top centre in its dark frame; without it that place shows the sky.
 #include <gtest/gtest.h>
 #include <stb_image.h>
 
 #include <cstdlib>
 #include <string>
+#include <vector>
 
 #include "track_fixtures.h"
 
@@ -32,6 +34,21 @@ Counts corner(const std::string& png) {
   return c;
 }
 
+struct Rgb {
+  int w = 0, h = 0;
+  std::vector<unsigned char> px;
+  const unsigned char* at(int x, int y) const { return &px[3 * (static_cast<size_t>(y) * w + x)]; }
+};
+
+Rgb load(const std::string& png) {
+  Rgb img;
+  int n = 0;
+  unsigned char* px = stbi_load(png.c_str(), &img.w, &img.h, &n, 3);
+  EXPECT_NE(px, nullptr) << png;
+  if (px) img.px.assign(px, px + 3 * img.w * img.h), stbi_image_free(px);
+  return img;
+}
+
 std::string render(const std::string& dir, const std::string& extra) {
   const std::string cmd = std::string("SDL_VIDEODRIVER=offscreen ") + APEX_BINARY +
                           " drive --offscreen --frames 6 --slow --width 480 --height 270 --throttle 0.5 --screenshot " +
@@ -46,6 +63,32 @@ TEST(Hud, GaugesShowInTheRenderedFrame) {
   EXPECT_GT(with.bright, without.bright + 200);  // dial rings, ticks and numbers
   EXPECT_GT(with.orange, 50);                    // the two needles
   EXPECT_LT(without.orange, 10);
+}
+
+TEST(Hud, RearViewMirrorShowsAtTheTopCentre) {
+  const Rgb with = load(render(test::temp_dir("mirror_on"), ""));
+  const Rgb without = load(render(test::temp_dir("mirror_off"), "--no-mirror"));
+  ASSERT_EQ(with.w, 480);
+  ASSERT_EQ(without.w, 480);
+  // The mirror: 0.3 of the width (144 px), 3:1 (48 px), centred, its top 6 px down (hud.cpp, settings.h).
+  const int x0 = 168, x1 = 312, y0 = 6, y1 = 54;
+  int frame_px = 0, frame_n = 0;  // the dark frame, 2-4 px outside the image
+  for (int x = x0; x < x1; ++x)
+    for (int y : {y0 - 3, y1 + 2}) {
+      const unsigned char* p = with.at(x, y);
+      frame_px += p[0] < 40 && p[1] < 40 && p[2] < 40, ++frame_n;
+    }
+  EXPECT_GT(frame_px, 0.9 * frame_n) << "the mirror's frame is drawn above and below it";
+  double diff = 0, sky_blue = 0;
+  int n = 0;
+  for (int y = y0 + 4; y < y1 - 4; ++y)
+    for (int x = x0 + 4; x < x1 - 4; ++x, ++n) {
+      for (int c = 0; c < 3; ++c) diff += std::abs(with.at(x, y)[c] - without.at(x, y)[c]);
+      sky_blue += without.at(x, y)[2] - without.at(x, y)[0];
+    }
+  EXPECT_GT(sky_blue / n, 30.0) << "without the mirror the place shows the blue sky";
+  // With it, the view behind: the road and grass in its lower part and a lighter horizon sky in the upper part.
+  EXPECT_GT(diff / (3 * n), 25.0) << "the mirror replaces the sky there with the view behind";
 }
 
 }  // namespace

@@ -319,6 +319,56 @@ TEST_F(Render, NightIsDarkWithHeadlightsOnTheRoad) {
       << "headlights light the road ahead";
 }
 
+// The rear-view mirror is the rear camera's view, mirror-reversed, in an off-screen texture: its middle part
+// matches (cell by cell, within 6 of 255 levels) a main-view render from mirror_camera() flipped left to right,
+// and matches it clearly worse unflipped (the scene behind is not symmetric: barrier on one side, pit lane on
+// the other). Same vertical field, so the 16:9 main frame is the central 16/9 / 3 of the 3:1 mirror.
+TEST_F(Render, MirrorShowsTheRearCameraViewReversedLeftToRight) {
+  settings().bloom = false;
+  settings().motion_blur = false;
+  settings().shadows = false;  // the shadow box follows the main camera's focus, which differs between the two
+  settings().mirror_width = 0.8f;
+  FrameView v = chase_view(14.0f);
+  v.mirror = true;
+  frame(v);
+  const int mw = renderer_->mirror_width(), mh = renderer_->mirror_height();
+  ASSERT_EQ(mw, std::lround(kW * 0.8f));
+  ASSERT_EQ(mh, mw / 3);
+  const std::vector<uint8_t> mirror = renderer_->read_mirror();  // bottom row first
+  FrameView rear = v;
+  rear.mirror = false;
+  rear.camera = mirror_camera(v.car.position, v.car.orientation, settings().mirror_fov_deg);
+  rear.car.position.z() -= 500.0f;  // the main view draws the car, the mirror does not: move it out of sight
+  for (auto& w : rear.car.wheels) w.center.z() -= 500.0f;
+  const Image cam = frame(rear);
+  constexpr int kCx = 8, kCy = 4;
+  const double span = (static_cast<double>(kW) / kH) / 3.0;  // main frame's share of the mirror's width
+  auto compare = [&](bool flipped) {
+    double diff = 0;
+    for (int cy = 0; cy < kCy; ++cy)
+      for (int cx = 0; cx < kCx; ++cx) {
+        double a[3] = {0, 0, 0}, b[3] = {0, 0, 0};
+        int na = 0, nb = 0;
+        for (int y = cy * kH / kCy; y < (cy + 1) * kH / kCy; ++y)
+          for (int x = cx * kW / kCx; x < (cx + 1) * kW / kCx; ++x, ++na)
+            for (int c = 0; c < 3; ++c) a[c] += cam.at(x, y)[c];
+        for (int y = cy * mh / kCy; y < (cy + 1) * mh / kCy; ++y)
+          for (double f = cx / double(kCx); f < (cx + 1) / double(kCx); f += 1.0 / (span * mw), ++nb) {
+            const double u = 0.5 + (f - 0.5) * span;  // across the mirror texture
+            const int x = std::clamp(static_cast<int>((flipped ? 1.0 - u : u) * mw), 0, mw - 1);
+            const uint8_t* p = &mirror[(static_cast<size_t>(mh - 1 - y) * mw + x) * 4];
+            for (int c = 0; c < 3; ++c) b[c] += p[c];
+          }
+        for (int c = 0; c < 3; ++c) diff += std::abs(a[c] / na - b[c] / nb);
+      }
+    return diff / (kCx * kCy * 3);
+  };
+  const double mirrored = compare(true), straight = compare(false);
+  EXPECT_LT(mirrored, 6.0) << "the mirror shows the rear camera's view, reversed";
+  EXPECT_GT(straight, mirrored + 3.0) << "and reversed matters: the unreversed view matches worse";
+  settings().mirror_width = RenderSettings{}.mirror_width;
+}
+
 TEST_F(Render, WholeDayCycleStaysFiniteAndNightDarkerThanDay) {
   // Every hour of a day, all effects on: the scattering integral's exponentials (sun below the horizon)
   // must not overflow into NaN or infinity anywhere in the frame.

@@ -44,7 +44,7 @@ struct DriveOptions {
   TrackOptions track;
   std::string settings, screenshot_dir, camera = "chase", keys, wheel;
   bool offscreen = false, slow = false, no_vsync = false, fullscreen = false, bench = false, hud = true, mph = false;
-  bool telemetry = false;
+  bool telemetry = false, mirror = true;
   int frames = 0, every = 0, width = 1280, height = 720;
   double time_of_day = -1, day_speed = -1000, throttle = 0, speed_kmh = 0, steer_deg = 0;
 };
@@ -90,7 +90,8 @@ constexpr Toggle kToggles[] = {{SDLK_1, &RenderSettings::shadows, "shadows"},
                                {SDLK_4, &RenderSettings::bloom, "bloom"},
                                {SDLK_5, &RenderSettings::motion_blur, "motion blur"},
                                {SDLK_6, &RenderSettings::sky_scattering, "sky scattering"},
-                               {SDLK_7, &RenderSettings::headlights, "headlights"}};
+                               {SDLK_7, &RenderSettings::headlights, "headlights"},
+                               {SDLK_m, &RenderSettings::mirror, "mirror"}};
 
 int drive(const DriveOptions& o) {
   if (!o.offscreen && !display_available()) {
@@ -117,10 +118,12 @@ int drive(const DriveOptions& o) {
     rs.shadow_map_size = s.shadow_map_size, rs.reflection_size = s.reflection_size;
     rs.reflection_interval = s.reflection_interval, rs.bloom_passes = s.bloom_passes;
     rs.motion_blur_samples = s.motion_blur_samples, rs.sky_samples = s.sky_samples, rs.render_scale = s.render_scale;
+    rs.shadow_extent = s.shadow_extent, rs.anisotropy = s.anisotropy;  // llvmpipe pays 15-60x for anisotropic filtering
   }
   if (o.time_of_day >= 0) rs.time_of_day = static_cast<float>(o.time_of_day);
   if (o.day_speed > -1000) rs.day_speed = static_cast<float>(o.day_speed);
   if (o.no_vsync) rs.vsync = false;
+  if (!o.mirror) rs.mirror = false;
   if (!o.screenshot_dir.empty()) std::filesystem::create_directories(o.screenshot_dir);
 
   Simulation sim(car, track.track.ground, o.sim.settings());
@@ -279,6 +282,7 @@ int drive(const DriveOptions& o) {
     FrameView view;
     view.car = interpolate_pose(prev, cur, alpha, spin);
     view.time_of_day = static_cast<float>(time_of_day);
+    view.mirror = hud;  // the mirror is part of the HUD (F2), and drawn only when settings().mirror is on (M)
     CameraSubject subject{view.car.position, view.car.orientation,
                           (prev.chassis.velocity + alpha * (cur.chassis.velocity - prev.chassis.velocity)).cast<float>()};
     view.camera = rig.update(paused ? 0.0f : static_cast<float>(frame_dt), subject, cc);
@@ -321,6 +325,9 @@ int drive(const DriveOptions& o) {
     hi.ffb_clipping = ffb_state.clipping_fraction();
     hi.physics_hz = 1.0 / dt;
     hi.step_us = step_us;
+    if (hud && renderer.settings().mirror)
+      draw_mirror(renderer.mirror_texture(), renderer.settings().mirror_width, static_cast<float>(window.width()),
+                  static_cast<float>(window.height()));
     if (hud) draw_gauges(cur, car, hi, static_cast<float>(window.width()), static_cast<float>(window.height()));
     if (telemetry) draw_telemetry_overlay(cur, car, hi);
     if (paused) {
@@ -407,6 +414,7 @@ Command add_drive_command(CLI::App& app) {
   cmd->add_option("--keys", o->keys, "keyboard bindings (default params/input/keyboard.toml)");
   cmd->add_option("--wheel", o->wheel, "wheel mapping (default params/input/wheel.toml; used when the device is plugged in)");
   cmd->add_flag("!--no-hud", o->hud, "no speedometer and tachometer (F2 toggles)");
+  cmd->add_flag("!--no-mirror", o->mirror, "no rear-view mirror (M toggles)");
   cmd->add_flag("--mph", o->mph, "speedometer in mph");
   cmd->add_flag("--telemetry-overlay", o->telemetry, "start with the telemetry overlay open (F1 toggles)");
   cmd->add_flag("--bench", o->bench, "glFinish each frame and print the mean frame time");

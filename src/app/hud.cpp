@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 
 #include "core/units.h"
@@ -67,6 +68,17 @@ void draw_gauges(const SimSnapshot& s, const CarParams& car, const HudInfo& info
   const ImVec2 ss = font->CalcTextSizeA(size * 0.8f, 1e9f, 0.0f, sp);
   dl->AddText(font, size * 0.8f, ImVec2(speedo.x - 0.5f * ss.x, speedo.y - 0.5f * ss.y - r * 0.05f),
               IM_COL32(255, 255, 255, 255), sp);
+}
+
+void draw_mirror(unsigned texture, float width_fraction, float w, float h) {
+  if (!texture) return;
+  ImDrawList* dl = ImGui::GetBackgroundDrawList();  // under the windows (overlay, pause menu)
+  const float mw = width_fraction * w, mh = mw / 3.0f;
+  const ImVec2 p0(0.5f * (w - mw), std::max(6.0f, 0.02f * h)), p1(p0.x + mw, p0.y + mh);
+  dl->AddRectFilled(ImVec2(p0.x - 4, p0.y - 4), ImVec2(p1.x + 4, p1.y + 4), IM_COL32(12, 12, 14, 255), 8.0f);
+  // GL textures start at the bottom row, so v runs 1 -> 0 down the screen.
+  dl->AddImage(reinterpret_cast<ImTextureID>(static_cast<intptr_t>(texture)), p0, p1, ImVec2(0, 1), ImVec2(1, 0));
+  dl->AddRect(ImVec2(p0.x - 1, p0.y - 1), ImVec2(p1.x + 1, p1.y + 1), IM_COL32(70, 70, 76, 255), 4.0f, 0, 2.0f);
 }
 
 void draw_telemetry_overlay(const SimSnapshot& s, const CarParams& car, const HudInfo& info) {

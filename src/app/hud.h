@@ -1,5 +1,5 @@
 // The HUD drawn with Dear ImGui over the rendered frame: speedometer and tachometer gauges (redline marked), gear,
-// km/h or mph; and the F1 telemetry overlay: per-wheel load bars, slips, friction-circle use, a g-g diagram,
+// km/h or mph; the rear-view mirror; and the F1 telemetry overlay: per-wheel load bars, slips, friction-circle use, a g-g diagram,
 // force-feedback torque and clipping, physics rate and step cost.
 #pragma once
 #include "sim/simulation.h"
@@ -16,6 +16,9 @@ struct HudInfo {
 
 /// Speedometer and tachometer in the lower right corner of a w x h display.
 void draw_gauges(const SimSnapshot& s, const CarParams& car, const HudInfo& info, float w, float h);
+/// The rear-view mirror at the top centre of a w x h display, `width_fraction` of its width, 3:1: the GL texture
+/// `texture` (Renderer::mirror_texture, already reversed left to right as a mirror shows it).
+void draw_mirror(unsigned texture, float width_fraction, float w, float h);
 /// The telemetry overlay window (F1).
 void draw_telemetry_overlay(const SimSnapshot& s, const CarParams& car, const HudInfo& info);
 

@@ -41,6 +41,15 @@ Eigen::Matrix4f orthographic(float hw, float hh, float n, float f) {
   return m;
 }
 
+CameraPose mirror_camera(const Eigen::Vector3f& cg, const Eigen::Quaternionf& q, float fov_deg) {
+  CameraPose p;
+  p.eye = cg + q * Eigen::Vector3f(-0.4f, 0.0f, 0.7f);
+  p.target = p.eye + q * Eigen::Vector3f(-1.0f, 0.0f, -0.035f);
+  p.up = q * Eigen::Vector3f::UnitZ();
+  p.fov_deg = fov_deg;
+  return p;
+}
+
 const char* CameraRig::mode_name() const {
   switch (mode_) {
     case Mode::kChase: return "chase";

@@ -16,6 +16,11 @@ Eigen::Matrix4f look_at(const Eigen::Vector3f& eye, const Eigen::Vector3f& targe
 Eigen::Matrix4f perspective(float fov_y_deg, float aspect, float near_m, float far_m);
 Eigen::Matrix4f orthographic(float half_w, float half_h, float near_m, float far_m);
 
+/// The rear-view mirror's camera for a car whose CG is at `cg` with orientation `q`: at the driver's eye point
+/// (0.4 m behind and 0.7 m above the CG, about 1.15 m above the road), looking back along the car and 2 deg
+/// down, with vertical field `fov_deg`. The renderer draws the mirror without the car.
+CameraPose mirror_camera(const Eigen::Vector3f& cg, const Eigen::Quaternionf& q, float fov_deg);
+
 /// What a camera follows: the car body's pose and velocity (world).
 struct CameraSubject {
   Eigen::Vector3f position{0, 0, 0};

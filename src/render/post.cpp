@@ -1,5 +1,6 @@
 // Post-processing: bright pass (half resolution), separable Gaussian bloom, then one composite pass doing
-// motion blur along the velocity buffer, bloom, exposure, tone mapping and sRGB encoding.
+// motion blur along the velocity buffer, bloom, exposure, tone mapping and sRGB encoding. The mirror's view is
+// tone mapped by the same composite pass, without bloom or motion blur.
 #include <algorithm>
 
 #include "render/renderer.h"
@@ -46,9 +47,14 @@ void Renderer::post(int w, int h) {
   }
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
   glViewport(0, 0, w, h);
+  composite(hdr_.color, settings_.bloom, settings_.motion_blur && have_prev_);
+}
+
+// Tone maps `scene` into the bound framebuffer, with the bloom and velocity targets of the main view when asked.
+void Renderer::composite(GLuint scene, bool bloom, bool motion_blur) {
   composite_.use();
   glActiveTexture(GL_TEXTURE0);
-  glBindTexture(GL_TEXTURE_2D, hdr_.color);
+  glBindTexture(GL_TEXTURE_2D, scene);
   glActiveTexture(GL_TEXTURE1);
   glBindTexture(GL_TEXTURE_2D, bloom_a_.color);
   glActiveTexture(GL_TEXTURE2);
@@ -56,9 +62,9 @@ void Renderer::post(int w, int h) {
   composite_.set("u_scene", 0);
   composite_.set("u_bloom", 1);
   composite_.set("u_velocity", 2);
-  composite_.set("u_bloom_on", settings_.bloom ? 1 : 0);
+  composite_.set("u_bloom_on", bloom ? 1 : 0);
   composite_.set("u_bloom_strength", settings_.bloom_strength);
-  composite_.set("u_motion_blur", settings_.motion_blur && have_prev_ ? 1 : 0);
+  composite_.set("u_motion_blur", motion_blur ? 1 : 0);
   composite_.set("u_blur_strength", settings_.motion_blur_strength);
   composite_.set("u_blur_samples", settings_.motion_blur_samples);
   composite_.set("u_exposure", exposure());
@@ -72,6 +78,16 @@ std::vector<float> Renderer::read_hdr() const {
   glBindFramebuffer(GL_READ_FRAMEBUFFER, hdr_.fbo);
   glReadBuffer(GL_COLOR_ATTACHMENT0);
   glReadPixels(0, 0, hdr_.width, hdr_.height, GL_RGBA, GL_FLOAT, px.data());
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);
+  return px;
+}
+
+std::vector<uint8_t> Renderer::read_mirror() const {
+  std::vector<uint8_t> px(static_cast<size_t>(mirror_ldr_.width) * mirror_ldr_.height * 4);
+  if (px.empty()) return px;
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, mirror_ldr_.fbo);
+  glReadBuffer(GL_COLOR_ATTACHMENT0);
+  glReadPixels(0, 0, mirror_ldr_.width, mirror_ldr_.height, GL_RGBA, GL_UNSIGNED_BYTE, px.data());
   glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);
   return px;
 }

@@ -1,7 +1,9 @@
 // Frame order: sun shadow map -> environment cube (every reflection_interval frames) -> HDR scene (sky, track,
-// car; colour + velocity + depth) -> post (bright pass, Gaussian bloom, motion blur, tone map, sRGB).
+// car; colour + velocity + depth) -> post (bright pass, Gaussian bloom, motion blur, tone map, sRGB) -> the
+// rear-view mirror (its own small HDR target, tone mapped into an 8-bit texture) when the frame asks for it.
 #include "render/renderer.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -257,6 +259,44 @@ void Renderer::draw_environment(const FrameView& v) {
   ++stats_.env_updates;
 }
 
+void Renderer::draw_mirror(const FrameView& v, int w, int h) {
+  // A 3:1 view from the driver's eye point towards the back, without the car (a clear rear window), drawn with
+  // this frame's shadow map and sky, tone mapped like the main view but without bloom or motion blur. The
+  // projection's x is negated, so the texture is the mirror image: what is behind on the left shows on the left.
+  // That reverses the winding, so front faces are clockwise for this pass.
+  const int mw = std::max(48, static_cast<int>(std::lround(w * settings_.mirror_width * settings_.render_scale)));
+  const int mh = std::max(16, mw / 3);
+  if (mirror_hdr_.width != mw || mirror_hdr_.height != mh) {
+    mirror_hdr_ = RenderTarget(mw, mh, GL_RGBA16F, false, true);
+    mirror_ldr_ = RenderTarget(mw, mh, GL_RGBA8, false, false);
+  }
+  const CameraPose cam = mirror_camera(v.car.position, v.car.orientation, settings_.mirror_fov_deg);
+  DrawCtx ctx;
+  ctx.view = look_at(cam.eye, cam.target, cam.up);
+  ctx.proj = perspective(cam.fov_deg, static_cast<float>(mw) / static_cast<float>(mh), 0.1f, 4000.0f);
+  ctx.proj.row(0) *= -1.0f;
+  ctx.view_proj = ctx.proj * ctx.view;
+  ctx.prev_view_proj = ctx.view_proj;  // no velocity: the mirror is not motion blurred
+  const Eigen::Matrix4f sky_vp = ctx.proj * rotation_only(ctx.view);
+  ctx.sky_inv = sky_vp.inverse();
+  ctx.sky_prev_view_proj = sky_vp;
+  ctx.eye = cam.eye;
+  ctx.car = &v.car;
+  mirror_hdr_.bind();
+  glClearColor(0, 0, 0, 1);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  glFrontFace(GL_CW);
+  draw_sky(ctx);
+  draw_scene(ctx, false);
+  glFrontFace(GL_CCW);
+  glDisable(GL_DEPTH_TEST);
+  glBindVertexArray(empty_vao_);
+  mirror_ldr_.bind();
+  composite(mirror_hdr_.color, false, false);
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  glViewport(0, 0, w, h);
+}
+
 void Renderer::render(const FrameView& v, int w, int h) {
   const auto t0 = std::chrono::steady_clock::now();
   sky_ = sky_state(v.time_of_day, sky_params_);
@@ -302,6 +342,10 @@ void Renderer::render(const FrameView& v, int w, int h) {
   mark("scene");
   post(w, h);
   mark("post");
+  if (v.mirror && settings_.mirror) {
+    draw_mirror(v, w, h);
+    mark("mirror");
+  }
 
   prev_view_proj_ = ctx.view_proj;
   prev_sky_view_proj_ = sky_vp;

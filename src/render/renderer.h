@@ -1,6 +1,7 @@
 // The renderer: reads a FrameView (camera, interpolated car pose, time of day) and draws the track and the car
 // with sun shadows, normal maps, a dynamic environment cube map, an O'Neil sky, HDR bloom, tone mapping, camera
-// and per-object motion blur, into the current default framebuffer. Knows nothing of ODE or the simulation.
+// and per-object motion blur, into the current default framebuffer; and on request the rear-view mirror's view
+// into an off-screen texture the HUD shows. Knows nothing of ODE or the simulation.
 #pragma once
 #include <Eigen/Core>
 #include <Eigen/Geometry>
@@ -44,6 +45,7 @@ struct FrameView {
   CameraPose camera;
   CarPose car;
   float time_of_day = 14.0f;  ///< [h]
+  bool mirror = false;        ///< also draw the rear-view mirror (mirror_camera of the car) into mirror_texture()
 };
 
 struct RenderStats {
@@ -71,6 +73,13 @@ class Renderer {
   std::vector<float> read_hdr() const;
   int hdr_width() const { return hdr_.width; }
   int hdr_height() const { return hdr_.height; }
+  /// The rear-view mirror's last image: RGBA8, the rear camera's view reversed left to right as a mirror shows
+  /// it; 0 until a frame with FrameView::mirror has been drawn.
+  GLuint mirror_texture() const { return mirror_ldr_.color; }
+  int mirror_width() const { return mirror_ldr_.width; }
+  int mirror_height() const { return mirror_ldr_.height; }
+  /// The mirror image as RGBA8, bottom row first, for tests.
+  std::vector<uint8_t> read_mirror() const;
 
  private:
   struct DrawCtx;
@@ -81,6 +90,8 @@ class Renderer {
   void draw_sky(const DrawCtx& ctx);
   void draw_mesh(const GpuMesh& mesh, const Eigen::Matrix4f& model, const Eigen::Matrix4f& prev_model, bool car);
   void post(int w, int h);
+  void composite(GLuint scene, bool bloom, bool motion_blur);
+  void draw_mirror(const FrameView& v, int w, int h);
   float exposure() const;
   void set_sky_uniforms(const Shader& s) const;
   std::array<Eigen::Matrix4f, 5> car_matrices(const CarPose& c) const;
@@ -90,7 +101,7 @@ class Renderer {
   TextureCache textures_{settings_.anisotropy};
   std::unique_ptr<GpuMesh> track_, body_, wheel_;
   Shader mesh_, shadow_, sky_shader_, bright_, blur_, composite_;
-  RenderTarget hdr_, bloom_a_, bloom_b_;
+  RenderTarget hdr_, bloom_a_, bloom_b_, mirror_hdr_, mirror_ldr_;
   ShadowMap shadow_map_;
   EnvCube env_;
   GLuint empty_vao_ = 0;

@@ -56,6 +56,9 @@ RenderSettings load_render_settings(const std::string& path, const RenderSetting
   f("day_speed_h_per_s", s.day_speed, Range::closed(-1000, 1000));
   b("headlights", s.headlights);
   f("fov_deg", s.fov_deg, Range::closed(10, 150));
+  b("mirror", s.mirror);
+  f("mirror_width", s.mirror_width, Range::closed(0.1, 0.8));
+  f("mirror_fov_deg", s.mirror_fov_deg, Range::closed(5, 60));
   f("render_scale", s.render_scale, Range::closed(0.25, 2));
   i("anisotropy", s.anisotropy, Range::closed(1, 16));
   t.finish();

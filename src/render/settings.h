@@ -32,6 +32,9 @@ struct RenderSettings {
   float day_speed = 0.0f;            ///< [sim hours per real second]; 0 = time stands still
   bool headlights = true;            ///< at night (sun below 4 deg)
   float fov_deg = 60.0f;             ///< vertical field of view
+  bool mirror = true;                ///< rear-view mirror in the HUD (drawn only while the HUD is shown)
+  float mirror_width = 0.3f;         ///< [-] mirror width as a fraction of the window width (3:1 aspect)
+  float mirror_fov_deg = 15.0f;      ///< vertical field of view of the mirror (about 43 deg across)
   float render_scale = 1.0f;         ///< scene resolution relative to the window
   int anisotropy = 8;                ///< texture anisotropic filtering (1 = off: trilinear with a sharpening
                                      ///< LOD bias; llvmpipe pays ~5x frame time for 8)
