@@ -126,7 +126,16 @@ if(APEX_BUILD_APP)
   target_include_directories(apex_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
   target_link_libraries(apex_render PUBLIC apex_io apex_sim GLEW::GLEW OpenGL::GL PRIVATE PkgConfig::STB)
 
-  target_sources(apex PRIVATE app/cmd_drive.cpp app/hud.cpp app/cmd_calibrate.cpp app/cmd_sound.cpp)
-  target_link_libraries(apex PRIVATE apex_render apex_platform apex_input apex_audio imgui_backends SDL2::SDL2)
+  # Dear ImGui screens over the window: the HUD (gauges, mirror, telemetry overlay) and the wheel calibration.
+  add_library(apex_ui STATIC
+    ui/imgui_layer.cpp
+    ui/hud.cpp
+    ui/calibration_screen.cpp
+  )
+  target_include_directories(apex_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(apex_ui PUBLIC apex_platform apex_input apex_sim imgui_backends)
+
+  target_sources(apex PRIVATE app/cmd_drive.cpp app/cmd_calibrate.cpp app/cmd_sound.cpp)
+  target_link_libraries(apex PRIVATE apex_ui apex_render apex_platform apex_input apex_audio SDL2::SDL2)
   target_compile_definitions(apex PRIVATE APEX_HAVE_DRIVE=1)
 endif()

@@ -54,6 +54,9 @@ if(APEX_BUILD_APP)
   # Wheels and pedals through SDL virtual joysticks; sound through OpenAL Soft's loopback device.
   apex_test(test_input input test_input.cpp)
   target_link_libraries(test_input PRIVATE apex_input SDL2::SDL2)
+  # The calibration screen in an offscreen window, driven by a virtual wheel.
+  apex_test(test_calibration_window input test_calibration_window.cpp)
+  target_link_libraries(test_calibration_window PRIVATE apex_ui apex_io SDL2::SDL2)
   apex_test(test_audio audio test_audio.cpp)
   target_link_libraries(test_audio PRIVATE apex_audio)
   # apex sound renders a launch into a complete WAV (RIFF header + 48 kHz stereo int16 for the whole run).

@@ -18,14 +18,14 @@ for d in $core_dirs; do
   hits=$(grep -rnE '#include[[:space:]]*<(SDL|GL/|GL\b|AL/|imgui)' "$src/$d" || true)
   if [ -n "$hits" ]; then echo "fence broken: SDL/GL/OpenAL/ImGui in src/$d:"; echo "$hits"; fail=1; fi
 done
-# The renderer and platform read the simulation's snapshots but never ODE, and nothing below app/ includes
+# The renderer, platform and ui read the simulation's snapshots but never ODE, and nothing below app/ includes
 # them (the core does not know it is drawn).
 for d in $core_dirs; do
   [ -d "$src/$d" ] || continue
   hits=$(grep -rnE '#include[[:space:]]*"(render|platform|app)/' "$src/$d" || true)
   if [ -n "$hits" ]; then echo "fence broken: src/$d includes render/, platform/ or app/:"; echo "$hits"; fail=1; fi
 done
-for d in render platform; do
+for d in render platform ui; do
   [ -d "$src/$d" ] || continue
   hits=$(grep -rnE '#include[[:space:]]*"(physics|app)/' "$src/$d" || true)
   if [ -n "$hits" ]; then echo "fence broken: src/$d includes physics/ or app/:"; echo "$hits"; fail=1; fi

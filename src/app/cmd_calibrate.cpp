@@ -1,5 +1,6 @@
-// apex calibrate: the interactive wheel calibration in the terminal (centre, both locks, each pedal), writing the
-// wheel file. The window's version (issue 6) runs the same steps through input/calibrate.h.
+// apex calibrate: the interactive wheel calibration (centre, both locks, each pedal), writing the wheel file; in
+// the terminal, or with --window on the calibration screen (ui/calibration_screen.h), the same steps
+// (input/calibrate.h) either way. `apex drive` offers the window's version in its pause menu.
 #include <CLI/CLI.hpp>
 #include <SDL.h>
 
@@ -13,6 +14,9 @@
 #include "core/units.h"
 #include "input/calibrate.h"
 #include "io/wheel_loader.h"
+#include "platform/window.h"
+#include "ui/calibration_screen.h"
+#include "ui/imgui_layer.h"
 
 namespace apex {
 namespace {
@@ -21,6 +25,7 @@ struct CalibrateOptions {
   std::string device, from, out;
   double rotation_deg = 0.0;
   double wait_s = 10.0;
+  bool window = false;
 };
 
 class TerminalPrompter final : public CalibrationPrompter {
@@ -35,6 +40,10 @@ class TerminalPrompter final : public CalibrationPrompter {
 };
 
 int run(const CalibrateOptions& o) {
+  if (o.window && !display_available()) {
+    throw InputError(Error{"", 0, "--window", "no display (DISPLAY and WAYLAND_DISPLAY are unset); run apex calibrate "
+                                              "without --window to calibrate in the terminal"});
+  }
   const std::string from = o.from.empty() ? data_path("params/input/wheel.toml") : o.from;
   const std::string out = o.out.empty() ? data_path("params/input/wheel.toml") : o.out;
   WheelMapping base = load_wheel_mapping(from);
@@ -59,7 +68,6 @@ int run(const CalibrateOptions& o) {
   const std::string name = SDL_JoystickName(js) ? SDL_JoystickName(js) : "";
   std::printf("calibrating %s (%d axes, %d buttons); buttons and force feedback are kept from %s\n", name.c_str(),
               SDL_JoystickNumAxes(js), SDL_JoystickNumButtons(js), from.c_str());
-  TerminalPrompter prompter;
   const auto read = [js] {
     SDL_JoystickUpdate();
     std::vector<double> a;
@@ -68,7 +76,17 @@ int run(const CalibrateOptions& o) {
   };
   WheelMapping m;
   try {
-    m = calibrate_wheel(prompter, read, name, base);
+    if (o.window) {
+      WindowOptions wo;
+      wo.width = 720, wo.height = 480, wo.title = "apex: wheel calibration";
+      Window window(wo);
+      ImGuiLayer ui(window);
+      WindowPrompter prompter(window, ui, read, name);
+      m = calibrate_wheel(prompter, read, name, base);
+    } else {
+      TerminalPrompter prompter;
+      m = calibrate_wheel(prompter, read, name, base);
+    }
   } catch (...) {
     SDL_JoystickClose(js);
     SDL_Quit();
@@ -88,12 +106,13 @@ int run(const CalibrateOptions& o) {
 
 Command add_calibrate_command(CLI::App& app) {
   auto o = std::make_shared<CalibrateOptions>();
-  CLI::App* cmd = app.add_subcommand("calibrate", "interactive steering wheel and pedal calibration (terminal)");
+  CLI::App* cmd = app.add_subcommand("calibrate", "interactive steering wheel and pedal calibration (terminal, or --window)");
   cmd->add_option("--device", o->device, "substring of the joystick's name (default: the first joystick)");
   cmd->add_option("--from", o->from, "wheel file whose buttons and force feedback are kept (default params/input/wheel.toml)");
   cmd->add_option("--out", o->out, "wheel file to write (default params/input/wheel.toml)");
   cmd->add_option("--rotation-deg", o->rotation_deg, "the wheel's lock-to-lock rotation (default: from --from)")
       ->check(CLI::Range(90.0, 3600.0));
+  cmd->add_flag("--window", o->window, "calibrate in a window (live axis bars; a wheel button confirms each step)");
   cmd->add_option("--wait-s", o->wait_s, "how long to wait for the device to appear")->check(CLI::Range(0.0, 600.0));
   return [o] { return run(*o); };
 }

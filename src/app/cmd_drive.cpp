@@ -4,8 +4,6 @@
 #include <CLI/CLI.hpp>
 #include <SDL.h>
 #include <imgui.h>
-#include <imgui_impl_opengl3.h>
-#include <imgui_impl_sdl.h>
 
 #include <algorithm>
 #include <chrono>
@@ -16,7 +14,6 @@
 #include <memory>
 
 #include "app/commands.h"
-#include "app/hud.h"
 #include "app/paths.h"
 #include "app/sim_options.h"
 #include "app/track_options.h"
@@ -35,6 +32,9 @@
 #include "render/renderer.h"
 #include "render/snapshot_pose.h"
 #include "sim/watchdog.h"
+#include "ui/calibration_screen.h"
+#include "ui/hud.h"
+#include "ui/imgui_layer.h"
 
 namespace apex {
 namespace {
@@ -137,12 +137,7 @@ int drive(const DriveOptions& o) {
   Window window(wo);
   Renderer renderer(rs, data_path("shaders"), track.mesh, body, wheel, car_model_placement(car));
 
-  IMGUI_CHECKVERSION();
-  ImGui::CreateContext();
-  ImGui::GetIO().IniFilename = nullptr;
-  ImGui::GetIO().ConfigFlags |= ImGuiConfigFlags_NavEnableKeyboard;
-  ImGui_ImplSDL2_InitForOpenGL(window.sdl(), window.gl_context());
-  ImGui_ImplOpenGL3_Init("#version 330");
+  ImGuiLayer ui(window);
 
   // Keyboard (params/input/keyboard.toml), a wheel set if one is plugged in (params/input/wheel.toml), force
   // feedback to it, and the car's sound (silent with a warning when there is no audio device).
@@ -156,12 +151,15 @@ int drive(const DriveOptions& o) {
     return std::find(keycodes[a].begin(), keycodes[a].end(), k) != keycodes[a].end();
   };
   SDL_InitSubSystem(SDL_INIT_JOYSTICK | SDL_INIT_HAPTIC);
-  const WheelMapping wheel_map = load_wheel_mapping(o.wheel.empty() ? data_path("params/input/wheel.toml") : o.wheel);
-  SdlWheel wheelset(wheel_map);
+  const std::string wheel_file = o.wheel.empty() ? data_path("params/input/wheel.toml") : o.wheel;
+  WheelMapping wheel_map = load_wheel_mapping(wheel_file);
+  auto wheelset = std::make_unique<SdlWheel>(wheel_map);
   const bool wheel_given = !o.wheel.empty();
   WheelMapState wheel_state;
   FfbState ffb_state;
-  FfbOutput ffb_out(wheelset.haptic(), wheel_map.ffb.max_torque);
+  auto ffb_out = std::make_unique<FfbOutput>(wheelset->haptic(), wheel_map.ffb.max_torque);
+  bool want_calibrate = false;
+  std::string calibration_message;
   double ffb_torque = 0.0, last_rim = 0.0, step_us = 0.0;
   bool hud = o.hud, telemetry = o.telemetry;
   std::unique_ptr<AudioDevice> audio_dev = AudioDevice::open_default();
@@ -185,8 +183,8 @@ int drive(const DriveOptions& o) {
     cc = CameraControls{};
     SDL_Event e;
     while (SDL_PollEvent(&e)) {
-      ImGui_ImplSDL2_ProcessEvent(&e);
-      wheelset.handle_event(&e);
+      ui.process(e);
+      wheelset->handle_event(&e);
       if (e.type == SDL_QUIT) running = false;
       if (e.type == SDL_MOUSEMOTION && mouse_look) {
         cc.yaw_delta += 0.003f * e.motion.xrel;
@@ -241,9 +239,9 @@ int drive(const DriveOptions& o) {
       acc += frame_dt;
       while (acc >= dt) {
         DriverInputs in = keys.update(held, cur.speed, dt);
-        if (wheelset.connected(wheel_map.steering.device)) {
+        if (wheelset->connected(wheel_map.steering.device)) {
           // A wheel set drives steering and pedals; the keyboard keeps the gearbox mode and the other keys.
-          const DriverInputs w = map_wheel(wheel_map, wheelset.read(), wheel_state, keys.automatic());
+          const DriverInputs w = map_wheel(wheel_map, wheelset->read(), wheel_state, keys.automatic());
           in.steering_wheel_angle = w.steering_wheel_angle;
           in.throttle = w.throttle, in.brake = w.brake, in.clutch = w.clutch;
           in.handbrake = std::max(in.handbrake, w.handbrake);
@@ -274,7 +272,7 @@ int drive(const DriveOptions& o) {
       FfbInput fi{cur.steering_wheel_torque, rim, frame_dt > 0 ? (rim - last_rim) / frame_dt : 0.0, cur.speed};
       last_rim = rim;
       ffb_torque = ffb_output(wheel_map.ffb, ffb_state, fi, frame_dt);
-      ffb_out.send(ffb_torque);
+      ffb_out->send(ffb_torque);
       alpha = static_cast<float>(acc / dt);
       advance_spin(spin, prev, cur, alpha, static_cast<float>(frame_dt));
       time_of_day = std::fmod(time_of_day + renderer.settings().day_speed * frame_dt + 24.0, 24.0);
@@ -290,10 +288,10 @@ int drive(const DriveOptions& o) {
     {
       const Vec3 ear = view.camera.eye.cast<double>();
       const Vec3 fwd = (view.camera.target - view.camera.eye).cast<double>().normalized();
-      audio.update(cur, held[kActHorn] || (wheel_map.horn.mapped() && wheelset.read().button(wheel_map.horn.device, wheel_map.horn.button)),
+      audio.update(cur, held[kActHorn] || (wheel_map.horn.mapped() && wheelset->read().button(wheel_map.horn.device, wheel_map.horn.button)),
                    ear, fwd.allFinite() ? fwd : Vec3::UnitX());
     }
-    for (const std::string& msg : wheelset.take_messages())
+    for (const std::string& msg : wheelset->take_messages())
       if (wheel_given || msg.rfind("no device", 0) != 0) std::printf("apex drive: wheel %s\n", msg.c_str());
     const auto r0 = std::chrono::steady_clock::now();
     renderer.render(view, window.width(), window.height());
@@ -303,9 +301,7 @@ int drive(const DriveOptions& o) {
     if (frame >= 10) bench_total_ms += ms, bench_ms.push_back(ms);  // the first frames warm the driver
 
     const bool last_frame = o.offscreen && frame + 1 >= o.frames;
-    ImGui_ImplOpenGL3_NewFrame();
-    ImGui_ImplSDL2_NewFrame();
-    ImGui::NewFrame();
+    ui.begin_frame();
     if (info && !o.offscreen) {
       ImGui::SetNextWindowPos(ImVec2(8, 8));
       ImGui::Begin("info", nullptr, ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_AlwaysAutoResize |
@@ -313,9 +309,9 @@ int drive(const DriveOptions& o) {
       ImGui::Text("%5.1f km/h  gear %d%s  %4.0f rpm  | %s camera | %02d:%02d | %.1f ms", units::m_per_s_to_kmh(cur.speed),
                   cur.gear, keys.automatic() ? " auto" : " manual", units::rad_per_s_to_rpm(cur.engine_speed), rig.mode_name(),
                   static_cast<int>(time_of_day), static_cast<int>(std::fmod(time_of_day, 1.0) * 60), frame_ms_avg);
-      if (wheelset.connected(wheel_map.steering.device)) {
+      if (wheelset->connected(wheel_map.steering.device)) {
         ImGui::Text("wheel: FFB %+5.2f N m (clipping %.1f %%)%s", ffb_torque, 100.0 * ffb_state.clipping_fraction(),
-                    ffb_out.message().empty() ? "" : ("  " + ffb_out.message()).c_str());
+                    ffb_out->message().empty() ? "" : ("  " + ffb_out->message()).c_str());
       }
       ImGui::End();
     }
@@ -343,12 +339,17 @@ int drive(const DriveOptions& o) {
         renderer.reset_history();
         paused = false;
       }
+      if (wheelset->connected(wheel_map.steering.device)) {
+        if (ImGui::Button("Calibrate wheel", ImVec2(200, 0))) want_calibrate = true;
+      } else {
+        ImGui::TextDisabled("no wheel connected to calibrate");
+      }
       if (ImGui::Button("Quit", ImVec2(200, 0))) running = false;
+      if (!calibration_message.empty()) ImGui::TextWrapped("%s", calibration_message.c_str());
       ImGui::TextDisabled("Esc resumes");
       ImGui::End();
     }
-    ImGui::Render();
-    ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+    ui.end_frame();
     if (want_shot || (!o.screenshot_dir.empty() && (last_frame || (o.every > 0 && frame % o.every == 0)))) {
       const std::string dir = o.screenshot_dir.empty() ? "screenshots" : o.screenshot_dir;
       std::filesystem::create_directories(dir);
@@ -360,6 +361,30 @@ int drive(const DriveOptions& o) {
     }
     window.swap();
     ++frame;
+    if (want_calibrate) {
+      // The calibration screen takes over the window (the simulation stays paused); the new mapping is written to
+      // the wheel file and used at once.
+      want_calibrate = false;
+      ffb_out->send(0.0);  // no force while the driver turns the wheel to its locks
+      const int dev = wheel_map.steering.device;
+      const std::string name = wheelset->device_name(dev);
+      WindowPrompter prompter(window, ui, [&] { return wheelset->read().axes[dev]; }, name);
+      try {
+        const WheelMapping m = calibrate_wheel(prompter, [&] { return wheelset->read().axes[dev]; }, name, wheel_map);
+        save_wheel_mapping(m, wheel_file);
+        wheel_map = m;
+        ffb_out.reset();
+        wheelset = std::make_unique<SdlWheel>(wheel_map);
+        ffb_out = std::make_unique<FfbOutput>(wheelset->haptic(), wheel_map.ffb.max_torque);
+        wheel_state = WheelMapState{};
+        ffb_state = FfbState{};
+        calibration_message = "calibrated " + name + ", wrote " + wheel_file;
+      } catch (const InputError& e) {
+        calibration_message = std::string("calibration: ") + e.what();
+      }
+      std::printf("apex drive: %s\n", calibration_message.c_str());
+      last = std::chrono::steady_clock::now();
+    }
     if (last_frame) running = false;
   }
   if (o.bench && frame > 10) {
@@ -370,9 +395,6 @@ int drive(const DriveOptions& o) {
                 reinterpret_cast<const char*>(glGetString(GL_RENDERER)), bench_total_ms / (frame - 10),
                 bench_ms[bench_ms.size() / 2], bench_ms.front(), frame - 1);
   }
-  ImGui_ImplOpenGL3_Shutdown();
-  ImGui_ImplSDL2_Shutdown();
-  ImGui::DestroyContext();
   return rc;
 }
 

@@ -26,7 +26,9 @@ int moved_axis(const std::vector<double>& rest, const std::vector<double>& now, 
 
 WheelMapping calibrate_wheel(CalibrationPrompter& p, const std::function<std::vector<double>()>& read_axes,
                              const std::string& device_name, WheelMapping m) {
-  m.devices = {device_name};
+  // The calibrated device becomes device 0 (steering and pedals); other devices (a shifter) keep their places.
+  if (m.devices.empty()) m.devices = {device_name};
+  else m.devices[0] = device_name;
   m.steering.device = 0;
   p.confirm("Centre the wheel, take your feet off the pedals, then confirm.", false);
   const std::vector<double> rest = read_axes();

@@ -19,7 +19,8 @@ class CalibrationPrompter {
 
 /// Runs the steps against `read_axes` (the device's current raw axis values, refreshed on each call) and returns
 /// `base` with device 0 named `device_name` and the steering, throttle, brake and (if not skipped) clutch axes
-/// calibrated; buttons and force feedback are kept from `base`. Throws InputError when the wheel did not move,
+/// calibrated on it; other devices, buttons and force feedback are kept from `base`. Pedals on a separate device
+/// are not calibrated here (edit their ranges in the file). Throws InputError when the wheel did not move,
 /// or a pedal moved the steering axis.
 WheelMapping calibrate_wheel(CalibrationPrompter& prompter, const std::function<std::vector<double>()>& read_axes,
                              const std::string& device_name, WheelMapping base);

@@ -29,14 +29,14 @@ Window::Window(const WindowOptions& o) : offscreen_(o.offscreen), fullscreen_(o.
   window_ = SDL_CreateWindow(o.title.c_str(), SDL_WINDOWPOS_CENTERED, SDL_WINDOWPOS_CENTERED, o.width, o.height, flags);
   if (!window_) {
     const std::string why = SDL_GetError();
-    SDL_Quit();
+    SDL_QuitSubSystem(SDL_INIT_VIDEO | SDL_INIT_EVENTS);
     throw PlatformError("SDL_CreateWindow failed: " + why);
   }
   context_ = SDL_GL_CreateContext(window_);
   if (!context_) {
     const std::string why = SDL_GetError();
     SDL_DestroyWindow(window_);
-    SDL_Quit();
+    SDL_QuitSubSystem(SDL_INIT_VIDEO | SDL_INIT_EVENTS);
     throw PlatformError("OpenGL 3.3 core context failed: " + why);
   }
   glewExperimental = GL_TRUE;
@@ -45,7 +45,7 @@ Window::Window(const WindowOptions& o) : offscreen_(o.offscreen), fullscreen_(o.
   if (e != GLEW_OK && !(e == GLEW_ERROR_NO_GLX_DISPLAY && glGenVertexArrays)) {
     SDL_GL_DeleteContext(context_);
     SDL_DestroyWindow(window_);
-    SDL_Quit();
+    SDL_QuitSubSystem(SDL_INIT_VIDEO | SDL_INIT_EVENTS);
     throw PlatformError(std::string("glewInit failed: ") + reinterpret_cast<const char*>(glewGetErrorString(e)));
   }
   while (glGetError() != GL_NO_ERROR) {
@@ -56,7 +56,7 @@ Window::Window(const WindowOptions& o) : offscreen_(o.offscreen), fullscreen_(o.
 Window::~Window() {
   if (context_) SDL_GL_DeleteContext(context_);
   if (window_) SDL_DestroyWindow(window_);
-  SDL_Quit();
+  SDL_QuitSubSystem(SDL_INIT_VIDEO | SDL_INIT_EVENTS);  // not SDL_Quit: joysticks opened by others stay valid
 }
 
 int Window::width() const {
