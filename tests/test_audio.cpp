@@ -50,8 +50,9 @@ SimSnapshot at_rest() {
 struct Rig {
   std::unique_ptr<AudioDevice> dev = AudioDevice::open_loopback(kRate);
   CarAudioSettings set;
+  CarParams car = test::c5();
   std::vector<int16_t> play(const SimSnapshot& s, bool horn, double seconds = 0.3) {
-    CarAudio audio(*dev, set, test::c5());
+    CarAudio audio(*dev, set, car);
     audio.update(s, horn, s.chassis.position, Vec3::UnitX());
     dev->render(kRate / 20);  // let gains settle (OpenAL Soft ramps gain changes)
     return dev->render(static_cast<int>(seconds * kRate));
@@ -70,6 +71,12 @@ TEST(Audio, EngineFundamentalFollowsTheFiringFrequency) {
     const double f = fundamental(rig.play(s, false));
     EXPECT_NEAR(f, audio::firing_frequency(rpm, 8), 0.02 * audio::firing_frequency(rpm, 8)) << rpm << " rpm";
   }
+  // The cylinder count is the car's (engine.cylinders): a four-cylinder at 4000 rpm fires at 133.3 Hz.
+  rig.car.engine.cylinders = 4;
+  SimSnapshot s = at_rest();
+  s.engine_speed = units::rpm_to_rad_per_s(4000.0);
+  s.engine_throttle = 0.6;
+  EXPECT_NEAR(fundamental(rig.play(s, false)), audio::firing_frequency(4000.0, 4), 0.02 * 133.3);
 }
 
 TEST(Audio, LoadChangesTheTimbreAndTheLimiterCutIsHeard) {

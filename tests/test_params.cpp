@@ -207,6 +207,11 @@ TEST_F(BadFile, TypoIsUnknownKeyNotMissingKey) {
   EXPECT_EQ(load_error(), at(line) + "engine.idel_rpm: unknown key");
 }
 
+TEST_F(BadFile, CylindersMustBeAWholeNumber) {
+  const int line = edit_car("engine", "cylinders", "cylinders = 7.5");
+  EXPECT_EQ(load_error(), at(line) + "engine.cylinders: must be a whole number");
+}
+
 TEST_F(BadFile, UnknownTable) {
   const int line = edit_car("brakes", "", "[brakez]");
   EXPECT_EQ(load_error(), at(line) + "brakez: unknown key");

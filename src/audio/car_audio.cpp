@@ -92,6 +92,7 @@ struct CarAudio::Impl {
   bool silent = true;
   CarAudioSettings set;
   double idle_rpm = 0.0, redline_rpm = 0.0;
+  int cylinders = 8;  // the car's engine.cylinders
   std::vector<ALuint> buffers;
   ALuint engine_on = 0, engine_off = 0, horn = 0, wind = 0;
   std::array<ALuint, kNumWheels> skid{};
@@ -109,6 +110,7 @@ CarAudio::CarAudio(AudioDevice& device, const CarAudioSettings& s, const CarPara
   m.silent = device.silent();
   m.idle_rpm = units::rad_per_s_to_rpm(car.engine.idle_speed);
   m.redline_rpm = units::rad_per_s_to_rpm(car.engine.redline_speed);
+  m.cylinders = car.engine.cylinders;
   if (m.silent) return;
   alDistanceModel(AL_INVERSE_DISTANCE_CLAMPED);
   alListenerf(AL_GAIN, 0.8f);  // headroom: engine, four skids and wind together stay below full scale
@@ -137,7 +139,7 @@ void CarAudio::update(const SimSnapshot& s, bool horn, const Vec3& listener, con
   if (m.silent) return;
   const CarAudioSettings& c = m.set;
   const double rpm = std::max(units::rad_per_s_to_rpm(s.engine_speed), 1.0);
-  const float pitch = static_cast<float>(audio::firing_frequency(rpm, c.cylinders) / audio::kEngineBaseHz);
+  const float pitch = static_cast<float>(audio::firing_frequency(rpm, m.cylinders) / audio::kEngineBaseHz);
   // Load: the effective throttle (zero while the limiter cuts fuel or during a shift).
   const double load = std::clamp(s.engine_throttle, 0.0, 1.0);
   const double level = c.engine_gain * (0.35 + 0.65 * std::clamp((rpm - m.idle_rpm) / (m.redline_rpm - m.idle_rpm), 0.0, 1.0));

@@ -13,7 +13,6 @@
 namespace apex {
 
 struct CarAudioSettings {
-  int cylinders = 8;            ///< four-stroke: the engine's fundamental is rpm / 60 * cylinders / 2
   double engine_gain = 0.7;     ///< [-] master levels per group
   double skid_gain = 0.8;
   double horn_gain = 0.6;

@@ -1,6 +1,7 @@
 #include "io/car_loader.h"
 
 #include <array>
+#include <cmath>
 #include <filesystem>
 
 #include "core/units.h"
@@ -99,6 +100,9 @@ EngineParams read_engine(const TomlTable& t) {
   e.throttle_gamma = t.number("throttle_gamma", kPositive);
   e.idle_gain = t.number("idle_gain_per_rpm", kNonNegative) * kRpmPerRadPerS;
   e.stall_speed = rpm(t, "stall_rpm", kNonNegative);
+  const double cyl = t.number("cylinders", Range::closed(1, 16));
+  if (cyl != std::floor(cyl)) t.fail("cylinders", "must be a whole number");
+  e.cylinders = static_cast<int>(cyl);
   return e;
 }
 

@@ -58,6 +58,8 @@ struct EngineParams {
   double throttle_gamma = 1.0;      ///< [-] throttle map: effective throttle = pedal^gamma
   double idle_gain = 0.0;           ///< [1/(rad/s)] idle controller: throttle added per rad/s below idle
   double stall_speed = 0.0;         ///< [rad/s] engine stalls below this (0 = never stalls)
+  int cylinders = 8;                ///< [-] four-stroke: fires rpm / 60 * cylinders / 2 times a second (the
+                                    ///< engine sound's fundamental)
 };
 
 struct ClutchParams {
