@@ -1,5 +1,5 @@
 // Keyboard driving: the steering rate falls with speed, the wheel returns to centre, pedals ramp, shift and gearbox
-// keys act on the press; the bindings file is strict.
+// keys act on the press, the throttle pulls away in the automatic; the bindings file is strict.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -61,6 +61,37 @@ TEST(Keyboard, PedalsRampAndShiftKeysActOnThePress) {
   d.update(k.down, 0.0, 0.01);
   k.down[kActToggleGearbox] = true;
   EXPECT_TRUE(d.update(k.down, 0.0, 0.01).automatic);
+}
+
+// A person presses Up in the automatic: the car starts in neutral, the automatic selects first (as D does) and
+// the car pulls away: over 8 m/s after 3 s (the C5 does 0-60 mph in about 5 s). In manual, neutral stays
+// neutral until a shift key, and the engine only revs.
+TEST(Keyboard, ThrottleInTheAutomaticPullsAwayFromNeutral) {
+  const KeyBindings b = load_key_bindings(source_path("params/input/keyboard.toml"));
+  for (bool automatic : {true, false}) {
+    Simulation sim(test::c5(), make_ground("flat"), test::at_rate(120));
+    ASSERT_EQ(sim.snapshot().gear, kGearNeutral);
+    KeyboardDriver d(b.steering);
+    Keys k;
+    if (!automatic) {
+      k.down[kActToggleGearbox] = true;
+      d.update(k.down, 0.0, sim.dt());
+      k.down[kActToggleGearbox] = false;
+    }
+    k.down[kActThrottle] = true;
+    for (int i = 0; i < 360; ++i) {
+      DriverInputs in = d.update(k.down, sim.snapshot().speed, sim.dt());
+      engage_first_from_neutral(in, sim.snapshot().gear);
+      sim.step(in);
+    }
+    if (automatic) {
+      EXPECT_GT(sim.snapshot().speed, 8.0);
+      EXPECT_GE(sim.snapshot().gear, 1);
+    } else {
+      EXPECT_LT(sim.snapshot().speed, 0.05);
+      EXPECT_EQ(sim.snapshot().gear, kGearNeutral);
+    }
+  }
 }
 
 TEST(Keyboard, BindingsFileIsStrict) {

@@ -249,6 +249,7 @@ int drive(const DriveOptions& o) {
           in.shift_down = in.shift_down || w.shift_down;
           if (w.gear != kGearKeep) in.gear = w.gear, in.automatic = false;
         }
+        engage_first_from_neutral(in, cur.gear);
         if (o.offscreen || o.throttle > 0) {
           in.throttle = std::max(in.throttle, o.throttle);
           in.steer_angle += units::deg_to_rad(o.steer_deg);
@@ -303,7 +304,7 @@ int drive(const DriveOptions& o) {
     const bool last_frame = o.offscreen && frame + 1 >= o.frames;
     ui.begin_frame();
     if (info && !o.offscreen) {
-      ImGui::SetNextWindowPos(ImVec2(8, 8));
+      ImGui::SetNextWindowPos(ImVec2(8, static_cast<float>(window.height()) - 8), ImGuiCond_Always, ImVec2(0, 1));
       ImGui::Begin("info", nullptr, ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_AlwaysAutoResize |
                                         ImGuiWindowFlags_NoBackground | ImGuiWindowFlags_NoInputs);
       ImGui::Text("%5.1f km/h  gear %d%s  %4.0f rpm  | %s camera | %02d:%02d | %.1f ms", units::m_per_s_to_kmh(cur.speed),

@@ -33,6 +33,16 @@ struct KeyBindings {
   std::string file;                                ///< the file they came from
 };
 
+/// What the D position of an automatic does: with the automatic shifter on, the box in neutral and the throttle
+/// pressed (and no shift asked for), select first. `current_gear` is the car's gear (SimSnapshot::gear). Applied
+/// to the merged keyboard and wheel inputs, so pressing the throttle pulls away without a shift key.
+inline void engage_first_from_neutral(DriverInputs& in, int current_gear) {
+  if (in.automatic && current_gear == kGearNeutral && in.throttle > 0.0 && in.gear == kGearKeep && !in.shift_up &&
+      !in.shift_down) {
+    in.gear = 1;
+  }
+}
+
 class KeyboardDriver {
  public:
   explicit KeyboardDriver(const KeyboardSteering& s) : s_(s) {}
