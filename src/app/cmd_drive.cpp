@@ -249,11 +249,11 @@ int drive(const DriveOptions& o) {
           in.shift_down = in.shift_down || w.shift_down;
           if (w.gear != kGearKeep) in.gear = w.gear, in.automatic = false;
         }
-        engage_first_from_neutral(in, cur.gear);
         if (o.offscreen || o.throttle > 0) {
           in.throttle = std::max(in.throttle, o.throttle);
           in.steer_angle += units::deg_to_rad(o.steer_deg);
         }
+        engage_first_from_neutral(in, cur.gear);
         prev = cur;
         const auto s0 = std::chrono::steady_clock::now();
         const uint32_t status = sim.step(in);
@@ -369,9 +369,10 @@ int drive(const DriveOptions& o) {
       ffb_out->send(0.0);  // no force while the driver turns the wheel to its locks
       const int dev = wheel_map.steering.device;
       const std::string name = wheelset->device_name(dev);
-      WindowPrompter prompter(window, ui, [&] { return wheelset->read().axes[dev]; }, name);
+      const auto read_axes = [&] { return wheelset->read().axes[dev]; };
+      WindowPrompter prompter(window, ui, read_axes, name);
       try {
-        const WheelMapping m = calibrate_wheel(prompter, [&] { return wheelset->read().axes[dev]; }, name, wheel_map);
+        const WheelMapping m = calibrate_wheel(prompter, read_axes, name, wheel_map);
         save_wheel_mapping(m, wheel_file);
         wheel_map = m;
         ffb_out.reset();
@@ -380,7 +381,7 @@ int drive(const DriveOptions& o) {
         wheel_state = WheelMapState{};
         ffb_state = FfbState{};
         calibration_message = "calibrated " + name + ", wrote " + wheel_file;
-      } catch (const InputError& e) {
+      } catch (const std::exception& e) {  // a wheel that did not move, cancelled, the file not writable
         calibration_message = std::string("calibration: ") + e.what();
       }
       std::printf("apex drive: %s\n", calibration_message.c_str());
