@@ -382,6 +382,29 @@ TEST_F(Render, WholeDayCycleStaysFiniteAndNightDarkerThanDay) {
   EXPECT_LT(night, 0.3 * day);
 }
 
+// The chase camera rests 6.5 m behind and 2 m above a car driving straight at 30 m/s (the velocity feed-forward
+// leaves no lag), and in a spin (yaw 3 rad/s while sliding on at 20 m/s, slowing at 0.8 g, as after losing the
+// rear at speed) it never closes in to under 4.5 m horizontally, where it would look through the car.
+TEST(Camera, ChaseFollowsAtItsDistanceAndKeepsClearOfASpinningCar) {
+  CameraRig rig;
+  CameraSubject s{{0, 0, 0.5f}, Eigen::Quaternionf::Identity(), {30, 0, 0}};
+  CameraPose p;
+  for (int i = 0; i < 300; ++i) s.position += s.velocity / 60.0f, p = rig.update(1.0f / 60.0f, s, {});
+  EXPECT_NEAR((s.position - p.eye).x(), 6.5f, 0.6f);  // within one frame of travel (0.5 m)
+  EXPECT_NEAR(p.eye.z() - s.position.z(), 2.0f, 0.05f);
+  float closest = 1e9f, yaw = 0.0f;
+  s.velocity = {20, 0, 0};
+  for (int i = 0; i < 180; ++i) {
+    yaw += 3.0f / 60.0f;
+    s.velocity.x() = std::max(0.0f, s.velocity.x() - 7.85f / 60.0f);
+    s.position += s.velocity / 60.0f;
+    s.orientation = Eigen::Quaternionf(Eigen::AngleAxisf(yaw, Eigen::Vector3f::UnitZ()));
+    p = rig.update(1.0f / 60.0f, s, {});
+    closest = std::min(closest, (p.eye - s.position).head<2>().norm());
+  }
+  EXPECT_GE(closest, 4.5f - 1e-3f);
+}
+
 TEST(Sky, ModelNoonBluerBrighterThanSunsetAndSunriseRed) {
   const SkyParams p;
   const Eigen::Vector3f noon_sun = sun_direction(12.0f, p);

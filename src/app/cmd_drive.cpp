@@ -93,6 +93,21 @@ constexpr Toggle kToggles[] = {{SDLK_1, &RenderSettings::shadows, "shadows"},
                                {SDLK_7, &RenderSettings::headlights, "headlights"},
                                {SDLK_m, &RenderSettings::mirror, "mirror"}};
 
+// The slow preset's quality keys over `rs` (the effects stay as they are).
+void apply_slow_quality(RenderSettings& rs) {
+  const RenderSettings s = RenderSettings::slow_machine();
+  rs.shadow_map_size = s.shadow_map_size, rs.reflection_size = s.reflection_size;
+  rs.reflection_interval = s.reflection_interval, rs.bloom_passes = s.bloom_passes;
+  rs.motion_blur_samples = s.motion_blur_samples, rs.sky_samples = s.sky_samples, rs.render_scale = s.render_scale;
+  rs.shadow_extent = s.shadow_extent, rs.anisotropy = s.anisotropy;  // llvmpipe pays 15-60x for anisotropic filtering
+}
+
+bool software_renderer(const std::string& gl_renderer) {
+  for (const char* sw : {"llvmpipe", "softpipe", "Software Rasterizer", "SWR"})
+    if (gl_renderer.find(sw) != std::string::npos) return true;
+  return false;
+}
+
 int drive(const DriveOptions& o) {
   if (!o.offscreen && !display_available()) {
     std::fprintf(stderr,
@@ -113,13 +128,7 @@ int drive(const DriveOptions& o) {
   RenderSettings rs = o.slow ? RenderSettings::slow_machine() : RenderSettings{};
   const std::string settings_file = o.settings.empty() ? data_path("params/render/default.toml") : o.settings;
   if (!o.settings.empty() || std::filesystem::exists(settings_file)) rs = load_render_settings(settings_file, rs);
-  if (o.slow) {  // --slow wins over the file's quality keys
-    const RenderSettings s = RenderSettings::slow_machine();
-    rs.shadow_map_size = s.shadow_map_size, rs.reflection_size = s.reflection_size;
-    rs.reflection_interval = s.reflection_interval, rs.bloom_passes = s.bloom_passes;
-    rs.motion_blur_samples = s.motion_blur_samples, rs.sky_samples = s.sky_samples, rs.render_scale = s.render_scale;
-    rs.shadow_extent = s.shadow_extent, rs.anisotropy = s.anisotropy;  // llvmpipe pays 15-60x for anisotropic filtering
-  }
+  if (o.slow) apply_slow_quality(rs);  // --slow wins over the file's quality keys
   if (o.time_of_day >= 0) rs.time_of_day = static_cast<float>(o.time_of_day);
   if (o.day_speed > -1000) rs.day_speed = static_cast<float>(o.day_speed);
   if (o.no_vsync) rs.vsync = false;
@@ -135,6 +144,13 @@ int drive(const DriveOptions& o) {
   wo.width = o.width, wo.height = o.height, wo.offscreen = o.offscreen, wo.vsync = rs.vsync;
   wo.fullscreen = o.fullscreen, wo.title = "apex: " + car.name + " at " + track.track.ground.name;
   Window window(wo);
+  const std::string gl_renderer = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
+  if (software_renderer(gl_renderer) && !o.slow && o.settings.empty()) {
+    // Full quality on a CPU rasteriser is seconds a frame (anisotropic filtering above all): not drivable.
+    apply_slow_quality(rs);
+    std::printf("apex drive: %s is a software renderer: using the slow preset (--settings FILE keeps a file's "
+                "quality)\n", gl_renderer.c_str());
+  }
   Renderer renderer(rs, data_path("shaders"), track.mesh, body, wheel, car_model_placement(car));
 
   ImGuiLayer ui(window);

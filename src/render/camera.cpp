@@ -97,6 +97,15 @@ CameraPose CameraRig::update(float dt, const CameraSubject& s, const CameraContr
       const Eigen::Vector3f acc = w * w * (want - chase_eye_) - 2.0f * w * (chase_vel_ - s.velocity);
       chase_vel_ += acc * dt;
       chase_eye_ += chase_vel_ * dt;
+      // In a spin the wanted point swings round faster than the spring follows and would cut across the car:
+      // keep at least 4.5 m away horizontally, on the side the camera is on.
+      Eigen::Vector2f off = (chase_eye_ - s.position).head<2>();
+      const float d = off.norm();
+      constexpr float kMinDistance = 4.5f;
+      if (d < kMinDistance) {
+        off = d > 1e-3f ? Eigen::Vector2f(off / d) : Eigen::Vector2f(-flat.head<2>());
+        chase_eye_.head<2>() = s.position.head<2>() + kMinDistance * off;
+      }
       look_ += (s.position + 0.6f * up + 2.0f * flat - look_) * std::min(1.0f, 12.0f * dt);
       p.eye = chase_eye_;
       p.target = look_;
