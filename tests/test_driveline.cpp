@@ -6,6 +6,7 @@
 
 #include "support.h"
 #include "vehicle/aero.h"
+#include "vehicle/driveline.h"
 #include "vehicle/engine.h"
 
 namespace apex {
@@ -95,6 +96,44 @@ TEST(Engine, StallsInGearAndRestartsWithClutch) {
 
 // Automatic shifter: through a full-throttle run, a lift and part-throttle cruising near shift points, no two
 // shifts come closer than 0.5 s (no hunting), and the car does reach the upper gears.
+// No energy from nowhere: with the throttle closed the engine only drags and the tires only hold the spinning
+// rear wheels back (Fx > 0 at positive slip), so nothing drives the engine-and-wheels assembly forward and its
+// speed cannot rise, whatever the clutch does; also past the tire's peak, where Fx falls as slip grows. (The
+// linearised clutch solve once slaved a locked engine to wheels it had over-driven there: a C5 that went on
+// accelerating at 0.6 g for 0.7 s with the throttle shut, engine speed climbing 1500 rpm/s.)
+TEST(Driveline, ClosedThrottleNeverSpeedsUpTheEngineOrTheSpinningWheels) {
+  const CarParams car = c5();
+  const double v = 8.6, R = 0.33, Fz = 4000.0, dt = 1.0 / 250.0;
+  // A tire curve with its peak at 12 % slip and Fx falling to 75 % of it by 60 % (like a road tire on asphalt).
+  auto tire_fx = [=](double w) {
+    const double kappa = (w * R - v) / v;
+    return Fz * 1.0 * std::sin(1.5 * std::atan(12.0 * kappa - 0.6 * (12.0 * kappa - std::atan(12.0 * kappa))));
+  };
+  for (double slip0 : {0.05, 0.15, 0.3, 0.5}) {
+    std::array<WheelSpinInput, kNumWheels> wheels;
+    for (int i = 0; i < kNumWheels; ++i) {
+      wheels[i].inertia = 1.2, wheels[i].radius = R, wheels[i].friction_torque = 4.0;
+      wheels[i].fx = is_front(i) ? std::function<double(double)>([=](double w) { return 20.0 * Fz * (w * R - v) / v; })
+                                 : std::function<double(double)>(tire_fx);
+    }
+    DrivelineState s;
+    s.gearbox.gear = 1;
+    s.clutch.engagement = 1.0, s.clutch.closed = true;
+    for (int i = 0; i < kNumWheels; ++i) s.wheel_speed[i] = (is_front(i) ? 1.0 : 1.0 + slip0) * v / R;
+    const double G = car.driveline.gear_ratios[0] * car.driveline.final_drive;
+    s.engine.speed = G * s.wheel_speed[2];
+    DriverInputs in;
+    in.throttle = 0.0;
+    in.automatic = false;
+    for (int step = 0; step < 100; ++step) {
+      const double we = s.engine.speed, wr = 0.5 * (s.wheel_speed[2] + s.wheel_speed[3]);
+      driveline_step(car, s, in, wheels, dt);
+      ASSERT_LE(s.engine.speed, we + 1e-9) << "slip " << slip0 << ", step " << step;
+      ASSERT_LE(0.5 * (s.wheel_speed[2] + s.wheel_speed[3]), wr + 1e-9) << "slip " << slip0 << ", step " << step;
+    }
+  }
+}
+
 TEST(Gearbox, AutoshifterNeverHunts) {
   Simulation sim(c5(), make_ground("dragstrip"), test::at_rate(250));
   std::vector<double> shifts;

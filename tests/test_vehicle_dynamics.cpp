@@ -17,7 +17,9 @@ using test::g0;
 // Full throttle from rest with centred steering for 400 m: a mirrored car on a mirrored ground goes straight
 // (lateral drift < 0.1 m), and once launched (the rear tires have hooked up: slip ratio below 0.15 for the first
 // time after the wheelspin of 1st and 2nd gear) the driven wheels' speed carries no oscillation: the residual
-// from a 0.2 s moving average stays below 1 % outside the gear shifts.
+// from a 0.2 s local quadratic fit (Savitzky-Golay: it follows the smooth curve of the tires hooking up, an
+// oscillation it does not) stays below 1 % outside the gear shifts and clutch slip (a slipping clutch locking up
+// is a real corner in the wheel speed, not an oscillation).
 TEST(StraightLine, FullThrottle400m) {
   const CarParams car = c5();
   Simulation sim(car, make_ground("dragstrip"), test::at_rate(250));
@@ -37,20 +39,25 @@ TEST(StraightLine, FullThrottle400m) {
     t.push_back(s.time);
     const double slip = 0.5 * (s.wheels[kRearLeft].slip_ratio + s.wheels[kRearRight].slip_ratio);
     if (launched_at < 0.0 && s.time > 1.0 && s.clutch_engagement == 1.0 && slip < 0.15) launched_at = s.time;
-    gear.push_back(s.gear + (s.clutch_engagement < 1.0 ? 100 : 0));
+    gear.push_back(s.gear + (s.clutch_engagement < 1.0 ? 100 : 0) + (s.clutch_locked ? 0 : 200));
     ASSERT_LT(s.time, 40.0);
   }
   EXPECT_LT(max_dev, 0.1);
   const int half = 25;  // 0.1 s at 250 Hz
+  // Savitzky-Golay weights of the centre point of a quadratic fit over 2 half + 1 samples.
+  std::vector<double> sg;
+  const double m = half;
+  for (int j = -half; j <= half; ++j)
+    sg.push_back((3.0 * (3.0 * m * m + 3.0 * m - 1.0) - 15.0 * j * j) / ((2 * m + 3) * (2 * m + 1) * (2 * m - 1)));
   double worst = 0.0;
   for (size_t i = half; i + half < w.size(); ++i) {
     if (launched_at < 0.0 || t[i] < launched_at) continue;
     bool steady = true;
     for (size_t j = i - half; j <= i + half; ++j) steady &= gear[j] == gear[i];
     if (!steady) continue;
-    double avg = 0.0;
-    for (size_t j = i - half; j <= i + half; ++j) avg += w[j] / (2 * half + 1);
-    worst = std::max(worst, std::fabs(w[i] - avg) / avg);
+    double fit = 0.0;
+    for (size_t j = i - half; j <= i + half; ++j) fit += sg[j + half - i] * w[j];
+    worst = std::max(worst, std::fabs(w[i] - fit) / fit);
   }
   EXPECT_GT(launched_at, 0.0);
   EXPECT_LT(worst, 0.01);

@@ -335,6 +335,7 @@ void Simulation::update_snapshot(const DriverInputs& in, double dt) {
   snap_.gear = drive_.gearbox.gear;
   snap_.clutch_engagement = drive_.clutch.engagement;
   snap_.clutch_torque = drive_.clutch_torque;
+  snap_.clutch_locked = drive_.clutch.locked;
   snap_.inputs = in;
 }
 

@@ -70,6 +70,7 @@ struct SimSnapshot {
   int gear = 0;
   double clutch_engagement = 0.0;   ///< [-]
   double clutch_torque = 0.0;       ///< [N m]
+  bool clutch_locked = false;       ///< engine and gearbox turned together in the last step (no clutch slip)
   DriverInputs inputs;
   uint32_t status = kStepOk;
 };

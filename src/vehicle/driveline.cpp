@@ -99,53 +99,100 @@ void driveline_step(const CarParams& car, DrivelineState& s, const DriverInputs&
   for (int i = 0; i < kNumWheels; ++i)
     if (!is_driven(dp.layout, i)) w1[i] = solve_wheel_spin(wheels[i], s.wheel_speed[i], 0.0, dt);
 
-  // Free response of the driven wheels (no clutch torque), and their compliance to axle torque.
-  for (int k = 0; k < 2; ++k) {
-    const int i = driven[k];
-    w1[i] = solve_wheel_spin(wheels[i], s.wheel_speed[i], 0.0, dt, &resp[i]);
-  }
-  double Tc = 0.0, eta = dp.efficiency;
+  // Losses: eta when the engine drives the wheels, 1/eta when they drive it (overrun).
+  const auto eta_for = [&](double tc) { return tc >= 0.0 ? dp.efficiency : 1.0 / dp.efficiency; };
+  // The driven wheels' spins for a clutch torque tc: the axle torque eta G tc split by the differential, each
+  // wheel solved against its (nonlinear) tire. Leaves w1, resp and T for that torque; returns the carrier speed.
+  std::array<double, 2> T{};
+  double solved_for = std::nan("");  // the clutch torque w1, resp and T were last solved for
+  const auto solve_axle = [&](double tc) {
+    solved_for = tc;
+    const double Ta = eta_for(tc) * G * tc;
+    T = {0.5 * Ta, 0.5 * Ta};
+    for (int pass = 0; pass < 2; ++pass) {
+      for (int k = 0; k < 2; ++k) {
+        const int i = driven[k];
+        w1[i] = solve_wheel_spin(wheels[i], s.wheel_speed[i], T[k], dt, &resp[i]);
+      }
+      const double lim = diff_lock_limit(dp, Ta);
+      if (lim <= 0.0 || pass == 1) break;
+      const double compliance = resp[driven[0]] + resp[driven[1]];
+      if (compliance <= 0.0) break;
+      // Torque moved from the faster to the slower side that would equalise them, limited by the clutch pack.
+      const double dT = clamp((w1[driven[0]] - w1[driven[1]]) / compliance, -lim, lim);
+      T[0] -= dT;
+      T[1] += dT;
+    }
+    return 0.5 * (w1[driven[0]] + w1[driven[1]]);
+  };
+  double Tc = 0.0;
   bool locked = false;
   if (G != 0.0 && capacity > 0.0) {
-    const double wc_free = 0.5 * (w1[driven[0]] + w1[driven[1]]);
-    // Engine speed change per N m of clutch torque: -h/Ie; carrier (seen at the crank) per N m: kc. Solved for
-    // drive first; if the engine turns out to be driven (overrun), again with the overrun loss factor.
-    auto clutch_need = [&](double e) {
-      const double kc = e * G * G * 0.25 * (resp[driven[0]] + resp[driven[1]]);
-      return (s.engine.speed + dt * Te / Ie - G * wc_free) / (dt / Ie + kc);
+    // The clutch torque that leaves engine and carrier turning together at the end of the step:
+    //   mismatch(tc) = [w_e + h (Te - tc) / Ie] - G * carrier(tc) = 0,
+    // decreasing in tc. Newton from the last step's torque with the wheels' linearised response as the slope,
+    // then false position (Illinois) in a bracket: the root is found on the nonlinear wheel solves, because past
+    // a tire's peak the linear response under-predicts how far a torque spins the wheel up, and an engine slaved
+    // to that over-driven carrier would gain speed from nothing.
+    const auto mismatch = [&](double tc) { return s.engine.speed + dt * (Te - tc) / Ie - G * solve_axle(tc); };
+    const double tol = 1e-7 * (1.0 + std::fabs(s.engine.speed));  // [rad/s] at the crank
+    const auto newton = [&](double x, double fx) {
+      const double kc = eta_for(x) * G * G * 0.25 * (resp[driven[0]] + resp[driven[1]]);
+      return clamp(x + fx / (dt / Ie + kc), -capacity, capacity);
     };
-    double need = clutch_need(eta);
-    if (need < 0.0) {
-      eta = 1.0 / dp.efficiency;
-      need = clutch_need(eta);
+    double a = clamp(s.clutch_torque, -capacity, capacity), fa = mismatch(a);
+    double x = a, fx = fa;
+    bool done = std::fabs(fa) <= tol;
+    // Newton steps until the root is bracketed (or found); stop at the capacity: beyond it the clutch slips.
+    double b = a, fb = fa;
+    for (int it = 0; !done && it < 8 && fb * fa > 0.0; ++it) {
+      a = b, fa = fb;
+      b = newton(a, fa);
+      if (b == a) break;  // at the capacity and still short
+      fb = mismatch(b);
+      x = b, fx = fb;
+      done = std::fabs(fb) <= tol;
     }
-    Tc = clamp(need, -capacity, capacity);
-    locked = std::fabs(need) <= capacity;
+    if (!done && fb * fa > 0.0) {
+      // Not bracketed: either the capacity is not enough (slip) or Newton crept; widen geometrically.
+      const double dir = fa > 0.0 ? 1.0 : -1.0;
+      double step = std::max(10.0, std::fabs(b - a));
+      while (fb * dir > 0.0 && b * dir < capacity) {
+        a = b, fa = fb;
+        b = clamp(b + dir * step, -capacity, capacity);
+        fb = mismatch(b);
+        step *= 2.0;
+      }
+      x = b, fx = fb;
+      done = std::fabs(fb) <= tol;
+      if (fb * dir > 0.0) done = true, x = dir * capacity;  // even the full capacity does not bring them together
+    }
+    for (int it = 0, side = 0; !done && it < 50; ++it) {
+      x = (a * fb - b * fa) / (fb - fa);
+      fx = mismatch(x);
+      if (std::fabs(fx) <= tol || std::fabs(b - a) <= 1e-9 * (1.0 + std::fabs(x))) break;
+      if (fx * fa > 0.0) {
+        a = x, fa = fx;
+        if (side == -1) fb *= 0.5;
+        side = -1;
+      } else {
+        b = x, fb = fx;
+        if (side == 1) fa *= 0.5;
+        side = 1;
+      }
+    }
+    Tc = x;
+    locked = std::fabs(x) < capacity || std::fabs(fx) <= tol;
   }
+  const double wc = solved_for == Tc ? 0.5 * (w1[driven[0]] + w1[driven[1]]) : solve_axle(Tc);  // for the torque chosen
   s.clutch.locked = locked;
   s.clutch_torque = Tc;
-
-  // Axle torque through the gearbox, split by the differential.
-  const double Ta = eta * G * Tc;
-  std::array<double, 2> T = {0.5 * Ta, 0.5 * Ta};
-  for (int pass = 0; pass < 2; ++pass) {
-    for (int k = 0; k < 2; ++k) {
-      const int i = driven[k];
-      w1[i] = solve_wheel_spin(wheels[i], s.wheel_speed[i], T[k], dt, &resp[i]);
-    }
-    const double lim = diff_lock_limit(dp, Ta);
-    if (lim <= 0.0 || pass == 1) break;
-    const double compliance = resp[driven[0]] + resp[driven[1]];
-    if (compliance <= 0.0) break;
-    // Torque moved from the faster to the slower side that would equalise them, limited by the clutch pack.
-    const double dT = clamp((w1[driven[0]] - w1[driven[1]]) / compliance, -lim, lim);
-    T[0] -= dT;
-    T[1] += dT;
-  }
   for (int k = 0; k < 2; ++k) s.drive_torque[driven[k]] = T[k];
 
+  // The engine by its own equation: with the torque found, locked means it equals G * carrier within the
+  // tolerance; a carrier the solve could not match (a tire curve folding over) never drags the engine along.
   double we = s.engine.speed + dt * (Te - Tc) / Ie;
-  if (locked) we = G * 0.5 * (w1[driven[0]] + w1[driven[1]]);
+  if (locked && std::fabs(we - G * wc) <= 1e-6 * (1.0 + std::fabs(we))) we = G * wc;
   s.engine.speed = std::max(we, 0.0);
   s.wheel_speed = w1;
 }

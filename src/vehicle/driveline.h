@@ -2,10 +2,10 @@
 //
 // Why implicit: the wheel-spin equation I dw/dt = T - R Fx(kappa(w)) is stiff (dFx/dw = R C_kappa / |V|); explicit
 // Euler diverges below ~190 km/h at 60 Hz with the report's tire (shared/reference/low-speed-stability.md).
-// Each wheel is solved with backward Euler, the tire force linearised at the iterate (two Newton steps), and
-// brake + rolling resistance treated as Coulomb friction that can hold the wheel at rest exactly. The clutch
-// torque is the one that would lock engine and carrier at the end of the step, clamped to the capacity (slip
-// otherwise); the carrier side's compliance comes from the wheels' linearised response. Losses: the wheels get
+// Each wheel is solved with backward Euler (a bracketed Newton on the tire curve), brake + rolling resistance
+// treated as Coulomb friction that can hold the wheel at rest exactly. The clutch torque is the one that would
+// lock engine and carrier at the end of the step, clamped to the capacity (slip otherwise), found as the root of
+// the speed mismatch on the nonlinear wheel solves: the engine is never set to a carrier speed it did not drive. Losses: the wheels get
 // eta * G * Tc when the engine drives, G * Tc / eta when they drive the engine (overrun), so that in both
 // directions the power out is eta times the power in. The spin rates found
 // here are imposed on the ODE wheel bodies by the hinge-2 spin motors (physics/), whose reaction puts the drive
