@@ -206,11 +206,16 @@ int validate(const ValidateOptions& o) {
          << fmt(ay_rear) << " g (rear axle); the front tire's peak mu is " << fmt(mu_static)
          << " at a quarter of the car's weight and falls with load (load sensitivity), so with the lateral transfer the "
             "published 0.90-0.93 g is out of reach whatever the balance. The front saturates first (terminal understeer: the "
-            "front's larger roll-stiffness share loads the outer front most). The car also stops "
+            "front's larger roll-stiffness share loads the outer front most). The car ends "
          << fmt(100.0 * (1.0 - ay / std::min(ay_front, ay_rear)), "%.0f")
-         << " % short of what its front tires give at those loads: past the front's peak slip angle the driver model "
-            "adds steer and loses grip before the 1 m circle criterion ends the run (not investigated further). The tire "
-            "files' `friction_scale` (front " << fmt(car.front_tire.friction_scale) << ", rear "
+         << " % below that front figure, at the front tires' limit all the same: they work at "
+         << fmt(pad.value("front slip angle at the limit"), "%.1f") << " deg of slip angle and carry "
+         << fmt(100.0 * pad.value("front share of lateral force at the limit"), "%.0f")
+         << " % of the lateral force, more than the front's " << fmt(100.0 * wf, "%.0f")
+         << " % weight share (the steered wheels' geometry and the aligning moments), and together give "
+         << fmt(100.0 * pad.value("front share of lateral force at the limit") * ay / (wf * ay_front), "%.0f")
+         << " % of the sum of their pure-slip peaks at their loads (the inner and outer tire need not peak at the same "
+            "slip angle; that part is not broken down here). The tire files' `friction_scale` (front " << fmt(car.front_tire.friction_scale) << ", rear "
          << fmt(car.rear_tire.friction_scale) << ") is an estimate their comment says is to be calibrated; the braking "
             "distance points the same way. Not retuned here: it changes every grip-dependent test and the stability "
             "battery's thresholds.\n";

@@ -235,6 +235,7 @@ bool do_circle(Runner& run, const ManeuverSpec& m) {
   if (!run.hold(in, 0.5)) return false;
   // Run-in: up to the start speed and half a lap at it.
   double t_start = -1.0, max_dev = 0.0, max_ay = 0.0, ay_f = 0.0;
+  double front_share = 0.0, front_alpha = 0.0, front_camber = 0.0;  // at the highest lateral acceleration
   double lag_time = 0.0, last_sample = -1.0;
   auto& curve = run.result().understeer_curve;
   const double sign = m.left ? 1.0 : -1.0;
@@ -259,7 +260,17 @@ bool do_circle(Runner& run, const ManeuverSpec& m) {
     lag_time = n.speed < target - 1.0 ? lag_time + run.dt() : 0.0;
     if (lag_time > 2.0 || d > 1.0) break;  // past the limit: the circle is no longer held
     max_dev = std::max(max_dev, d);
-    max_ay = std::max(max_ay, ay_f);
+    if (ay_f > max_ay) {
+      max_ay = ay_f;
+      double fy_front = 0.0, fy_all = 0.0;
+      for (int i = 0; i < kNumWheels; ++i) {
+        fy_all += n.wheels[i].force.fy;
+        if (is_front(i)) fy_front += n.wheels[i].force.fy;
+      }
+      front_share = fy_all != 0.0 ? fy_front / fy_all : 0.0;
+      front_alpha = 0.5 * std::fabs(n.wheels[kFrontLeft].slip_angle + n.wheels[kFrontRight].slip_angle);
+      front_camber = 0.5 * (n.wheels[kFrontLeft].camber + n.wheels[kFrontRight].camber);
+    }
     if (n.time - last_sample >= 0.1) {
       last_sample = n.time;
       curve.emplace_back(ay_f, sign * front_steer(n));
@@ -282,6 +293,9 @@ bool do_circle(Runner& run, const ManeuverSpec& m) {
   run.add("steer at 0 g (fit)", icpt, "deg");
   run.add("Ackermann angle L/R", units::rad_to_deg(run.sim().car().wheelbase / m.radius), "deg");
   run.add("max lateral accel", max_ay / kG, "g");
+  run.add("front share of lateral force at the limit", front_share, "-");
+  run.add("front slip angle at the limit", units::rad_to_deg(front_alpha), "deg");
+  run.add("front camber at the limit (outward, mean)", units::rad_to_deg(front_camber), "deg");
   run.add("max path deviation", max_dev, "m");
   run.add("end speed", units::m_per_s_to_kmh(run.s().speed), "km/h");
   return true;
