@@ -95,6 +95,7 @@ if(APEX_BUILD_APP)
     input/haptic.cpp
     input/sdl_wheel.cpp
     input/calibrate.cpp
+    input/joystick_set.cpp
   )
   target_include_directories(apex_input PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
   target_link_libraries(apex_input PUBLIC apex_sim PRIVATE SDL2::SDL2)

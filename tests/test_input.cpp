@@ -168,6 +168,47 @@ class ScriptedDriver final : public CalibrationPrompter {
   SDL_Joystick* js_;
 };
 
+// A wheel (one axis) with its pedals on a second USB device (three axes) and an H-shifter on a third that the
+// calibration does not touch: steering is found on the wheel, throttle and brake on the pedal box, and the
+// base file's buttons follow their devices by name (paddles on the wheel, gears on the shifter, kept).
+TEST(Calibration, WheelAndSeparatePedalsCalibrateTogether) {
+  std::vector<double> axes = {0, 32767, 32767, 32767};  // wheel axis 0, then the pedals' axes 0..2
+  struct Driver final : CalibrationPrompter {
+    std::vector<double>* a;
+    bool confirm(const std::string& text, bool optional) override {
+      *a = {0, 32767, 32767, 32767};
+      if (text.find("LEFT") != std::string::npos) (*a)[0] = -32000;
+      if (text.find("RIGHT") != std::string::npos) (*a)[0] = 32000;
+      if (text.find("THROTTLE") != std::string::npos) (*a)[2] = -32000;  // pedals axis 1
+      if (text.find("BRAKE") != std::string::npos) (*a)[3] = -31000;     // pedals axis 2
+      return !(optional && text.find("CLUTCH") != std::string::npos);
+    }
+  } driver;
+  driver.a = &axes;
+  WheelMapping base = load_wheel_mapping(source_path("params/input/wheel.toml"));
+  base.devices = {"Wheel", "Shifter"};
+  base.shift_up = {0, 4};
+  base.h_gears[1] = {1, 0};  // first gear on the shifter
+  base.ffb_device = 0;
+  const WheelMapping m =
+      calibrate_wheel(driver, [&] { return axes; }, {{"Fanatec Wheel", 1}, {"Fanatec Pedals", 3}}, base);
+  ASSERT_EQ(m.devices.size(), 3u);
+  EXPECT_EQ(m.devices[0], "Fanatec Wheel");
+  EXPECT_EQ(m.devices[1], "Fanatec Pedals");
+  EXPECT_EQ(m.devices[2], "Shifter");
+  EXPECT_EQ(m.steering.device, 0);
+  EXPECT_EQ(m.steering.axis, 0);
+  EXPECT_EQ(m.throttle.device, 1);
+  EXPECT_EQ(m.throttle.axis, 1);
+  EXPECT_EQ(m.brake.device, 1);
+  EXPECT_EQ(m.brake.axis, 2);
+  EXPECT_EQ(m.brake.pressed, -31000);
+  EXPECT_EQ(m.shift_up.device, 0);  // "Wheel" matches "Fanatec Wheel"
+  EXPECT_EQ(m.shift_up.button, 4);
+  EXPECT_EQ(m.h_gears[1].device, 2);  // the untouched shifter, kept by its pattern
+  EXPECT_EQ(m.ffb_device, 0);
+}
+
 TEST_F(SdlJoysticks, CalibrationFindsTheAxesAndRangesAndTheFileReadsBack) {
   SDL_Joystick* js = attach_wheel();
   ScriptedDriver driver(js);
@@ -178,7 +219,7 @@ TEST_F(SdlJoysticks, CalibrationFindsTheAxesAndRangesAndTheFileReadsBack) {
     return a;
   };
   const WheelMapping base = load_wheel_mapping(source_path("params/input/wheel.toml"));
-  const WheelMapping m = calibrate_wheel(driver, read, "Virtual Wheel", base);
+  const WheelMapping m = calibrate_wheel(driver, read, {{"Virtual Wheel", 4}}, base);
   EXPECT_EQ(driver.prompts.size(), 6u);  // centre, left, right, throttle, brake, clutch
   EXPECT_EQ(m.steering.axis, 0);
   EXPECT_EQ(m.steering.center, 300);
@@ -210,7 +251,7 @@ TEST_F(SdlJoysticks, CalibrationFindsTheAxesAndRangesAndTheFileReadsBack) {
   struct Idle final : CalibrationPrompter {
     bool confirm(const std::string&, bool) override { return true; }
   } idle;
-  EXPECT_THROW(calibrate_wheel(idle, read, "Virtual Wheel", base), InputError);
+  EXPECT_THROW(calibrate_wheel(idle, read, {{"Virtual Wheel", 4}}, base), InputError);
   SDL_JoystickClose(js);
 }
 

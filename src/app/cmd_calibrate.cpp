@@ -13,6 +13,7 @@
 #include "core/error.h"
 #include "core/units.h"
 #include "input/calibrate.h"
+#include "input/joystick_set.h"
 #include "io/wheel_loader.h"
 #include "platform/window.h"
 #include "ui/calibration_screen.h"
@@ -51,29 +52,22 @@ int run(const CalibrateOptions& o) {
   if (SDL_Init(SDL_INIT_JOYSTICK | SDL_INIT_EVENTS) != 0) {
     throw InputError(Error{"", 0, "calibrate", std::string("SDL joystick subsystem: ") + SDL_GetError()});
   }
-  SDL_Joystick* js = nullptr;
-  for (int tries = 0; !js && tries <= static_cast<int>(o.wait_s * 10); ++tries) {
-    SDL_JoystickUpdate();
-    for (int i = 0; i < SDL_NumJoysticks() && !js; ++i) {
-      const char* n = SDL_JoystickNameForIndex(i);
-      if (o.device.empty() || (n && std::string(n).find(o.device) != std::string::npos)) js = SDL_JoystickOpen(i);
-    }
-    if (!js) SDL_Delay(100);
+  // Every joystick that matches (a wheel and separate pedals are two), waiting for the first to appear.
+  std::unique_ptr<JoystickSet> set;
+  for (int tries = 0; tries <= static_cast<int>(o.wait_s * 10); ++tries) {
+    set = std::make_unique<JoystickSet>(o.device);
+    if (!set->empty()) break;
+    SDL_Delay(100);
   }
-  if (!js) {
+  if (set->empty()) {
+    set.reset();
     SDL_Quit();
     throw InputError(Error{"", 0, "--device", o.device.empty() ? "no joystick or wheel is connected"
                                                                : "no joystick matches \"" + o.device + "\""});
   }
-  const std::string name = SDL_JoystickName(js) ? SDL_JoystickName(js) : "";
-  std::printf("calibrating %s (%d axes, %d buttons); buttons and force feedback are kept from %s\n", name.c_str(),
-              SDL_JoystickNumAxes(js), SDL_JoystickNumButtons(js), from.c_str());
-  const auto read = [js] {
-    SDL_JoystickUpdate();
-    std::vector<double> a;
-    for (int i = 0; i < SDL_JoystickNumAxes(js); ++i) a.push_back(SDL_JoystickGetAxis(js, i));
-    return a;
-  };
+  for (const CalibrationDevice& d : set->devices()) std::printf("calibrating with %s (%d axes)\n", d.name.c_str(), d.axes);
+  std::printf("buttons and force feedback are kept from %s\n", from.c_str());
+  const auto read = [&set] { return set->read_axes(); };
   WheelMapping m;
   try {
     if (o.window) {
@@ -81,24 +75,25 @@ int run(const CalibrateOptions& o) {
       wo.width = 720, wo.height = 480, wo.title = "apex: wheel calibration";
       Window window(wo);
       ImGuiLayer ui(window);
-      WindowPrompter prompter(window, ui, read, name);
-      m = calibrate_wheel(prompter, read, name, base);
+      WindowPrompter prompter(window, ui, read, set->devices());
+      m = calibrate_wheel(prompter, read, set->devices(), base);
     } else {
       TerminalPrompter prompter;
-      m = calibrate_wheel(prompter, read, name, base);
+      m = calibrate_wheel(prompter, read, set->devices(), base);
     }
   } catch (...) {
-    SDL_JoystickClose(js);
+    set.reset();
     SDL_Quit();
     throw;
   }
-  SDL_JoystickClose(js);
+  set.reset();
   SDL_Quit();
   save_wheel_mapping(m, out);
-  std::printf("steering axis %d (left %.0f, centre %.0f, right %.0f, %.0f deg lock to lock); throttle axis %d, "
-              "brake axis %d%s\nwrote %s\n", m.steering.axis, m.steering.left, m.steering.center, m.steering.right,
-              units::rad_to_deg(m.steering.rotation), m.throttle.axis, m.brake.axis,
-              m.clutch.present ? (", clutch axis " + std::to_string(m.clutch.axis)).c_str() : ", no clutch", out.c_str());
+  std::printf("steering: device %d axis %d (left %.0f, centre %.0f, right %.0f, %.0f deg lock to lock); throttle: "
+              "device %d axis %d; brake: device %d axis %d%s\nwrote %s\n", m.steering.device, m.steering.axis,
+              m.steering.left, m.steering.center, m.steering.right, units::rad_to_deg(m.steering.rotation),
+              m.throttle.device, m.throttle.axis, m.brake.device, m.brake.axis,
+              m.clutch.present ? ("; clutch: device " + std::to_string(m.clutch.device) + " axis " + std::to_string(m.clutch.axis)).c_str() : "; no clutch", out.c_str());
   return 0;
 }
 
@@ -107,7 +102,7 @@ int run(const CalibrateOptions& o) {
 Command add_calibrate_command(CLI::App& app) {
   auto o = std::make_shared<CalibrateOptions>();
   CLI::App* cmd = app.add_subcommand("calibrate", "interactive steering wheel and pedal calibration (terminal, or --window)");
-  cmd->add_option("--device", o->device, "substring of the joystick's name (default: the first joystick)");
+  cmd->add_option("--device", o->device, "only joysticks whose name contains this (default: every one connected: a wheel and separate pedals calibrate together)");
   cmd->add_option("--from", o->from, "wheel file whose buttons and force feedback are kept (default params/input/wheel.toml)");
   cmd->add_option("--out", o->out, "wheel file to write (default params/input/wheel.toml)");
   cmd->add_option("--rotation-deg", o->rotation_deg, "the wheel's lock-to-lock rotation (default: from --from)")

@@ -22,6 +22,7 @@
 #include "core/units.h"
 #include "audio/car_audio.h"
 #include "input/haptic.h"
+#include "input/joystick_set.h"
 #include "input/sdl_wheel.h"
 #include "io/car_loader.h"
 #include "io/keyboard_loader.h"
@@ -383,12 +384,11 @@ int drive(const DriveOptions& o) {
       // the wheel file and used at once.
       want_calibrate = false;
       ffb_out->send(0.0);  // no force while the driver turns the wheel to its locks
-      const int dev = wheel_map.steering.device;
-      const std::string name = wheelset->device_name(dev);
-      const auto read_axes = [&] { return wheelset->read().axes[dev]; };
-      WindowPrompter prompter(window, ui, read_axes, name);
+      JoystickSet joysticks;  // every one attached: the wheel, separate pedals, a shifter
+      const auto read_axes = [&] { return joysticks.read_axes(); };
+      WindowPrompter prompter(window, ui, read_axes, joysticks.devices());
       try {
-        const WheelMapping m = calibrate_wheel(prompter, read_axes, name, wheel_map);
+        const WheelMapping m = calibrate_wheel(prompter, read_axes, joysticks.devices(), wheel_map);
         save_wheel_mapping(m, wheel_file);
         wheel_map = m;
         ffb_out.reset();
@@ -396,7 +396,7 @@ int drive(const DriveOptions& o) {
         ffb_out = std::make_unique<FfbOutput>(wheelset->haptic(), wheel_map.ffb.max_torque);
         wheel_state = WheelMapState{};
         ffb_state = FfbState{};
-        calibration_message = "calibrated " + name + ", wrote " + wheel_file;
+        calibration_message = "calibrated " + m.devices[0] + ", wrote " + wheel_file;
       } catch (const std::exception& e) {  // a wheel that did not move, cancelled, the file not writable
         calibration_message = std::string("calibration: ") + e.what();
       }

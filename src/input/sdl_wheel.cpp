@@ -128,12 +128,6 @@ bool SdlWheel::connected(int d) const {
   return d >= 0 && d < static_cast<int>(impl_->js.size()) && impl_->js[d] != nullptr;
 }
 
-std::string SdlWheel::device_name(int d) const {
-  if (!connected(d)) return "";
-  const char* n = SDL_JoystickName(impl_->js[d]);
-  return n ? n : "";
-}
-
 std::vector<std::string> SdlWheel::take_messages() {
   std::vector<std::string> out;
   out.swap(impl_->messages);

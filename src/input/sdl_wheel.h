@@ -24,8 +24,6 @@ class SdlWheel {
   /// Current raw state (unplugged devices read as centred/released).
   RawDeviceInput read() const;
   bool connected(int device) const;
-  /// SDL's name of the joystick bound to `device` ("" when it is not connected).
-  std::string device_name(int device) const;
   /// Messages since the last call: "connected: NAME", "disconnected: NAME", "no device matches \"X\"".
   std::vector<std::string> take_messages();
   /// The force-feedback device (a stand-in that reports "not supported" when there is none).

@@ -19,8 +19,8 @@ constexpr double kHighlightTravel = 4096;  // raw units: the travel calibrate.cp
 }  // namespace
 
 WindowPrompter::WindowPrompter(Window& window, ImGuiLayer& ui, std::function<std::vector<double>()> read_axes,
-                               std::string device_name)
-    : window_(window), ui_(ui), read_axes_(std::move(read_axes)), device_(std::move(device_name)) {}
+                               std::vector<CalibrationDevice> devices)
+    : window_(window), ui_(ui), read_axes_(std::move(read_axes)), devices_(std::move(devices)) {}
 
 bool WindowPrompter::confirm(const std::string& instruction, bool optional) {
   enum class Act { kNone, kConfirm, kSkip, kCancel };
@@ -56,14 +56,19 @@ bool WindowPrompter::confirm(const std::string& instruction, bool optional) {
     ImGui::SetNextWindowSize(ImVec2(std::min(560.0f, 0.92f * w), 0.0f), ImGuiCond_Always);
     ImGui::Begin("Wheel calibration", nullptr, ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_NoResize |
                                                    ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoSavedSettings);
-    ImGui::Text("%s", device_.c_str());
+    for (const CalibrationDevice& d : devices_) ImGui::Text("%s (%d %s)", d.name.c_str(), d.axes, d.axes == 1 ? "axis" : "axes");
     ImGui::TextDisabled("step %d of %d", step, kSteps);
     ImGui::Separator();
     ImGui::TextWrapped("%s", instruction.c_str());
     ImGui::Spacing();
-    for (size_t a = 0; a < axes.size(); ++a) {
-      char label[48];
-      std::snprintf(label, sizeof label, "axis %zu  %+6.0f", a, axes[a]);
+    for (size_t a = 0, d = 0, first = 0; a < axes.size(); ++a) {
+      while (d + 1 < devices_.size() && a >= first + static_cast<size_t>(devices_[d].axes)) first += devices_[d++].axes;
+      char label[96];
+      if (devices_.size() > 1) {
+        std::snprintf(label, sizeof label, "%.24s axis %zu  %+6.0f", devices_[d].name.c_str(), a - first, axes[a]);
+      } else {
+        std::snprintf(label, sizeof label, "axis %zu  %+6.0f", a, axes[a]);
+      }
       const bool hi = static_cast<int>(a) == highlighted_;
       if (hi) ImGui::PushStyleColor(ImGuiCol_PlotHistogram, IM_COL32(255, 140, 30, 255));
       ImGui::ProgressBar(static_cast<float>(std::clamp((axes[a] + 32768.0) / 65535.0, 0.0, 1.0)), ImVec2(-1, 0), label);

@@ -1,5 +1,5 @@
 // Wheel calibration inside the window: the steps of input/calibrate.h as an ImGui panel, with every raw axis of
-// the device as a live bar (the axis that moved most from the centred rest is highlighted, so the driver sees the
+// the devices (wheel, pedals) as a live bar (the axis that moved most from the centred rest is highlighted, so the driver sees the
 // wheel and pedals being read). A button on the wheel (any joystick button), Enter or the panel's Confirm button
 // confirms a step; S or Skip skips an optional one; Esc, Cancel or closing the window stops the calibration
 // with InputError "calibration cancelled". Used by `apex calibrate --window` and by the pause menu of
@@ -17,9 +17,10 @@ namespace apex {
 
 class WindowPrompter final : public CalibrationPrompter {
  public:
-  /// `read_axes` returns the calibrated device's raw axes (SDL's -32768 .. 32767), for the bars.
+  /// `read_axes` returns the raw axes (SDL's -32768 .. 32767) of `devices`, concatenated in that order, for
+  /// the bars (the same reader calibrate_wheel gets).
   WindowPrompter(Window& window, ImGuiLayer& ui, std::function<std::vector<double>()> read_axes,
-                 std::string device_name);
+                 std::vector<CalibrationDevice> devices);
 
   bool confirm(const std::string& instruction, bool optional) override;
 
@@ -37,7 +38,7 @@ class WindowPrompter final : public CalibrationPrompter {
   Window& window_;
   ImGuiLayer& ui_;
   std::function<std::vector<double>()> read_axes_;
-  std::string device_;
+  std::vector<CalibrationDevice> devices_;
   std::vector<double> rest_;
   int step_ = 0, highlighted_ = -1;
 };
