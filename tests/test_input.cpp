@@ -207,6 +207,15 @@ TEST(Calibration, WheelAndSeparatePedalsCalibrateTogether) {
   EXPECT_EQ(m.shift_up.button, 4);
   EXPECT_EQ(m.h_gears[1].device, 2);  // the untouched shifter, kept by its pattern
   EXPECT_EQ(m.ffb_device, 0);
+  // Unplugged after the left lock (its axes no longer read): a clear error, not a read past the end.
+  int reads = 0;
+  const auto unplugging = [&] { return ++reads <= 2 ? axes : std::vector<double>{}; };
+  try {
+    calibrate_wheel(driver, unplugging, {{"Fanatec Wheel", 1}, {"Fanatec Pedals", 3}}, base);
+    FAIL() << "expected InputError";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("disconnected"), std::string::npos) << e.what();
+  }
 }
 
 TEST_F(SdlJoysticks, CalibrationFindsTheAxesAndRangesAndTheFileReadsBack) {

@@ -49,6 +49,9 @@ WheelMapping calibrate_wheel(CalibrationPrompter& p, const std::function<std::ve
   }
   p.confirm("Turn the wheel fully RIGHT and hold it there, then confirm.", false);
   const std::vector<double> right = read_axes();
+  if (static_cast<int>(right.size()) <= steer) {
+    throw InputError(Error{"", 0, "calibrate", "the wheel was disconnected during the calibration"});
+  }
   const int steer_device = use(steer);
   m.steering.device = steer_device;
   m.steering.axis = where[steer].second;
