@@ -18,10 +18,23 @@ missing=()
 for p in "${APEX_PACKAGES[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
 done
+SUDO=""
+[ "$(id -u)" -eq 0 ] || SUDO="sudo"
 if [ ${#missing[@]} -gt 0 ]; then
   echo "apex: installing missing Debian packages: ${missing[*]}"
-  SUDO=""
-  [ "$(id -u)" -eq 0 ] || SUDO="sudo"
   $SUDO apt-get update -qq
   DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
+fi
+# `source scripts/deps.sh test` (test.sh): also the X server and key sender of the real-window driving test,
+# best effort: without them that one test is skipped, nothing fails.
+if [ "${1:-}" = test ]; then
+  extra=()
+  for p in xvfb xdotool; do
+    dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || extra+=("$p")
+  done
+  if [ ${#extra[@]} -gt 0 ]; then
+    echo "apex: installing optional test packages: ${extra[*]}"
+    { $SUDO apt-get update -qq && DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends \
+        "${extra[@]}"; } || echo "apex: could not install ${extra[*]}: the real-window driving test will be skipped"
+  fi
 fi

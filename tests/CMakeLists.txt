@@ -70,6 +70,11 @@ if(APEX_BUILD_APP)
   add_dependencies(test_hud apex)
   add_test(NAME Hud.GaugesAndMirrorInTheRenderedFrame COMMAND test_hud)
   set_tests_properties(Hud.GaugesAndMirrorInTheRenderedFrame PROPERTIES LABELS render TIMEOUT 180)
+  # apex drive in a real X window (Xvfb) driven by key events (xdotool); skipped without them. Serial: it runs in
+  # real time, and other tests on the same cores would slow its frames.
+  add_test(NAME Drive.RealWindowKeyboardPullsAway COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/drive_xvfb.sh $<TARGET_FILE:apex>)
+  set_tests_properties(Drive.RealWindowKeyboardPullsAway PROPERTIES LABELS render TIMEOUT 240 SKIP_RETURN_CODE 77
+                       RUN_SERIAL TRUE)
 
   add_executable(test_render test_render.cpp)
   target_link_libraries(test_render PRIVATE apex_render apex_platform apex_assets apex_io GTest::gtest_main)

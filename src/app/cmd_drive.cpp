@@ -405,6 +405,8 @@ int drive(const DriveOptions& o) {
     }
     if (last_frame) running = false;
   }
+  std::printf("apex drive: ended after %.1f s of simulated time at %.1f km/h in gear %d, %d frames\n", cur.time,
+              units::m_per_s_to_kmh(cur.speed), cur.gear, frame);
   if (o.bench && frame > 10) {
     // The minimum and median resist other load on a shared machine better than the mean.
     std::sort(bench_ms.begin(), bench_ms.end());

@@ -1,0 +1,47 @@
+#!/usr/bin/env bash
+# apex drive in a real X window (Xvfb) driven with real key events (xdotool), as a person at the keyboard:
+# holding Up for 6 s pulls the car away in the automatic (over 20 km/h; the C5 makes about 80 in 6 s, less when
+# llvmpipe's frames are slow), F12 writes a screenshot, and SIGTERM ends the program cleanly with its summary
+# line. Skipped (exit 77) when Xvfb or xdotool is not installed or the X server does not start.
+set -u
+apex="$1"
+command -v Xvfb >/dev/null && command -v xdotool >/dev/null || { echo "Xvfb or xdotool not installed: skipped"; exit 77; }
+dir=$(mktemp -d)
+xpid="" apid=""
+cleanup() {
+  [ -n "$apid" ] && kill "$apid" 2>/dev/null
+  [ -n "$xpid" ] && kill "$xpid" 2>/dev/null && wait "$xpid" 2>/dev/null
+  rm -rf "$dir"
+}
+trap cleanup EXIT
+disp=""
+for n in $(seq 90 119); do [ -e "/tmp/.X$n-lock" ] || { disp=":$n"; break; }; done
+[ -n "$disp" ] || { echo "no free X display number: skipped"; exit 77; }
+Xvfb "$disp" -screen 0 1024x600x24 -nolisten tcp >/dev/null 2>&1 &
+xpid=$!
+sleep 1
+kill -0 "$xpid" 2>/dev/null || { echo "Xvfb did not start: skipped"; exit 77; }
+export DISPLAY="$disp"
+"$apex" drive --slow --width 640 --height 360 --screenshot "$dir" > "$dir/log.txt" 2>&1 &
+apid=$!
+win=$(timeout 90 xdotool search --sync --name "apex:" 2>/dev/null | head -n 1)
+[ -n "$win" ] || { echo "FAIL: no apex window appeared"; cat "$dir/log.txt"; exit 1; }
+sleep 4  # the first frames compile shaders and build the cube map
+xdotool windowfocus "$win"
+sleep 1
+xdotool keydown Up
+sleep 6
+xdotool keyup Up
+xdotool key F12
+sleep 3
+kill -TERM "$apid"
+wait "$apid"
+rc=$?
+apid=""
+cat "$dir/log.txt" | grep -v "^ALSA\|^AL lib"
+[ "$rc" -eq 0 ] || { echo "FAIL: apex drive exited with $rc after SIGTERM"; exit 1; }
+line=$(grep "apex drive: ended after" "$dir/log.txt") || { echo "FAIL: no summary line"; exit 1; }
+kmh=$(echo "$line" | sed -E 's/.* at ([0-9.]+) km\/h.*/\1/')
+awk -v v="$kmh" 'BEGIN { exit !(v > 20) }' || { echo "FAIL: the car did not pull away: $kmh km/h"; exit 1; }
+ls "$dir"/apex_*.png >/dev/null 2>&1 || { echo "FAIL: F12 wrote no screenshot"; exit 1; }
+echo "pulled away to $kmh km/h; screenshot written"
