@@ -14,12 +14,28 @@ class SdlHaptic final : public HapticDevice {
     if (!SDL_JoystickIsHaptic(js)) { why_ = std::string(SDL_JoystickName(js)) + " has no haptic interface"; return; }
     h_ = SDL_HapticOpenFromJoystick(js);
     if (!h_) { why_ = std::string("SDL_HapticOpenFromJoystick: ") + SDL_GetError(); return; }
-    if (!(SDL_HapticQuery(h_) & SDL_HAPTIC_CONSTANT)) { why_ = "the device has no constant-force effect"; return; }
+    // The best effect the device has for a torque set every frame: a constant force; else a sine of zero
+    // magnitude whose offset is the level (the usual stand-in on wheels without a constant-force effect).
+    const unsigned int caps = SDL_HapticQuery(h_);
     SDL_zero(effect_);
-    effect_.type = SDL_HAPTIC_CONSTANT;
-    effect_.constant.direction.type = SDL_HAPTIC_CARTESIAN;
-    effect_.constant.direction.dir[0] = 1;  // positive level pushes along +x of the device: the rim to the left
-    effect_.constant.length = SDL_HAPTIC_INFINITY;
+    if (caps & SDL_HAPTIC_CONSTANT) {
+      effect_.type = SDL_HAPTIC_CONSTANT;
+      effect_.constant.direction.type = SDL_HAPTIC_CARTESIAN;
+      effect_.constant.direction.dir[0] = 1;  // positive level pushes along +x of the device: the rim to the left
+      effect_.constant.length = SDL_HAPTIC_INFINITY;
+      kind_ = "constant force";
+    } else if (caps & SDL_HAPTIC_SINE) {
+      effect_.type = SDL_HAPTIC_SINE;
+      effect_.periodic.direction.type = SDL_HAPTIC_CARTESIAN;
+      effect_.periodic.direction.dir[0] = 1;
+      effect_.periodic.length = SDL_HAPTIC_INFINITY;
+      effect_.periodic.period = 1000;  // [ms]; irrelevant at zero magnitude
+      effect_.periodic.magnitude = 0;
+      kind_ = "sine offset (no constant-force effect)";
+    } else {
+      why_ = "the device has neither a constant-force nor a periodic effect";
+      return;
+    }
     id_ = SDL_HapticNewEffect(h_, &effect_);
     if (id_ < 0) { why_ = std::string("SDL_HapticNewEffect: ") + SDL_GetError(); return; }
     SDL_HapticRunEffect(h_, id_, 1);
@@ -29,9 +45,11 @@ class SdlHaptic final : public HapticDevice {
     if (h_) SDL_HapticClose(h_);
   }
   bool supported() const override { return ok_; }
-  std::string describe() const override { return ok_ ? "constant force" : why_; }
+  std::string describe() const override { return ok_ ? kind_ : why_; }
   void set_constant(double f) override {
-    effect_.constant.level = static_cast<Sint16>(std::clamp(f, -1.0, 1.0) * 32767.0);
+    const auto level = static_cast<Sint16>(std::clamp(f, -1.0, 1.0) * 32767.0);
+    if (effect_.type == SDL_HAPTIC_CONSTANT) effect_.constant.level = level;
+    else effect_.periodic.offset = level;
     SDL_HapticUpdateEffect(h_, id_, &effect_);
   }
   void stop() override {
@@ -43,7 +61,7 @@ class SdlHaptic final : public HapticDevice {
   SDL_HapticEffect effect_{};
   int id_ = -1;
   bool ok_ = false;
-  std::string why_;
+  std::string why_, kind_;
 };
 
 bool matches(const std::string& pattern, const char* name) {
