@@ -1,6 +1,7 @@
-// Cost of one physics step at 1 kHz on a flat 10k-triangle ground: the full apex car (Pacejka tires, implicit
-// driveline, suspension, aero) against bare ODE with the same five bodies, joints and contacts (ODE friction).
-// Target (issue 2): ours <= 1.5 x bare ODE, real-time factor >= 30 at 1 kHz on one core. Results: bench/README.md.
+// Cost of one physics step at 1 kHz on a flat 10k-triangle ground: the full apex car (Magic Formula tires, implicit
+// driveline, suspension, aero) against bare ODE with the same five bodies, joints and contacts (ODE friction), and
+// against the same car on Pacejka '89 tires. Targets: ours <= 1.5 x bare ODE, real-time factor >= 30 at 1 kHz on
+// one core (issue 2); MF 6.1 tires <= 1.2 x '89 tires (issue 12). Results: bench/README.md.
 #include <benchmark/benchmark.h>
 
 #include "io/car_loader.h"
@@ -13,6 +14,26 @@ apex::CarParams car() { return apex::load_car(std::string(APEX_SOURCE_DIR) + "/p
 
 void BM_ApexStep_1kHz_Cruise(benchmark::State& state) { apex::bench::cruise_1khz(state, car(), apex::bench::bench_ground()); }
 BENCHMARK(BM_ApexStep_1kHz_Cruise)->Unit(benchmark::kMicrosecond);
+
+// The same car on Pacejka '89 tires: the report's coefficient set with the slip-vector combined slip, scaled to
+// the C5's grip as its tires were before the Magic Formula (friction scale 0.62), on the C5's wheel geometry.
+void BM_ApexStep_1kHz_Cruise_Pacejka89Tires(benchmark::State& state) {
+  apex::CarParams c = car();
+  for (apex::TireParams* t : {&c.front_tire, &c.rear_tire}) {
+    apex::TireParams p = apex::load_tire(std::string(APEX_SOURCE_DIR) + "/params/tires/report_2010.toml");
+    p.combined_slip = apex::CombinedSlip::kSlipVector;
+    p.friction_scale = 0.62;
+    p.radius = t->radius;
+    p.width = t->width;
+    p.mass = t->mass;
+    p.spin_inertia = t->spin_inertia;
+    p.vertical_stiffness = t->vertical_stiffness;
+    p.vertical_damping = t->vertical_damping;
+    *t = p;
+  }
+  apex::bench::cruise_1khz(state, c, apex::bench::bench_ground());
+}
+BENCHMARK(BM_ApexStep_1kHz_Cruise_Pacejka89Tires)->Unit(benchmark::kMicrosecond);
 
 void BM_BareOdeStep_1kHz(benchmark::State& state) {
   const apex::CarParams c = car();

@@ -3,6 +3,7 @@
 add_library(apex_sim STATIC
   core/assert.cpp
   vehicle/pacejka89.cpp
+  vehicle/magic_formula.cpp
   vehicle/tire.cpp
   vehicle/engine.cpp
   vehicle/clutch.cpp
@@ -11,6 +12,7 @@ add_library(apex_sim STATIC
   vehicle/driveline.cpp
   vehicle/steering.cpp
   vehicle/aero.cpp
+  vehicle/driver_aids.cpp
   vehicle/suspension.cpp
   track/ground.cpp
   track/ground_query.cpp
@@ -41,6 +43,8 @@ target_link_libraries(apex_sim PUBLIC Eigen3::Eigen PRIVATE PkgConfig::ODE)
 add_library(apex_io STATIC
   io/toml_reader.cpp
   io/car_loader.cpp
+  io/tire_loader.cpp
+  io/tir_reader.cpp
   io/inputs_loader.cpp
   io/telemetry_csv.cpp
   io/telemetry_hdf5.cpp

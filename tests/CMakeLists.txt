@@ -9,6 +9,7 @@ function(apex_test name label)
 endfunction()
 
 apex_test(test_tire unit test_tire.cpp)
+apex_test(test_magic_formula unit test_magic_formula.cpp)
 apex_test(test_quarter_car rig test_quarter_car.cpp)
 apex_test(test_vehicle_statics scenario test_vehicle_statics.cpp)
 apex_test(test_vehicle_dynamics scenario test_vehicle_dynamics.cpp)
@@ -32,10 +33,21 @@ apex_test(test_force_feedback scenario test_force_feedback.cpp)
 apex_test(test_keyboard input test_keyboard.cpp)
 apex_test(test_maneuvers scenario test_maneuvers.cpp)
 apex_test(test_weight_transfer scenario test_weight_transfer.cpp)
+apex_test(test_driver_aids scenario test_driver_aids.cpp)
 
 # apex validate writes its table (docs/validation.md holds the latest at 250 Hz).
 add_test(NAME Validate.WritesTheTable COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/validate_test.sh $<TARGET_FILE:apex>)
 set_tests_properties(Validate.WritesTheTable PROPERTIES LABELS scenario TIMEOUT 60)
+# Issue 12's targets: every published C5 row within +-5 % at 250 Hz and +-7 % at 60 Hz (apex validate --check exits
+# 1 on a miss; two of the rows calibrate the tires' grip scales, the others are predictions: docs/tires.md).
+add_test(NAME Validate.C5WithinFivePercentAt250Hz
+         COMMAND $<TARGET_FILE:apex> validate --check --out ""
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+add_test(NAME Validate.C5WithinSevenPercentAt60Hz
+         COMMAND $<TARGET_FILE:apex> validate --hz 60 --check --out ""
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(Validate.C5WithinFivePercentAt250Hz Validate.C5WithinSevenPercentAt60Hz
+                     PROPERTIES LABELS scenario TIMEOUT 120)
 
 # apex sweep: three CG heights, load transfer linear in the height.
 add_test(NAME Sweep.LoadTransferLinearInCgHeight COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/sweep_test.sh $<TARGET_FILE:apex> ${PROJECT_SOURCE_DIR})

@@ -1,7 +1,9 @@
 // Drivetrain: engine steady states, clutch launch, shifter without hunting, reverse, differential.
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
+#include <memory>
 #include <vector>
 
 #include "support.h"
@@ -37,7 +39,8 @@ TEST(Engine, FreeRevSteadyStateOnTheCurve) {
 }
 
 // In gear at constant throttle, the engine's net torque through the gearing balances drag, rolling resistance
-// and the inertia of the car and its wheels: F = k v^2 + Crr m g + m_eff a (3 %), with F = (T - Ie dw/dt) G eta / R
+// and the inertia of the car and its wheels: F = k v^2 + F_rr + m_eff a (3 %), F_rr the tires' rolling resistance
+// moments over their radii at their loads, with F = (T - Ie dw/dt) G eta / R
 // when the engine drives and F = (T - Ie dw/dt) G / (eta R) on overrun (engine braking: the wheels drive the
 // engine, the losses are still the gearbox's); dw/dt = G a / R with the clutch locked. (The approach to top speed
 // takes about a minute, so a is not zero.)
@@ -51,7 +54,11 @@ double in_gear_force_error(double throttle, double v0) {
   in.throttle = throttle;
   if (!run_for(sim, in, 5.0)) return 1e9;
   double m_eff = car.chassis.total_mass;
-  for (int i = 0; i < kNumWheels; ++i) m_eff += car.tire(i).spin_inertia / std::pow(car.tire(i).radius, 2);
+  std::array<std::unique_ptr<TireModel>, kNumWheels> tire;
+  for (int i = 0; i < kNumWheels; ++i) {
+    m_eff += car.tire(i).spin_inertia / std::pow(car.tire(i).radius, 2);
+    tire[i] = make_tire_model(car.tire(i));
+  }
   const double G = car.driveline.gear_ratios[3] * car.driveline.final_drive, eta = car.driveline.efficiency;
   double drive = 0.0, resist = 0.0;
   const int n = 250;
@@ -62,8 +69,9 @@ double in_gear_force_error(double throttle, double v0) {
     const double loss = s.engine_torque >= 0.0 ? eta : 1.0 / eta;
     const double R = car.rear_tire.radius;
     drive += (s.engine_torque - car.engine.inertia * G * s.accel_body.x() / R) * G * loss / R / n;
-    resist += (drag_constant(car.aero) * v * v + car.rear_tire.rolling_resistance * car.chassis.total_mass * g0 +
-               m_eff * s.accel_body.x()) / n;
+    double rolling = 0.0;  // the tires' rolling resistance moments over their radii (speed-dependent My)
+    for (int w = 0; w < kNumWheels; ++w) rolling += tire[w]->rolling_resistance_moment(s.wheels[w].fz, v, 0.0) / car.tire(w).radius;
+    resist += (drag_constant(car.aero) * v * v + rolling + m_eff * s.accel_body.x()) / n;
   }
   EXPECT_GT(std::fabs(drive), 200.0);  // a force worth measuring
   return (drive - resist) / std::fabs(resist);
@@ -184,12 +192,15 @@ TEST(Clutch, AutomaticLaunchFromStandstill) {
   // Pressing the clutch pedal opens it: no drive torque reaches the wheels.
   in.clutch = 1.0;
   ASSERT_TRUE(run_for(sim, in, 0.5));
-  EXPECT_NEAR(sim.snapshot().wheels[kRearLeft].drive_torque, 0.0, 1e-9);
+  EXPECT_NEAR(sim.snapshot().wheels[kRearLeft].drive_torque, 0.0, 1e-6);  // round-off of the spin solve only
 }
 
-// Brakes can lock a wheel: full pedal at 100 km/h stops the front wheels' rotation while the car still moves.
+// Brakes can lock a wheel: full pedal at 100 km/h stops the front wheels' rotation while the car still moves (the
+// brakes' capacity, so with the C5's ABS off; test_driver_aids checks that ABS keeps them turning).
 TEST(Brakes, FullPedalLocksTheFrontWheels) {
-  Simulation sim(c5(), make_ground("dragstrip"), test::at_rate(250));
+  CarParams car = c5();
+  car.abs.enabled = false;
+  Simulation sim(car, make_ground("dragstrip"), test::at_rate(250));
   sim.set_initial_speed(27.8);
   DriverInputs in;
   in.gear = kGearNeutral;

@@ -70,7 +70,9 @@ TEST(Maneuver, SteadyStateCircleHoldsTheRadiusAndGivesTheUndersteerGradient) {
   EXPECT_LT(dev_linear, 0.3);
   EXPECT_LT(dev_all, 1.05);
   EXPECT_GT(r.r.value("max lateral accel"), 0.65);
-  EXPECT_NEAR(r.r.value("steer at 0 g (fit)"), r.r.value("Ackermann angle L/R"), 0.3);
+  // 0.5 deg: the linear fit over 0.1-0.4 g extrapolates the tires' cornering curve, which the Magic Formula bends
+  // already there (the fit's intercept sits 0.4 deg above L/R with the C5's tyres, 0.1 deg with the '89 set).
+  EXPECT_NEAR(r.r.value("steer at 0 g (fit)"), r.r.value("Ackermann angle L/R"), 0.5);
   EXPECT_GT(r.r.value("understeer gradient"), 0.2);
   EXPECT_LT(r.r.value("understeer gradient"), 3.0);
   EXPECT_GT(r.r.understeer_curve.size(), 50u);
@@ -122,26 +124,28 @@ TEST(Maneuver, SineSteerAtLowFrequencyIsNearSteadyState) {
   EXPECT_LT(lag, 45.0);
 }
 
-// Straight line against the published C5 (corvette_c5.md): 0-60 mph 4.8 s (road tests use a one-foot rollout),
-// quarter mile 13.3 s @ 108 mph; within 15 % (the car has no launch control; the driver backs off at wheelspin).
-// Braking from 60 mph: 35.4 m published, within 15 %; and distance = v^2 / (2 mean decel) by definition.
+// Straight line against the published C5 (docs/corvette_c5.md) at 250 Hz: 0-60 mph 4.8 s (one-foot rollout),
+// quarter mile 13.3 s @ 108 mph, within 5 % (predictions: the tires' grip scales were calibrated on braking and the
+// skidpad).
+// Braking from 60 mph with ABS: 35.4 m published, within 5 %; and distance = v^2 / (2 mean decel) by definition.
 TEST(Maneuver, StraightLineNearThePublishedFigures) {
   const ManeuverResult a = run(spec(ManeuverKind::kAcceleration)).r;
-  EXPECT_NEAR(a.value("0-60 mph (1 ft rollout)"), 4.8, 0.15 * 4.8);
-  EXPECT_NEAR(a.value("quarter mile"), 13.3, 0.15 * 13.3);
-  EXPECT_NEAR(a.value("quarter mile trap speed"), 108.0, 0.15 * 108.0);
+  EXPECT_NEAR(a.value("0-60 mph (1 ft rollout)"), 4.8, 0.05 * 4.8);
+  EXPECT_NEAR(a.value("quarter mile"), 13.3, 0.05 * 13.3);
+  EXPECT_NEAR(a.value("quarter mile trap speed"), 108.0, 0.05 * 108.0);
   EXPECT_LT(a.value("0-60 mph"), a.value("0-100 km/h"));  // 60 mph = 96.6 km/h
   ManeuverSpec b = spec(ManeuverKind::kBraking);
   b.initial_speed = 26.8224;
   const ManeuverResult br = run(b).r;
-  EXPECT_NEAR(br.value("stopping distance"), 35.4, 0.15 * 35.4);
+  EXPECT_NEAR(br.value("stopping distance"), 35.4, 0.05 * 35.4);
   const double v0 = br.value("initial speed") / 3.6;
   EXPECT_NEAR(br.value("mean deceleration") * g0, v0 * v0 / (2 * br.value("stopping distance")), 1e-6);
-  EXPECT_LT(br.value("peak deceleration"), 1.3);  // the tires' friction (about 1.1) bounds it
+  EXPECT_LT(br.value("peak deceleration"), 1.3);  // the tires' friction (about 1.16 at the braking loads) bounds it
 }
 
-// Coast-down in neutral: the simulated time from 120 to 60 km/h matches the closed form of rolling resistance
-// (Crr x static load) plus drag (0.5 rho Cd A v^2) on the mass with the wheels' spin inertia, within 3 %.
+// Coast-down in neutral: the simulated time from 120 to 60 km/h matches the force balance of the tires' rolling
+// resistance (My(v) at the static loads) plus drag (0.5 rho Cd A v^2) on the mass with the wheels' spin inertia,
+// within 3 %.
 TEST(Maneuver, CoastDownMatchesTheClosedForm) {
   ManeuverSpec m = spec(ManeuverKind::kCoastDown);
   m.initial_speed = 120.0 / 3.6;
@@ -167,7 +171,7 @@ TEST(Maneuver, DoubleLaneChangeFollowsThePath) {
   EXPECT_GT(r.value("peak lateral accel"), 0.3);
 }
 
-// Lift-off: steady state before the lift is the asked lateral acceleration (3 %) and yaw rate v / R (3 %); the
+// Lift-off: steady state before the lift is the asked lateral acceleration (4 %) and yaw rate v / R (3 %); the
 // throttle is then zero for the rest of the run.
 TEST(Maneuver, LiftOffStartsFromTheAskedSteadyState) {
   ManeuverSpec m = spec(ManeuverKind::kLiftOff);
@@ -175,7 +179,7 @@ TEST(Maneuver, LiftOffStartsFromTheAskedSteadyState) {
   m.lateral_accel = 0.5 * g0;
   const Outcome r = run(m, 250.0, true);
   const double v = r.r.value("speed at lift-off") / 3.6;
-  EXPECT_NEAR(r.r.value("lateral accel at lift-off"), 0.5, 0.015);
+  EXPECT_NEAR(r.r.value("lateral accel at lift-off"), 0.5, 0.02);  // the driver holds the radius within 4 %
   EXPECT_NEAR(units::deg_to_rad(r.r.value("yaw rate at lift-off")), v / 40.0, 0.03 * v / 40.0);
   const int last = static_cast<int>(r.snaps.size()) - 1;
   for (int i = last; i > last - static_cast<int>(2.0 * 250) + 5; --i) ASSERT_EQ(r.snaps[i].inputs.throttle, 0.0);

@@ -86,7 +86,7 @@ class BadFile : public ::testing::Test {
     dir_ = fs::temp_directory_path() / ("apex_test_params_" + std::to_string(::getpid()) + "_" + info->name());
     fs::remove_all(dir_);
     car_ = split_lines(read_text(kParams / "cars" / "corvette_c5.toml"));
-    for (const char* t : {"c5_front.toml", "c5_rear.toml"}) {
+    for (const char* t : {"c5_front.toml", "c5_rear.toml", "c5_front.tir", "c5_rear.tir", "report_2010.toml"}) {
       write_text(dir_ / "tires" / t, read_text(kParams / "tires" / t));
     }
   }
@@ -162,18 +162,32 @@ TEST(Params, CorvetteValuesAreSi) {
   EXPECT_EQ(car.driveline.diff, apex::DiffKind::kLimitedSlip);
   EXPECT_EQ(car.aero.drag, apex::DragModel::kCoefficient);
   EXPECT_EQ(car.resistance.rolling, apex::RollingModel::kLoad);
-  EXPECT_DOUBLE_EQ(car.front_tire.radius, 0.326);
-  EXPECT_DOUBLE_EQ(car.rear_tire.radius, 0.339);
-  EXPECT_DOUBLE_EQ(car.front_tire.friction_scale, 0.62);
-  EXPECT_EQ(car.front_tire.combined_slip, apex::CombinedSlip::kSlipVector);
-  // a111, a112, a12, a13 land in a[11..14] (tire_params.h).
-  EXPECT_DOUBLE_EQ(car.rear_tire.pacejka.a[10], -0.15);
-  EXPECT_DOUBLE_EQ(car.rear_tire.pacejka.a[11], -8.5);
-  EXPECT_DOUBLE_EQ(car.rear_tire.pacejka.a[12], -0.29);
-  EXPECT_DOUBLE_EQ(car.rear_tire.pacejka.a[13], 17.8);
-  EXPECT_DOUBLE_EQ(car.rear_tire.pacejka.a[14], -2.4);
-  EXPECT_DOUBLE_EQ(car.rear_tire.pacejka.b[2], 1688.0);
-  EXPECT_DOUBLE_EQ(car.rear_tire.pacejka.c[17], -1.1);
+  // The tires: Magic Formula from the .tir next to each tire TOML; its [DIMENSION] in metres, kPa -> Pa.
+  EXPECT_EQ(car.front_tire.model, apex::TireModelKind::kMagicFormula);
+  EXPECT_DOUBLE_EQ(car.front_tire.radius, 0.3261);
+  EXPECT_DOUBLE_EQ(car.rear_tire.radius, 0.3386);
+  EXPECT_DOUBLE_EQ(car.rear_tire.width, 0.275);
+  EXPECT_DOUBLE_EQ(car.front_tire.mf.INFLPRES, 207000.0);
+  EXPECT_DOUBLE_EQ(car.front_tire.mf.NOMPRES, 200000.0);
+  EXPECT_DOUBLE_EQ(car.front_tire.mf.FNOMIN, 4000.0);
+  EXPECT_DOUBLE_EQ(car.front_tire.mass, 20.0);  // the wheel assembly, from the TOML, not the tyre's 10.5 kg
+  EXPECT_EQ(car.front_tire.mf.fittyp, 61);
+}
+
+// The '89 coefficients land where tire_params.h says: a111, a112, a12, a13 in a[11..14].
+TEST(Params, ReportTireCoefficientsInPlace) {
+  const apex::TireParams t = apex::load_tire((kParams / "tires" / "report_2010.toml").string());
+  EXPECT_EQ(t.model, apex::TireModelKind::kPacejka89);
+  EXPECT_DOUBLE_EQ(t.radius, 0.339);
+  EXPECT_DOUBLE_EQ(t.friction_scale, 1.0);
+  EXPECT_EQ(t.combined_slip, apex::CombinedSlip::kFrictionEllipse);
+  EXPECT_DOUBLE_EQ(t.pacejka.a[10], -0.15);
+  EXPECT_DOUBLE_EQ(t.pacejka.a[11], -8.5);
+  EXPECT_DOUBLE_EQ(t.pacejka.a[12], -0.29);
+  EXPECT_DOUBLE_EQ(t.pacejka.a[13], 17.8);
+  EXPECT_DOUBLE_EQ(t.pacejka.a[14], -2.4);
+  EXPECT_DOUBLE_EQ(t.pacejka.b[2], 1688.0);
+  EXPECT_DOUBLE_EQ(t.pacejka.c[17], -1.1);
 }
 
 TEST(Params, ReportQuadraticKeepsTorqueValues) {
@@ -252,21 +266,44 @@ TEST_F(BadFile, FractionOutOfRange) {
   EXPECT_EQ(load_error(), at(line) + "brakes.front_bias: must be in [0, 1]");
 }
 
+// A bad value in the .tir a car's tire names: the .tir's own path and line, its SECTION.KEY.
 TEST_F(BadFile, ZeroTireRadius) {
   write_text(car_file(), join_lines(car_));
-  std::vector<std::string> tire = split_lines(read_text(dir_ / "tires" / "c5_front.toml"));
-  const int line = edit(tire, "", "radius_m", "radius_m = 0");
-  write_text(dir_ / "tires" / "c5_front.toml", join_lines(tire));
-  // The tire file is named as the car's directory joined with "../tires/c5_front.toml", normalised.
-  const std::string tire_file = (dir_ / "tires" / "c5_front.toml").lexically_normal().string();
+  std::vector<std::string> tir = split_lines(read_text(dir_ / "tires" / "c5_front.tir"));
+  const int line = edit(tir, "DIMENSION", "UNLOADED_RADIUS", "UNLOADED_RADIUS = 0  $ broken");
+  write_text(dir_ / "tires" / "c5_front.tir", join_lines(tir));
+  const std::string tir_file = (dir_ / "tires" / "c5_front.tir").lexically_normal().string();
   EXPECT_EQ(error_of([&] { apex::load_car(car_file()); }),
-            tire_file + ":" + std::to_string(line) + ": radius_m: must be > 0");
+            tir_file + ":" + std::to_string(line) + ": DIMENSION.UNLOADED_RADIUS: must be > 0");
+}
+
+// The tire TOML of a Magic Formula tire: its pressure key, and the '89 keys that do not belong there.
+TEST_F(BadFile, MagicFormulaTireToml) {
+  const fs::path file = dir_ / "tires" / "c5_front.toml";
+  const std::vector<std::string> base = split_lines(read_text(file));
+  std::vector<std::string> tire = base;
+  int line = edit(tire, "", "inflation_pressure_kPa", "inflation_pressure_kPa = 0");
+  write_text(file, join_lines(tire));
+  EXPECT_EQ(error_of([&] { apex::load_tire(file.string()); }),
+            file.string() + ":" + std::to_string(line) + ": inflation_pressure_kPa: must be > 0");
+  tire = base;
+  line = edit(tire, "", "inflation_pressure_kPa", "inflation_pressure_kPa = 300");
+  write_text(file, join_lines(tire));
+  EXPECT_EQ(error_of([&] { apex::load_tire(file.string()); }),
+            file.string() + ":" + std::to_string(line) +
+                ": inflation_pressure_kPa: outside the .tir's valid range [170, 230] kPa");
+  tire = base;
+  tire.push_back("radius_m = 0.33");
+  write_text(file, join_lines(tire));
+  EXPECT_EQ(error_of([&] { apex::load_tire(file.string()); }),
+            file.string() + ":" + std::to_string(tire.size()) +
+                R"(: radius_m: is not used with model = "magic_formula" (the .tir file gives it))");
 }
 
 TEST_F(BadFile, PacejkaTypo) {
-  std::vector<std::string> tire = split_lines(read_text(dir_ / "tires" / "c5_rear.toml"));
+  std::vector<std::string> tire = split_lines(read_text(dir_ / "tires" / "report_2010.toml"));
   const int line = edit(tire, "pacejka89", "a111", "a11 = -8.5");
-  const fs::path file = dir_ / "tires" / "c5_rear.toml";
+  const fs::path file = dir_ / "tires" / "report_2010.toml";
   write_text(file, join_lines(tire));
   EXPECT_EQ(error_of([&] { apex::load_tire(file.string()); }),
             file.string() + ":" + std::to_string(line) + ": pacejka89.a11: unknown key");
@@ -317,6 +354,39 @@ TEST_F(BadFile, KeyOfTheOtherVariant) {
 TEST_F(BadFile, TorqueKeyOfTheOtherVariant) {
   const int line = edit_car("engine", "idle_rpm", "quadratic_c0_N_m = 500");
   EXPECT_EQ(load_error(), at(line) + "engine.quadratic_c0_N_m: is not used with torque_curve = \"table\"");
+}
+
+// The driver aids' sections ([abs], [traction_control]): values in SI as written, the C5 with both on, the
+// 2010 report's car with both off; the relation between the two ABS thresholds; a rate that must be positive.
+TEST(Params, DriverAidsSections) {
+  const apex::CarParams c5 = apex::load_car((kParams / "cars" / "corvette_c5.toml").string());
+  EXPECT_TRUE(c5.abs.enabled);
+  EXPECT_DOUBLE_EQ(c5.abs.release_slip, 0.15);
+  EXPECT_DOUBLE_EQ(c5.abs.reapply_slip, 0.08);
+  EXPECT_DOUBLE_EQ(c5.abs.release_rate, 25.0);
+  EXPECT_DOUBLE_EQ(c5.abs.control_period, 0.005);
+  EXPECT_DOUBLE_EQ(c5.abs.min_speed, 2.0);
+  EXPECT_TRUE(c5.traction_control.enabled);
+  EXPECT_DOUBLE_EQ(c5.traction_control.slip_target, 0.08);
+  EXPECT_DOUBLE_EQ(c5.traction_control.min_reference_speed, 1.0);
+  const apex::CarParams report = apex::load_car((kParams / "cars" / "report_2010.toml").string());
+  EXPECT_FALSE(report.abs.enabled);
+  EXPECT_FALSE(report.traction_control.enabled);
+}
+
+TEST_F(BadFile, AbsReapplyAboveRelease) {
+  const int line = edit_car("abs", "reapply_slip_threshold", "reapply_slip_threshold = 0.2");
+  EXPECT_EQ(load_error(), at(line) + "abs.reapply_slip_threshold: must be less than abs.slip_threshold");
+}
+
+TEST_F(BadFile, TractionControlRateMustBePositive) {
+  const int line = edit_car("traction_control", "cut_rate_per_s", "cut_rate_per_s = 0");
+  EXPECT_EQ(load_error(), at(line) + "traction_control.cut_rate_per_s: must be > 0");
+}
+
+TEST_F(BadFile, MissingAbsKey) {
+  edit_car("abs", "control_period_s", "");
+  EXPECT_EQ(load_error(), at(find_line(car_, "abs", "")) + "abs.control_period_s: missing required key");
 }
 
 TEST(Params, NonexistentFile) {

@@ -24,10 +24,12 @@ GroundMesh strip_of(const std::string& surface) {
   return g;
 }
 
-// Distance [m] to stop from v0 with the brake pedal fully down (wheels locked: the tire slides at its sliding
-// friction, which the surface's friction scale multiplies).
+// Distance [m] to stop from v0 with the brake pedal fully down (wheels locked, the C5's ABS off: the tire slides at
+// its sliding friction, which the surface's friction scale multiplies).
 double locked_stop_distance(const GroundMesh& g, double v0) {
-  Simulation sim(test::c5(), g, test::at_rate(250));
+  CarParams car = test::c5();
+  car.abs.enabled = false;
+  Simulation sim(car, g, test::at_rate(250));
   DriverInputs settle;
   for (int i = 0; i < 250; ++i) sim.step(settle);
   sim.set_initial_speed(v0);

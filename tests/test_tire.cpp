@@ -16,7 +16,7 @@ using units::deg_to_rad;
 
 TireParams report_tire() { return load_tire(std::string(APEX_SOURCE_DIR) + "/params/tires/report_2010.toml"); }
 
-// The reference's sanity values for the report's set (shared/reference/pacejka89.md).
+// The reference's sanity values for the report's set (docs/tires.md).
 TEST(Pacejka89, ReferenceSanityValues) {
   const auto p = report_tire().pacejka;
   EXPECT_NEAR(pacejka89::fx(p, 4.0, 10.0), 6437.0, 1.0);
@@ -92,7 +92,10 @@ TEST(TireModel, CombinedSlipInsideEllipse) {
         for (double a = -20.0; a <= 20.0; a += 1.0) {
           const TireForces f = m->forces(fz, k, deg_to_rad(a), 0.0, false);
           const double e = std::hypot(f.fx / m->peak_fx(fz), f.fy / m->peak_fy(fz));
-          ASSERT_LE(e, 1.0 + 1e-12) << fz << " " << k << " " << a;
+          // The vertical shift Sv (conicity; camber thrust) rides on top of the peak D in the formula itself, so
+          // the bound is the ellipse plus Sv's share: the pure curves are never clamped.
+          const double sv = std::fabs(pacejka89::fy_vertical_shift(p.pacejka, fz / 1000.0, 0.0)) / m->peak_fy(fz);
+          ASSERT_LE(e, 1.0 + sv + 1e-12) << fz << " " << k << " " << a;
         }
     // Adding slip angle to a braking/driving tire costs lateral force relative to pure cornering; the slip-vector
     // model also takes longitudinal force (the ellipse serves Fx first and leaves it whole).
@@ -100,6 +103,28 @@ TEST(TireModel, CombinedSlipInsideEllipse) {
     EXPECT_LT(std::fabs(comb.fy), std::fabs(m->forces(4000, 0.0, deg_to_rad(6.0), 0.0, false).fy));
     if (model == CombinedSlip::kSlipVector) {
       EXPECT_LT(comb.fx, m->forces(4000, 0.08, 0.0, 0.0, false).fx);
+    }
+  }
+}
+
+// The pure curves equal the formula exactly, camber included: no clamp removes the camber thrust (Sv) at the
+// peak. The case: Fz 6 kN, slip angle -8 deg, camber 2 deg, where the formula gives Fy = -8665 N (ISO sign
+// flipped: +8665 N); the old ellipse clamp gave 8160 N. Both combined-slip models, pure lateral and longitudinal.
+TEST(TireModel, PureCurvesEqualTheFormulaWithCamber) {
+  for (CombinedSlip model : {CombinedSlip::kFrictionEllipse, CombinedSlip::kSlipVector}) {
+    TireParams p = report_tire();
+    p.combined_slip = model;
+    auto m = make_tire_model(p);
+    EXPECT_NEAR(pacejka89::fy(p.pacejka, 6.0, -8.0, 2.0), -8665.0, 1.0);
+    for (double a : {-12.0, -8.0, -3.0, 4.0, 10.0}) {
+      for (double g : {-2.0, 0.0, 2.0}) {
+        EXPECT_NEAR(m->forces(6000, 0.0, deg_to_rad(a), deg_to_rad(g), false).fy,
+                    -p.friction_scale * pacejka89::fy(p.pacejka, 6.0, a, g), 1e-9) << a << " " << g;
+      }
+    }
+    for (double k : {-0.5, -0.1, 0.13, 0.6}) {
+      EXPECT_NEAR(m->forces(6000, k, 0.0, 0.0, false).fx, p.friction_scale * pacejka89::fx(p.pacejka, 6.0, 100 * k),
+                  1e-9);
     }
   }
 }

@@ -1,7 +1,9 @@
 // Scenario tests of the whole car: straight line, standstill, slope, coast-down, steering.
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
+#include <memory>
 #include <vector>
 
 #include "support.h"
@@ -19,9 +21,11 @@ using test::g0;
 // time after the wheelspin of 1st and 2nd gear) the driven wheels' speed carries no oscillation: the residual
 // from a 0.2 s local quadratic fit (Savitzky-Golay: it follows the smooth curve of the tires hooking up, an
 // oscillation it does not) stays below 1 % outside the gear shifts and clutch slip (a slipping clutch locking up
-// is a real corner in the wheel speed, not an oscillation).
+// is a real corner in the wheel speed, not an oscillation). Traction control off: its cuts (after a shift's clutch
+// lock-up spins the wheels) are deliberate corners in the wheel speed too; test_driver_aids covers them.
 TEST(StraightLine, FullThrottle400m) {
-  const CarParams car = c5();
+  CarParams car = c5();
+  car.traction_control.enabled = false;
   Simulation sim(car, make_ground("dragstrip"), test::at_rate(250));
   DriverInputs in;
   in.gear = 1;
@@ -97,8 +101,9 @@ TEST(Standstill, RollsDownSlopeWithoutBrakes) {
   EXPECT_LT(sim.snapshot().velocity_body.x(), -1.0);
 }
 
-// Coast-down from 100 km/h in neutral against the closed form: (m + sum I/R^2) dv/dt = -(k v^2 + Crr m g),
-// integrated finely; speeds after 10 s and 30 s within 5 % of the formula's speed loss.
+// Coast-down from 100 km/h in neutral against the force balance: (m + sum I/R^2) dv/dt = -(k v^2 + F_rr(v)),
+// F_rr the tires' rolling resistance moments over their radii at the static loads (the Magic Formula's My grows
+// with speed: QSY3, QSY4), integrated finely; speeds after 10 s and 30 s within 5 % of the balance's speed loss.
 TEST(CoastDown, MatchesDragAndRollingFormula) {
   const CarParams car = c5();
   Simulation sim(car, make_ground("dragstrip"), test::at_rate(250));
@@ -107,20 +112,55 @@ TEST(CoastDown, MatchesDragAndRollingFormula) {
   DriverInputs in;
   in.gear = kGearNeutral;
   const double k = drag_constant(car.aero), m = car.chassis.total_mass;
-  double m_eff = m, crr = 0.0;
+  double m_eff = m;
+  std::array<std::unique_ptr<TireModel>, kNumWheels> tire;
+  std::array<double, kNumWheels> fz{};
   for (int i = 0; i < kNumWheels; ++i) {
     m_eff += car.tire(i).spin_inertia / (car.tire(i).radius * car.tire(i).radius);
-    crr += 0.25 * car.tire(i).rolling_resistance;
+    tire[i] = make_tire_model(car.tire(i));
+    const double share = i < 2 ? car.chassis.front_weight_fraction : 1.0 - car.chassis.front_weight_fraction;
+    fz[i] = 0.5 * share * m * g0;
   }
+  const auto rolling = [&](double v) {
+    double f = 0.0;
+    for (int i = 0; i < kNumWheels; ++i) f += tire[i]->rolling_resistance_moment(fz[i], v, 0.0) / car.tire(i).radius;
+    return f;
+  };
   ASSERT_TRUE(run_for(sim, in, 0.5));  // settle on the springs; the comparison starts here
   const double v_start = sim.snapshot().velocity_body.x();
   double v = v_start, t = 0.0;
   for (const double t_check : {10.0, 30.0}) {
-    for (; t < t_check - 1e-9; t += 1e-3) v -= 1e-3 * (k * v * v + crr * m * g0) / m_eff;
+    for (; t < t_check - 1e-9; t += 1e-3) v -= 1e-3 * (k * v * v + rolling(v)) / m_eff;
     ASSERT_TRUE(run_for(sim, in, 10.0 * (t_check == 10.0 ? 1.0 : 2.0)));
     const double sim_loss = v_start - sim.snapshot().velocity_body.x(), formula_loss = v_start - v;
     EXPECT_NEAR(sim_loss, formula_loss, 0.05 * formula_loss) << "after " << t_check << " s";
   }
+}
+
+// The spinning wheels' gyroscopic moment: in a steady left turn at 130 km/h each wheel's moment on the car is
+// I w r about the car's forward axis (w the wheel's spin, r the yaw rate: the spin axis turns with the car), and
+// it rolls the car outward (positive about +x in a left turn), as the precession of L = I w a requires.
+TEST(Gyroscopic, WheelSpinRollsTheCarOutwardInATurn) {
+  const CarParams car = c5();
+  Simulation sim(car, make_ground("flat"), test::at_rate(250));
+  sim.set_initial_speed(units::kmh_to_m_per_s(130.0), 5);
+  DriverInputs in;
+  in.gear = kGearKeep;
+  in.automatic = false;
+  in.throttle = 0.35;
+  in.steer_angle = units::deg_to_rad(0.4);
+  ASSERT_TRUE(run_for(sim, in, 4.0));
+  const SimSnapshot& s = sim.snapshot();
+  const double r = s.angular_velocity_body.z();
+  ASSERT_GT(r, 0.05);
+  const Vec3 fwd = s.chassis.orientation * Vec3::UnitX();
+  for (int i = 0; i < kNumWheels; ++i) {
+    const double w = s.speed / car.tire(i).radius;
+    const double expect = car.tire(i).spin_inertia * w * r;
+    EXPECT_NEAR(s.wheels[i].gyro_torque.dot(fwd), expect, 0.05 * expect) << i;
+  }
+  // The order of magnitude: about 26 N m a wheel at 130 km/h and 0.2 rad/s.
+  EXPECT_NEAR(car.front_tire.spin_inertia * units::kmh_to_m_per_s(130.0) / car.front_tire.radius * 0.2, 26.0, 2.0);
 }
 
 // Ackermann geometry: both front wheels roll about one centre on the rear axle line.

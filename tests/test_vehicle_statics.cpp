@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "sim/driver_model.h"
+#include "sim/weight_transfer.h"
 #include "support.h"
 
 namespace apex {
@@ -85,13 +86,14 @@ TEST(LoadTransfer, SkidpadLateralByRollStiffness) {
   in.gear = 2;
   ASSERT_TRUE(run_for(sim, in, 0.5));
   for (int i = 0; i < 250 * 25; ++i) ASSERT_EQ(sim.step(driver.update(sim.snapshot(), 17.0, sim.dt())), kStepOk);
-  double ay = 0.0;
+  double ay = 0.0, wheel_moment = 0.0;
   std::array<double, 2> dfz{};
   const int n = 500;
   for (int i = 0; i < n; ++i) {
     ASSERT_EQ(sim.step(driver.update(sim.snapshot(), 17.0, sim.dt())), kStepOk);
     const SimSnapshot& s = sim.snapshot();
     ay += s.accel_body.y() / n;
+    wheel_moment += WeightTransfer::wheel_roll_moment(s) / n;
     for (int a = 0; a < 2; ++a) dfz[a] += 0.5 * (s.wheels[2 * a + 1].fz - s.wheels[2 * a].fz) / n;  // outer = right
   }
   ASSERT_GT(ay, 4.0);  // turning left at about 0.55 g
@@ -108,8 +110,10 @@ TEST(LoadTransfer, SkidpadLateralByRollStiffness) {
     const double ms_axle = (a == 0 ? f : 1 - f) * m - 2 * (a == 0 ? car.front_tire.mass : car.rear_tire.mass);
     const double h_rc = R;
     const double share = K[a] / (K[0] + K[1]);
-    const double expected =
-        (ms_axle * ay * h_rc + share * ms * ay * (h_s - h_rc) + 2 * car.tire(2 * a).mass * ay * R) / ax.track;
+    // The wheels' own roll moments (tire overturning couples, gyroscopic) reach the body through the joints and
+    // are shared by roll stiffness too (sim/weight_transfer.h).
+    const double expected = (ms_axle * ay * h_rc + share * (ms * ay * (h_s - h_rc) + wheel_moment) +
+                             2 * car.tire(2 * a).mass * ay * R) / ax.track;
     EXPECT_NEAR(dfz[a], expected, 0.10 * expected) << (a == 0 ? "front" : "rear");
   }
 }

@@ -1,12 +1,15 @@
-// apex tire: the single-tire rig. Forces of a tire file's model at one operating point, or a CSV sweep.
+// apex tire: the single-tire rig. Forces of a tire file's model (tire TOML or .tir) at one operating point, a CSV
+// sweep over slip ratio or slip angle, a combined-slip envelope, or (--info) what the .tir reader made of a file.
 #include <CLI/CLI.hpp>
 
+#include <cmath>
 #include <cstdio>
 #include <memory>
 
 #include "app/commands.h"
+#include "core/error.h"
 #include "core/units.h"
-#include "io/car_loader.h"
+#include "io/tire_loader.h"
 #include "vehicle/tire.h"
 
 namespace apex {
@@ -14,32 +17,104 @@ namespace {
 
 struct TireOptions {
   std::string file, sweep, side = "left";
-  double load = 4000.0, slip_ratio = 0.0, slip_angle_deg = 0.0, camber_deg = 0.0;
+  double load = 4000.0, slip_ratio = 0.0, slip_angle_deg = 0.0, camber_deg = 0.0, speed_kmh = 60.0;
+  double pressure_kPa = 0.0;  // 0 = the file's
+  bool combined = false, info = false;
 };
 
-// Printed in the formula's own sign convention (shared/reference/pacejka89.md: Fy > 0 for alpha > 0), so a raw set
-// with friction scale 1 on the left side prints exactly the formula's values. Internally apex uses ISO 8855,
-// where Fy and Mz have the opposite sign (src/core/frame.h).
-void print_point(const TireModel& m, double fz, double kappa, double alpha, double gamma, bool right, bool csv) {
-  const TireForces f = m.forces(fz, kappa, alpha, gamma, right);
-  if (csv) std::printf("%.6g,%.6g,%.6g,%.6g,%.6g,%.6g\n", fz, kappa, units::rad_to_deg(alpha), f.fx, -f.fy, -f.mz);
-  else std::printf("Fz %.1f N, slip ratio %.4g, slip angle %.4g deg, camber %.4g deg: Fx %.2f N, Fy %.2f N, Mz %.3f N m\n",
-                   fz, kappa, units::rad_to_deg(alpha), units::rad_to_deg(gamma), f.fx, -f.fy, -f.mz);
+// Printed in the model's own sign convention, so a raw coefficient set prints exactly its formula's values:
+// Pacejka '89 as the formula (Fy > 0 for slip angle > 0, shared with the report), the Magic Formula in ISO-W as
+// the .tir (Fy < 0 for slip angle > 0, as MF-Tyre and MFeval print it). apex's patch frame is ISO-W's (tire.h).
+struct Printer {
+  const TireModel& m;
+  bool right, csv, mf;
+  double vx;
+  void point(double fz, double kappa, double alpha, double gamma) const {
+    const TireForces f = m.forces(TireSlip{fz, kappa, alpha, gamma, right, vx});
+    const double s = mf ? 1.0 : -1.0;
+    if (csv) {
+      std::printf("%.6g,%.6g,%.6g,%.6g,%.6g,%.6g", fz, kappa, units::rad_to_deg(alpha), f.fx, s * f.fy, s * f.mz);
+      if (mf) std::printf(",%.6g,%.6g", f.my, f.mx);
+      std::printf("\n");
+      return;
+    }
+    std::printf("Fz %.1f N, slip ratio %.4g, slip angle %.4g deg, camber %.4g deg: Fx %.2f N, Fy %.2f N, Mz %.3f N m",
+                fz, kappa, units::rad_to_deg(alpha), units::rad_to_deg(gamma), f.fx, s * f.fy, s * f.mz);
+    if (mf) std::printf(", My %.3f N m, Mx %.3f N m", f.my, f.mx);
+    std::printf("\n");
+  }
+  void header() const {
+    std::printf("fz_N,slip_ratio,slip_angle_deg,fx_N,fy_N,mz_N_m%s\n", mf ? ",my_N_m,mx_N_m" : "");
+  }
+};
+
+void print_info(const TireParams& p, const TirReport& r) {
+  if (p.model != TireModelKind::kMagicFormula) {
+    std::printf("model: Pacejka '89 (tire TOML), radius %.4g m, width %.4g m, friction scale %.4g\n", p.radius, p.width,
+                p.friction_scale);
+    return;
+  }
+  const MagicFormulaParams& m = p.mf;
+  const char* version = m.is_mf52() ? "MF 5.2" : (m.fittyp == 62 ? "MF 6.2 (steady state as 6.1)" : "MF 6.1");
+  std::printf("file: %s\nmodel: %s (FITTYP %d), tyre side %s\n", p.tir_file.c_str(), version, m.fittyp,
+              m.right_side ? "right" : "left");
+  std::printf("size: unloaded radius %.4f m, width %.4f m; vertical stiffness %.0f N/m, damping %.0f N s/m\n",
+              m.UNLOADED_RADIUS, m.WIDTH, m.VERTICAL_STIFFNESS, m.VERTICAL_DAMPING);
+  std::printf("nominal load FNOMIN %.0f N x LFZO %.4g; pressure %.1f kPa (nominal %.1f kPa)\n", m.FNOMIN, m.LFZO,
+              m.INFLPRES / 1000.0, m.NOMPRES / 1000.0);
+  const auto tire = make_tire_model(p);
+  for (const double k : {1.0, 2.0}) {
+    const double fz = k * m.FNOMIN * m.LFZO;
+    std::printf(
+        "at %.0f N: slip stiffness %.0f N, cornering stiffness %.0f N/rad (%.1f N/deg), peak mu x %.4f, mu y %.4f, "
+        "relaxation lengths %.3f m (x), %.3f m (y)\n",
+        fz, mf_slip_stiffness(m, fz), mf_cornering_stiffness(m, fz), units::deg_to_rad(mf_cornering_stiffness(m, fz)),
+        mf_peak_mu_x(m, fz), mf_peak_mu_y(m, fz), tire->relaxation_length_x(fz), tire->relaxation_length_y(fz));
+  }
+  std::printf("rolling resistance My / (R0 Fz) at FNOMIN: %.5f at rest, %.5f at LONGVL, %.5f at 200 km/h\n",
+              tire->rolling_resistance_moment(m.FNOMIN, 0.0, 0.0) / (m.UNLOADED_RADIUS * m.FNOMIN),
+              tire->rolling_resistance_moment(m.FNOMIN, m.LONGVL, 0.0) / (m.UNLOADED_RADIUS * m.FNOMIN),
+              tire->rolling_resistance_moment(m.FNOMIN, 200 / 3.6, 0.0) / (m.UNLOADED_RADIUS * m.FNOMIN));
+  std::printf("defaulted (not in the file; the format's default): %zu\n", r.defaulted.size());
+  for (const auto& d : r.defaulted) std::printf("  %s\n", d.c_str());
+  std::printf("ignored (not used by apex): %zu\n", r.ignored.size());
+  for (const auto& d : r.ignored) std::printf("  %s\n", d.c_str());
+  for (const auto& n : r.notes) std::printf("note: %s\n", n.c_str());
 }
 
 int run(const TireOptions& o) {
-  const TireParams p = load_tire(o.file);
-  const auto model = make_tire_model(p);
-  const bool right = o.side == "right";
-  const double gamma = units::deg_to_rad(o.camber_deg);
-  if (o.sweep.empty()) {
-    print_point(*model, o.load, o.slip_ratio, units::deg_to_rad(o.slip_angle_deg), gamma, right, false);
+  TirReport report;
+  TireParams p = load_tire(o.file, &report);
+  if (o.pressure_kPa > 0.0) {
+    if (p.model != TireModelKind::kMagicFormula) {
+      throw apex::InputError(apex::Error{"", 0, "--pressure-kPa", "needs a Magic Formula tire (a .tir has pressure terms)"});
+    }
+    p.mf.INFLPRES = o.pressure_kPa * 1000.0;
+  }
+  if (o.info) {
+    print_info(p, report);
     return 0;
   }
-  std::printf("fz_N,slip_ratio,slip_angle_deg,fx_N,fy_N,mz_N_m\n");
+  const auto model = make_tire_model(p);
+  const bool mf = p.model == TireModelKind::kMagicFormula;
+  const double gamma = units::deg_to_rad(o.camber_deg);
+  const Printer pr{*model, o.side == "right", !o.sweep.empty() || o.combined, mf, units::kmh_to_m_per_s(o.speed_kmh)};
+  if (o.combined) {
+    // The Fx-Fy envelope: slip ratio -1..1 at fixed slip angles.
+    pr.header();
+    for (const double a : {0.0, 1.0, 2.0, 4.0, 6.0, 8.0, 12.0}) {
+      for (int i = -100; i <= 100; ++i) pr.point(o.load, i * 0.01, units::deg_to_rad(a), gamma);
+    }
+    return 0;
+  }
+  if (o.sweep.empty()) {
+    pr.point(o.load, o.slip_ratio, units::deg_to_rad(o.slip_angle_deg), gamma);
+    return 0;
+  }
+  pr.header();
   for (int i = -100; i <= 100; ++i) {
-    if (o.sweep == "slip-ratio") print_point(*model, o.load, i * 0.01, units::deg_to_rad(o.slip_angle_deg), gamma, right, true);
-    else print_point(*model, o.load, o.slip_ratio, units::deg_to_rad(i * 0.2), gamma, right, true);
+    if (o.sweep == "slip-ratio") pr.point(o.load, i * 0.01, units::deg_to_rad(o.slip_angle_deg), gamma);
+    else pr.point(o.load, o.slip_ratio, units::deg_to_rad(i * 0.2), gamma);
   }
   return 0;
 }
@@ -49,14 +124,32 @@ int run(const TireOptions& o) {
 Command add_tire_command(CLI::App& app) {
   auto o = std::make_shared<TireOptions>();
   CLI::App* cmd = app.add_subcommand(
-      "tire", "single-tire rig: Fx, Fy, Mz of a tire file (formula sign convention: Fy > 0 for slip angle > 0)");
-  cmd->add_option("FILE", o->file, "tire file (TOML)")->required();
+      "tire", "single-tire rig: Fx, Fy, Mz (and My, Mx for a .tir) of a tire file at one point, or a CSV sweep; signs "
+              "as the model's own formula ('89: Fy > 0 for slip angle > 0; Magic Formula: ISO-W, Fy < 0)");
+  cmd->add_option("FILE", o->file, "tire file: tire TOML or .tir tyre property file")->required();
+  const auto finite = CLI::Validator(
+      [](std::string& s) {
+        try {
+          return std::isfinite(std::stod(s)) ? std::string() : std::string("must be finite");
+        } catch (...) {
+          return std::string("must be a number");
+        }
+      },
+      "finite");
   cmd->add_option("--load-N", o->load, "vertical load [N]")->capture_default_str()->check(CLI::Range(0.0, 1e6));
-  cmd->add_option("--slip-ratio", o->slip_ratio, "slip ratio [-]")->capture_default_str();
-  cmd->add_option("--slip-angle-deg", o->slip_angle_deg, "slip angle [deg]")->capture_default_str();
-  cmd->add_option("--camber-deg", o->camber_deg, "camber [deg]")->capture_default_str();
+  cmd->add_option("--slip-ratio", o->slip_ratio, "slip ratio [-]")->capture_default_str()->check(finite);
+  cmd->add_option("--slip-angle-deg", o->slip_angle_deg, "slip angle [deg]")->capture_default_str()->check(finite);
+  cmd->add_option("--camber-deg", o->camber_deg, "camber [deg], positive leaning outward")->capture_default_str()
+      ->check(finite);
+  cmd->add_option("--speed-kmh", o->speed_kmh, "forward speed [km/h] (the Magic Formula's rolling resistance)")
+      ->capture_default_str()->check(CLI::Range(-500.0, 500.0));
+  cmd->add_option("--pressure-kPa", o->pressure_kPa, "inflation pressure [kPa] (Magic Formula; default the file's)")
+      ->check(CLI::Range(1.0, 1e4));
   cmd->add_option("--sweep", o->sweep, "print a CSV curve over slip-ratio (-1..1) or slip-angle (-20..20 deg)")
       ->check(CLI::IsMember({"slip-ratio", "slip-angle"}));
+  cmd->add_flag("--combined", o->combined, "print the combined-slip envelope: CSV of slip ratio -1..1 at slip angles 0, "
+                                           "1, 2, 4, 6, 8, 12 deg");
+  cmd->add_flag("--info", o->info, "what the file holds: version, size, stiffnesses, peak friction, defaulted keys");
   cmd->add_option("--side", o->side, "left, or right (mirrored mounting)")->capture_default_str()
       ->check(CLI::IsMember({"left", "right"}));
   return [o] { return run(*o); };

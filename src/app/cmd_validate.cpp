@@ -1,5 +1,5 @@
 // apex validate: the standard maneuvers on a car (the default C5) against the published figures
-// (shared/reference/corvette_c5.md) and against closed forms (load transfer, coast-down); prints the table and
+// (docs/corvette_c5.md) and against closed forms (load transfer, coast-down); prints the table and
 // writes it as Markdown (docs/validation.md by default).
 #include <CLI/CLI.hpp>
 
@@ -31,6 +31,7 @@ namespace {
 struct ValidateOptions {
   SimOptions sim;
   std::string out = "docs/validation.md";
+  bool check = false;  ///< exit 1 when a row misses its target band
 };
 
 struct Job {
@@ -75,6 +76,22 @@ std::string car_label(const std::string& path) {
 
 std::string pct(double sim, double ref) { return fmt(100.0 * (sim - ref) / ref, "%+.1f %%"); }
 
+// Difference [%] of a simulated value from a published range [lo, hi]: zero inside, else from the nearer end.
+double range_diff(double sim, double lo, double hi) {
+  if (sim < lo) return 100.0 * (sim - lo) / lo;
+  if (sim > hi) return 100.0 * (sim - hi) / hi;
+  return 0.0;
+}
+
+// A published figure: the simulated value, the published range, what the row is for the calibration.
+struct Published {
+  std::string quantity;
+  double sim, lo, hi;
+  const char* f;       // printf format of the values
+  std::string role;    // "calibrated (LMUY)" or "prediction"
+  std::string note;
+};
+
 int validate(const ValidateOptions& o) {
   const CarParams car = load_car(o.sim.car);
   const SimSettings settings = o.sim.settings();
@@ -118,21 +135,25 @@ int validate(const ValidateOptions& o) {
       return 1;
     }
   const ManeuverResult &acc = jobs[0].result, &top = jobs[1].result, &brk = jobs[2].result, &pad = jobs[3].result;
-  std::vector<Row> pub, closed;
+  std::vector<Row> closed;
   const double t60 = acc.value("0-60 mph (1 ft rollout)"), tq = acc.value("quarter mile");
   const double vq = acc.value("quarter mile trap speed"), vtop = top.value("top speed");
   const double d60 = brk.value("stopping distance"), ay = pad.value("max lateral accel");
-  pub.push_back({"0-60 mph (1 ft rollout) [s]", fmt(t60), "4.8", pct(t60, 4.8),
-                 "without rollout " + fmt(acc.value("0-60 mph")) + " s"});
-  pub.push_back({"quarter mile [s]", fmt(tq), "13.3", pct(tq, 13.3), ""});
-  pub.push_back({"quarter mile trap speed [mph]", fmt(vq, "%.1f"), "108", pct(vq, 108.0), ""});
-  pub.push_back({"top speed [mph]", fmt(vtop / 1.609344, "%.1f"), "172-175",
-                 pct(vtop / 1.609344, 173.5), "in gear " + fmt(top.value("gear"), "%.0f")});
-  pub.push_back({"60-0 mph [m]", fmt(d60, "%.1f"), "35.4", pct(d60, 35.4),
-                 "mean " + fmt(brk.value("mean deceleration")) + " g"});
-  pub.push_back({"skidpad (R = 45.7 m) [g]", fmt(ay), "0.90-0.93", pct(ay, 0.915),
-                 "understeer gradient " + fmt(pad.value("understeer gradient")) + " deg/g"});
-
+  // The target band (issue 12): +-5 % at 250 Hz and above, +-7 % at lower rates (60 Hz).
+  const double band = settings.rate_hz >= 250.0 - 1e-9 ? 5.0 : 7.0;
+  const std::vector<Published> pub = {
+      {"0-60 mph (1 ft rollout) [s]", t60, 4.8, 4.8, "%.2f", "prediction",
+       "without rollout " + fmt(acc.value("0-60 mph")) + " s"},
+      {"quarter mile [s]", tq, 13.3, 13.3, "%.2f", "prediction", ""},
+      {"quarter mile trap speed [mph]", vq, 108, 108, "%.1f", "prediction", ""},
+      {"top speed [mph]", vtop / 1.609344, 172, 175, "%.1f", "prediction",
+       "in gear " + fmt(top.value("gear"), "%.0f")},
+      {"60-0 mph [m]", d60, 35.4, 35.4, "%.1f", "calibrated (LMUX)",
+       "mean " + fmt(brk.value("mean deceleration")) + " g; ABS " + (car.abs.enabled ? "on" : "off")},
+      {"skidpad (R = 45.7 m) [g]", ay, 0.90, 0.93, "%.2f", "calibrated (LMUY)",
+       "understeer gradient " + fmt(pad.value("understeer gradient")) + " deg/g"},
+  };
+  int misses = 0;
   // Load transfer at the windows of peak steady acceleration.
   const auto& bl = jobs[4].loads;
   const auto& cl = jobs[3].loads;
@@ -146,14 +167,15 @@ int validate(const ValidateOptions& o) {
     closed.push_back({std::string(axle == 0 ? "front" : "rear") + " lateral transfer per wheel at " + fmt(cl.ay / g) +
                           " g [N]",
                       fmt(std::fabs(s), "%.0f"), fmt(std::fabs(c), "%.0f"), pct(s, c),
-                      "roll-stiffness split, ARB part " + fmt(std::fabs(cl.simulated[r].arb), "%.0f") + " N (closed " +
-                          fmt(std::fabs(cl.closed[r].arb), "%.0f") + ")"});
+                      "roll-stiffness split of m a h and the wheels' own " + fmt(cl.wheel_roll_moment, "%.0f") +
+                          " N m (tire Mx, gyroscopic); ARB part " + fmt(std::fabs(cl.simulated[r].arb), "%.0f") +
+                          " N (closed " + fmt(std::fabs(cl.closed[r].arb), "%.0f") + ")"});
   }
   const ManeuverResult& cd = jobs[5].result;
   closed.push_back({"coast-down 120-20 km/h [s]", fmt(cd.value("coast-down time"), "%.1f"),
                     fmt(cd.value("coast-down time, closed form"), "%.1f"),
                     pct(cd.value("coast-down time"), cd.value("coast-down time, closed form")),
-                    "F = Crr m g + 0.5 rho Cd A v^2"});
+                    "force balance: the tires' rolling resistance My(v) at static load + 0.5 rho Cd A v^2"});
   const ManeuverResult& st = jobs[6].result;
 
   // What the tires allow at the loads the car had: peak Fy of each tire at its simulated load at the skidpad
@@ -173,7 +195,8 @@ int validate(const ValidateOptions& o) {
                     "front tire peak mu " + fmt(mu_static) + " at a quarter of the weight"});
   closed.push_back({"tire-limited braking g (peak Fx at the simulated loads)", fmt(brk.value("mean deceleration")) + " (car, mean)",
                     fmt(ax_tires), pct(brk.value("mean deceleration"), ax_tires),
-                    "the driver backs off at lock-up; the pedal takes 0.2 s to full travel"});
+                    std::string(car.abs.enabled ? "ABS on" : "no ABS: the driver backs off at lock-up") +
+                        "; the pedal takes 0.2 s to full travel"});
 
   std::ostringstream md;
   std::time_t now = std::time(nullptr);
@@ -182,7 +205,22 @@ int validate(const ValidateOptions& o) {
   md << "# Validation: " << car.name << " against published figures and closed forms\n\n";
   md << "Written by `apex validate` on " << date << " (" << fmt(settings.rate_hz, "%.0f") << " Hz, "
      << o.sim.solver << "; car `" << car_label(o.sim.car) << "`). "
-     << "Published figures: `shared/reference/corvette_c5.md`. Maneuvers: docs/scenarios.md.\n\n";
+     << "Published figures: `docs/corvette_c5.md`. Maneuvers: docs/scenarios.md.\n\n";
+  md << "## Against the published C5\n\n";
+  md << "Target: every row within +-" << fmt(band, "%.0f") << " % of the published figure (of the nearer end of a "
+        "range) at this rate. The tires' two grip scales were calibrated on the rows so marked; the others are "
+        "predictions (docs/tires.md, \"The C5's tyres\").\n\n";
+  md << "| quantity | simulated | published | difference | target | role | note |\n"
+        "| --- | --- | --- | --- | --- | --- | --- |\n";
+  for (const Published& r : pub) {
+    const double d = range_diff(r.sim, r.lo, r.hi);
+    const bool ok = std::fabs(d) <= band;
+    misses += ok ? 0 : 1;
+    const std::string ref = r.lo == r.hi ? fmt(r.lo, r.f) : fmt(r.lo, r.f) + "-" + fmt(r.hi, r.f);
+    md << "| " << r.quantity << " | " << fmt(r.sim, r.f) << " | " << ref << " | " << fmt(d, "%+.1f %%") << " | "
+       << (ok ? "within" : "**missed**") << " | " << r.role << " | " << r.note << " |\n";
+  }
+  md << "\n";
   auto table = [&](const char* ref, const std::vector<Row>& rows) {
     md << "| quantity | simulated | " << ref << " | difference | note |\n| --- | --- | --- | --- | --- |\n";
     for (const Row& r : rows)
@@ -190,38 +228,28 @@ int validate(const ValidateOptions& o) {
          << " |\n";
     md << "\n";
   };
-  md << "## Against the published C5\n\n";
-  table("published", pub);
   md << "## Against closed forms\n\n";
   table("closed form", closed);
-  md << "## Misses over 10 %\n\n";
+  md << "## Outside the target band\n\n";
   bool any = false;
-  for (const Row& r : pub) {
-    const double d = std::atof(r.diff.c_str());
-    if (std::fabs(d) <= 10.0) continue;
+  for (const Published& r : pub) {
+    const double d = range_diff(r.sim, r.lo, r.hi);
+    if (std::fabs(d) <= band) continue;
     any = true;
-    md << "- **" << r.quantity << "** " << r.diff << ": ";
+    md << "- **" << r.quantity << "** " << fmt(d, "%+.1f %%") << ": ";
     if (r.quantity.rfind("skidpad", 0) == 0)
-      md << "the tires' grip. At the car's limit the tires at their loads can give " << fmt(ay_front) << " g (front axle) and "
-         << fmt(ay_rear) << " g (rear axle); the front tire's peak mu is " << fmt(mu_static)
-         << " at a quarter of the car's weight and falls with load (load sensitivity), so with the lateral transfer the "
-            "published 0.90-0.93 g is out of reach whatever the balance. The front saturates first (terminal understeer: the "
-            "front's larger roll-stiffness share loads the outer front most). The car ends "
-         << fmt(100.0 * (1.0 - ay / std::min(ay_front, ay_rear)), "%.0f")
-         << " % below that front figure, at the front tires' limit all the same: they work at "
+      md << "the tires' lateral grip. At the car's limit the tires at their loads can give " << fmt(ay_front)
+         << " g (front axle) and " << fmt(ay_rear) << " g (rear axle); the front tire's peak mu is " << fmt(mu_static)
+         << " at a quarter of the car's weight and falls with load. The front tires work at "
          << fmt(pad.value("front slip angle at the limit"), "%.1f") << " deg of slip angle and carry "
          << fmt(100.0 * pad.value("front share of lateral force at the limit"), "%.0f")
-         << " % of the lateral force, more than the front's " << fmt(100.0 * wf, "%.0f")
-         << " % weight share (the steered wheels' geometry and the aligning moments), and together give "
-         << fmt(100.0 * pad.value("front share of lateral force at the limit") * ay / (wf * ay_front), "%.0f")
-         << " % of the sum of their pure-slip peaks at their loads (the inner and outer tire need not peak at the same "
-            "slip angle; that part is not broken down here). The tire files' `friction_scale` (front " << fmt(car.front_tire.friction_scale) << ", rear "
-         << fmt(car.rear_tire.friction_scale) << ") is an estimate their comment says is to be calibrated; the braking "
-            "distance points the same way. Not retuned here: it changes every grip-dependent test and the stability "
-            "battery's thresholds.\n";
+         << " % of the lateral force. The lateral grip scale is the tire files' (`LMUY` in a .tir, `friction_scale` "
+            "in a Pacejka '89 file).\n";
     else if (r.quantity.rfind("60-0", 0) == 0)
-      md << "the tires (" << fmt(ax_tires) << " g available at the braking loads), the driver's lock-up back-off and the "
-            "0.2 s pedal travel; no ABS is modelled.\n";
+      md << "the tires (" << fmt(ax_tires) << " g available at the braking loads) and " 
+         << (car.abs.enabled ? "the ABS cycling below the peak" : "no ABS: the driver backs off at lock-up")
+         << "; the pedal takes 0.2 s to full travel. The longitudinal grip scale is the tire files' (`LMUX` in a "
+            ".tir).\n";
     else
       md << "see the notes in the table.\n";
   }
@@ -248,6 +276,10 @@ int validate(const ValidateOptions& o) {
     f << text;
     std::printf("written: %s\n", o.out.c_str());
   }
+  if (o.check && misses > 0) {
+    std::fprintf(stderr, "apex validate: %d published figure(s) outside +-%.0f %%\n", misses, band);
+    return 1;
+  }
   return 0;
 }
 
@@ -259,6 +291,8 @@ Command add_validate_command(CLI::App& app) {
       "validate", "standard maneuvers vs the published C5 figures and closed forms; writes a Markdown table");
   o->sim.add_to(*cmd);
   cmd->add_option("--out", o->out, "Markdown file to write (\"\" = print only)")->capture_default_str();
+  cmd->add_flag("--check", o->check, "exit 1 when a published figure is outside its target band (+-5 % at 250 Hz "
+                                     "and above, +-7 % below)");
   return [o] { return validate(*o); };
 }
 

@@ -180,6 +180,40 @@ BrakeParams read_brakes(const TomlTable& t) {
   return b;
 }
 
+// ABS and traction control: every key is required even with enabled = false, so that a car file carries a
+// complete, checked set that one switch (`apex sweep --set abs.enabled=true,false`) turns on.
+AbsParams read_abs(const TomlTable& t) {
+  AbsParams a;
+  a.enabled = t.boolean("enabled");
+  a.release_slip = t.number("slip_threshold", Range::left_open(0.0, 1.0));
+  a.reapply_slip = t.number("reapply_slip_threshold", Range::closed(0.0, 1.0));  // < slip_threshold: check_abs
+  a.release_rate = t.number("release_rate_per_s", kPositive);
+  a.apply_rate = t.number("apply_rate_per_s", kPositive);
+  a.rebuild_fraction = t.number("rebuild_fraction", Range::left_open(0.0, 1.0));
+  a.probe_rate = t.number("probe_rate_per_s", kPositive);
+  a.control_period = t.number("control_period_s", Range::left_open(0.0, 0.1));
+  a.min_speed = t.number("min_speed_m_per_s", kNonNegative);
+  return a;
+}
+
+void check_abs(const TomlTable& t, const AbsParams& a) {
+  if (!(a.reapply_slip < a.release_slip)) {
+    t.fail("reapply_slip_threshold", "must be less than " + t.key_path("slip_threshold"));
+  }
+}
+
+TractionControlParams read_traction_control(const TomlTable& t) {
+  TractionControlParams c;
+  c.enabled = t.boolean("enabled");
+  c.slip_target = t.number("slip_target", Range::left_open(0.0, 1.0));
+  c.slip_band = t.number("slip_band", Range::left_open(0.0, 1.0));
+  c.cut_rate = t.number("cut_rate_per_s", kPositive);
+  c.restore_rate = t.number("restore_rate_per_s", kPositive);
+  c.control_period = t.number("control_period_s", Range::left_open(0.0, 0.1));
+  c.min_reference_speed = t.number("min_reference_speed_m_per_s", kPositive);
+  return c;
+}
+
 AeroParams read_aero(const TomlTable& t) {
   AeroParams a;
   const std::string model = t.selector("drag_model", {"coefficient", "combined"});
@@ -218,51 +252,12 @@ TireParams referenced_tire(const TomlTable& tires, std::string_view key, const s
   const fs::path resolved = (fs::path(tires.file()).parent_path() / relative).lexically_normal();
   std::error_code ec;
   if (!fs::is_regular_file(resolved, ec)) tires.fail(key, "file not found: " + resolved.string());
-  return load_tire(resolved.string());
-}
-
-// Pacejka '89 key names in the order of Pacejka89Coefficients (shared/reference/pacejka89.md).
-constexpr std::array<const char*, 15> kLateralKeys = {"a0", "a1", "a2",   "a3",   "a4",  "a5",  "a6", "a7",
-                                                      "a8", "a9", "a10", "a111", "a112", "a12", "a13"};
-
-}  // namespace
-
-TireParams load_tire(const std::string& path) {
-  const TomlTable t = TomlTable::load(path);
-  TireParams p;
-  p.model = t.selector("model", {"pacejka89"});
-  p.combined_slip = t.string_enum("combined_slip", {"friction_ellipse", "slip_vector"}) == "friction_ellipse"
-                        ? CombinedSlip::kFrictionEllipse
-                        : CombinedSlip::kSlipVector;
-  p.friction_scale = t.number("friction_scale", kPositive);
-  p.radius = t.number("radius_m", kPositive);
-  p.width = t.number("width_m", kPositive);
-  p.mass = t.number("mass_kg", kPositive);
-  p.spin_inertia = t.number("spin_inertia_kg_m2", kPositive);
-  p.vertical_stiffness = t.number("vertical_stiffness_N_per_m", kPositive);
-  p.vertical_damping = t.number("vertical_damping_N_s_per_m", kNonNegative);
-  p.rolling_resistance = t.number("rolling_resistance_coefficient", kNonNegative);
-  p.low_speed_blend_low = t.number("low_speed_blend_low_m_per_s", kNonNegative);
-  p.low_speed_blend_high = t.number("low_speed_blend_high_m_per_s", kPositive);
-  if (p.model == "pacejka89") {
-    // Coefficients are in the formula's native units (kN, percent, degrees); the tire model converts.
-    const TomlTable c = t.sub("pacejka89");
-    for (std::size_t i = 0; i < kLateralKeys.size(); ++i) p.pacejka.a[i] = c.number(kLateralKeys[i], kAny);
-    // Keys built with append, not "b" + to_string(i): GCC 12 at -O3 warns falsely on that (-Wrestrict, PR 105651).
-    const auto key = [](char prefix, std::size_t i) {
-      std::string k(1, prefix);
-      k.append(std::to_string(i));
-      return k;
-    };
-    for (std::size_t i = 0; i < p.pacejka.b.size(); ++i) p.pacejka.b[i] = c.number(key('b', i), kAny);
-    for (std::size_t i = 0; i < p.pacejka.c.size(); ++i) p.pacejka.c[i] = c.number(key('c', i), kAny);
-  }
-  t.finish();
-  if (!(p.low_speed_blend_high > p.low_speed_blend_low)) {
-    t.fail("low_speed_blend_high_m_per_s", "must be greater than low_speed_blend_low_m_per_s");
-  }
+  TireParams p = load_tire(resolved.string());
+  check_tire_for_a_car(p);
   return p;
 }
+
+}  // namespace
 
 CarParams load_car(const std::string& path, const std::vector<TomlOverride>& overrides) {
   const TomlTable root = TomlTable::load(path, overrides);
@@ -284,6 +279,9 @@ CarParams load_car(const std::string& path, const std::vector<TomlOverride>& ove
   const TomlTable driveline = root.sub("driveline");
   car.driveline = read_driveline(driveline);
   car.brakes = read_brakes(root.sub("brakes"));
+  const TomlTable abs_table = root.sub("abs");
+  car.abs = read_abs(abs_table);
+  car.traction_control = read_traction_control(root.sub("traction_control"));
   car.aero = read_aero(root.sub("aero"));
   car.resistance = read_resistance(root.sub("resistance"));
   root.finish();
@@ -291,6 +289,7 @@ CarParams load_car(const std::string& path, const std::vector<TomlOverride>& ove
   check_engine(engine, car.engine);
   check_clutch(clutch, car.clutch);
   check_driveline(driveline, car.driveline);
+  check_abs(abs_table, car.abs);
   // The tire files are read last, so that a problem in the car file itself is reported first.
   car.front_tire = referenced_tire(tires, "front", front_tire);
   car.rear_tire = referenced_tire(tires, "rear", rear_tire);

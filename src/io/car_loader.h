@@ -17,16 +17,13 @@
 
 #include "core/error.h"  // apex::InputError, thrown by both loaders
 #include "io/toml_reader.h"  // TomlOverride
+#include "io/tire_loader.h"  // load_tire
 #include "vehicle/car_params.h"
-#include "vehicle/tire_params.h"
 
 namespace apex {
 
 /// Loads a car and both of its tire files. A tire path is relative to the car file's directory; messages about
 /// a tire file name it as that directory joined with the relative path, lexically normalised.
 CarParams load_car(const std::string& path, const std::vector<TomlOverride>& overrides = {});
-
-/// Loads one tire file (params/tires/*.toml).
-TireParams load_tire(const std::string& path);
 
 }  // namespace apex

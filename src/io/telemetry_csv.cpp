@@ -19,7 +19,7 @@ const char* const kWheelChannels[][2] = {
     {"fz", "N"},       {"fx", "N"},         {"fy", "N"},         {"mz", "N_m"},
     {"slip_ratio", ""}, {"slip_angle", "rad"}, {"travel", "m"},  {"wheel_speed", "rad_per_s"},
     {"steer", "rad"},   {"camber", "rad"},   {"drive_torque", "N_m"}, {"brake_torque", "N_m"},
-    {"tire_blend", ""}, {"arb_force", "N"},
+    {"tire_blend", ""}, {"arb_force", "N"},      {"abs_active", ""},
 };
 
 }  // namespace
@@ -36,7 +36,8 @@ std::vector<std::string> telemetry_channels() {
       c.push_back(n);
     }
   for (const char* n : {"steer_axis_torque_fl_N_m", "steer_axis_torque_fr_N_m", "steering_wheel_torque_N_m", "engine_rpm", "engine_torque_N_m",
-                        "engine_throttle", "gear", "clutch_engagement", "clutch_torque_N_m", "throttle", "brake",
+                        "engine_throttle", "gear", "clutch_engagement", "clutch_torque_N_m", "tc_active",
+                        "tc_throttle_factor", "throttle", "brake",
                         "clutch", "handbrake", "steer_input_rad", "status"})
     c.push_back(n);
   return c;
@@ -67,11 +68,13 @@ void telemetry_values(const SimSnapshot& s, std::vector<double>& v) {
   per_wheel([](const WheelSnapshot& w) { return w.brake_torque; });
   per_wheel([](const WheelSnapshot& w) { return w.tire_blend; });
   per_wheel([](const WheelSnapshot& w) { return w.arb_force; });
+  per_wheel([](const WheelSnapshot& w) { return w.abs_active ? 1.0 : 0.0; });
   put(s.steer_axis_torque[0]); put(s.steer_axis_torque[1]);
   put(s.steering_wheel_torque);
   put(units::rad_per_s_to_rpm(s.engine_speed));
   put(s.engine_torque); put(s.engine_throttle);
   put(s.gear); put(s.clutch_engagement); put(s.clutch_torque);
+  put(s.tc_active ? 1.0 : 0.0); put(s.tc_throttle_factor);
   put(s.inputs.throttle); put(s.inputs.brake); put(s.inputs.clutch); put(s.inputs.handbrake);
   put(s.inputs.steer_angle);
   put(static_cast<double>(s.status));

@@ -18,8 +18,8 @@ struct LaunchResult {
 };
 
 /// On the drag strip: settle, full throttle in 1st to v_target [m/s], then full brakes to rest. The pedals are
-/// those of a driver who backs off at wheelspin and lock-up (DriverModel::limit_slip): no ABS or traction control
-/// is modelled in the car.
+/// those of a driver who backs off at wheelspin and lock-up (DriverModel::pedals), on top of the car's own ABS
+/// and traction control where its file enables them.
 LaunchResult run_launch_and_brake(const CarParams& car, const SimSettings& s, double v_target);
 
 struct SkidpadResult {

@@ -1,15 +1,18 @@
 #include "sim/maneuver.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <memory>
 
 #include "core/math.h"
 #include "core/units.h"
 #include "sim/demo.h"
 #include "sim/driver_model.h"
 #include "sim/watchdog.h"
+#include "vehicle/tire.h"
 
 namespace apex {
 namespace {
@@ -135,13 +138,22 @@ bool do_inputs(Runner& run, const ManeuverSpec& m) {
   return true;
 }
 
-// Full throttle from rest with a driver's feet (backs off at wheelspin; the car has no traction control).
+// A driver's feet for a straight-line run: the pedals move at a human rate, and back off at wheelspin and lock-up
+// only where the car has no traction control or ABS to do it (a road tester keeps the pedal down then).
+DriverModel feet_for(const CarParams& car) {
+  DriverModelSettings s;
+  if (car.traction_control.enabled) s.max_drive_slip = 0.0;
+  if (car.abs.enabled) s.max_brake_slip = 0.0;
+  return DriverModel({}, false, 0.0, s);
+}
+
+// Full throttle from rest in 1st, the launch clutch biting with the revs, with a driver's feet.
 bool do_acceleration(Runner& run, const ManeuverSpec& m) {
   DriverInputs in;
   in.gear = 1;
   if (!run.hold(in, 1.0)) return false;
   in.gear = kGearKeep;
-  DriverModel feet;
+  DriverModel feet = feet_for(run.sim().car());
   const double t0 = run.s().time, x0 = run.s().chassis.position.x();
   double t60 = -1, t100 = -1, t_roll = -1, t_quarter = -1, v_quarter = 0, peak = 0;
   while (t_quarter < 0 || t100 < 0 || run.s().chassis.position.x() - x0 < m.distance) {
@@ -172,7 +184,7 @@ bool do_braking(Runner& run, const ManeuverSpec& m) {
   DriverInputs in;
   in.gear = kGearNeutral;
   if (!run.hold(in, 0.2)) return false;
-  DriverModel feet;
+  DriverModel feet = feet_for(run.sim().car());
   const double t0 = run.s().time, v0 = run.s().velocity_body.x();
   const Vec2 p0 = xy(run.s());
   double peak = 0.0;
@@ -204,19 +216,33 @@ bool do_coast_down(Runner& run, const ManeuverSpec& m) {
     if (run.s().time - t0 > 600.0) { run.result().message = "still rolling after 600 s"; return false; }
   }
   const double t = run.s().time - t0;
-  // Closed form: m_eff dv/dt = -(F0 + k v^2), F0 = sum of the tires' Crr x static load, k = 0.5 rho Cd A,
-  // m_eff = m + sum(I_wheel / r^2) (the wheels' spin energy). t = m_eff / sqrt(F0 k) (atan(v0 q) - atan(v1 q)),
-  // q = sqrt(k / F0).
+  // Force balance: m_eff dv/dt = -(F_rr(v) + k v^2), F_rr the tires' rolling resistance moments over their radii
+  // at the static loads (Crr m g for '89 tires; the Magic Formula's My grows with speed), k = 0.5 rho Cd A,
+  // m_eff = m + sum(I_wheel / r^2) (the wheels' spin energy); integrated from v0 to v1 in 1 ms steps.
   const CarParams& c = run.sim().car();
   const double m_car = c.chassis.total_mass, wf = c.chassis.front_weight_fraction;
-  const double F0 = m_car * kG * (wf * c.front_tire.rolling_resistance + (1 - wf) * c.rear_tire.rolling_resistance);
   const double k = c.aero.drag == DragModel::kCombined
                        ? c.aero.drag_constant
                        : 0.5 * c.aero.air_density * c.aero.drag_coefficient * c.aero.frontal_area;
   double m_eff = m_car;
-  for (int i = 0; i < kNumWheels; ++i) m_eff += c.tire(i).spin_inertia / (c.tire(i).radius * c.tire(i).radius);
-  const double q = std::sqrt(k / F0);
-  const double t_closed = m_eff / std::sqrt(F0 * k) * (std::atan(m.initial_speed * q) - std::atan(m.final_speed * q));
+  std::array<std::unique_ptr<TireModel>, kNumWheels> tire;
+  for (int i = 0; i < kNumWheels; ++i) {
+    m_eff += c.tire(i).spin_inertia / (c.tire(i).radius * c.tire(i).radius);
+    tire[i] = make_tire_model(c.tire(i));
+  }
+  const auto rolling = [&](double v) {
+    double f = 0.0;
+    for (int i = 0; i < kNumWheels; ++i) {
+      const double fz = 0.5 * m_car * kG * (is_front(i) ? wf : 1.0 - wf);
+      f += tire[i]->rolling_resistance_moment(fz, v, 0.0) / c.tire(i).radius;
+    }
+    return f;
+  };
+  const double F0 = rolling(0.0);
+  double t_closed = 0.0;
+  for (double v = m.initial_speed; v > m.final_speed && t_closed < 3600.0; t_closed += 1e-3) {
+    v -= 1e-3 * (rolling(v) + k * v * v) / m_eff;
+  }
   run.add("coast-down time", t, "s");
   run.add("coast-down time, closed form", t_closed, "s");
   run.add("distance", (xy(run.s()) - p0).norm(), "m");

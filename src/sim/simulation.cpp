@@ -118,6 +118,8 @@ void Simulation::reset_car(const SpawnPose& pose) {
   drive_.engine.speed = car_.engine.idle_speed;
   drive_.gearbox.gear = kGearNeutral;
   tire_state_ = {};
+  abs_ = AbsState{};
+  tc_ = TractionControlState{};
   last_valid_ = pose;
   update_snapshot(DriverInputs{}, dt());
   prev_velocity_ = snap_.chassis.velocity;
@@ -174,12 +176,12 @@ void Simulation::substep(const DriverInputs& in, double h) {
   // Steering (rack + Ackermann) and brakes.
   const double mean_steer = steer_command(car_.steering, in);
   const auto steer = wheel_steer_angles(car_.steering, car_.wheelbase, car_.front.track, mean_steer);
-  std::array<double, kNumWheels> brake{};
+  std::array<double, kNumWheels> brake{}, handbrake{};
   const double pedal = clamp(in.brake, 0.0, 1.0);
   for (int i = 0; i < kNumWheels; ++i) {
     const double share = is_front(i) ? car_.brakes.front_bias : 1.0 - car_.brakes.front_bias;
     brake[i] = 0.5 * share * car_.brakes.max_torque * pedal;
-    if (!is_front(i)) brake[i] += car_.brakes.handbrake_torque * clamp(in.handbrake, 0.0, 1.0);
+    if (!is_front(i)) handbrake[i] = car_.brakes.handbrake_torque * clamp(in.handbrake, 0.0, 1.0);
   }
 
   // Contacts: tire radial springs as contact softness.
@@ -212,15 +214,17 @@ void Simulation::substep(const DriverInputs& in, double h) {
     k.surface_friction = surf.friction;
     k.corner_mass = k.fz / g0;
     k.dt = h;
+    set_relaxation(*tire_model_[i], k);
     // The tire sees the absolute spin: the driveline's relative spin plus the chassis rotation about the axle.
     pitch_spin[i] = ch.angular_velocity.dot(wk[i].spin_axis);
     WheelSpinInput& s = spin_in[i];
     s.inertia = tp.spin_inertia;
     s.radius = tp.radius;
+    // Rolling resistance: the tire model's moment (Crr Fz R for '89, the .tir's speed-dependent My for MF).
     const double rr = car_.resistance.rolling == RollingModel::kLoad
-                          ? tp.rolling_resistance * surf.rolling_resistance * k.fz * tp.radius
+                          ? surf.rolling_resistance * tire_model_[i]->rolling_resistance_moment(k.fz, k.vx, k.camber)
                           : 0.0;
-    s.friction_torque = brake[i] + rr;
+    s.friction_torque = rr;  // + the brakes, after the ABS below
     s.viscous = car_.resistance.rolling == RollingModel::kLinear
                     ? 0.25 * car_.resistance.linear_coefficient * tp.radius * tp.radius
                     : 0.0;
@@ -230,7 +234,34 @@ void Simulation::substep(const DriverInputs& in, double h) {
     s.fx = [model, state, k, ps](double w) { return tire_patch_fx(*model, state, k, w + ps); };
   }
 
-  driveline_step(car_, drive_, in, spin_in, h);
+  // Driver aids (vehicle/driver_aids.h) on the kinematic slip at the start of the substep (wheel speed against the
+  // true ground speed; the ABS's floor is its own minimum speed, below which it stands aside anyway): ABS scales
+  // each wheel's pedal brake torque (the handbrake bypasses it, as in the car), traction control the throttle the
+  // driveline sees. The snapshot keeps the driver's own inputs.
+  AbsInputs abs_in;
+  abs_in.speed = std::fabs(ch.velocity.dot(ch.orientation * Vec3::UnitX()));
+  abs_in.pedal = pedal > 0.0;
+  double drive_slip = -1e300;
+  const double drive_sign = drive_.gearbox.gear < 0 ? -1.0 : 1.0;  // wheelspin in reverse is negative slip
+  for (int i = 0; i < kNumWheels; ++i) {
+    const double v_roll = (drive_.wheel_speed[i] + pitch_spin[i]) * car_.tire(i).radius;
+    abs_in.slip[i] = aid_slip_ratio(v_roll, pk[i].vx, std::max(car_.abs.min_speed, 0.1));
+    if (is_driven(car_.driveline.layout, i)) {
+      const double tc_slip = aid_slip_ratio(v_roll, pk[i].vx, car_.traction_control.min_reference_speed);
+      drive_slip = std::max(drive_slip, drive_sign * tc_slip);
+    }
+  }
+  const std::array<double, kNumWheels> modulator = abs_step(car_.abs, abs_, abs_in, h);
+  for (int i = 0; i < kNumWheels; ++i) {
+    brake[i] = brake[i] * modulator[i] + handbrake[i];
+    spin_in[i].friction_torque += brake[i];
+  }
+  DriverInputs aided = in;
+  if (car_.traction_control.enabled) {
+    aided.throttle *= traction_control_step(car_.traction_control, tc_, drive_slip, in.throttle > 0.0, h);
+  }
+
+  driveline_step(car_, drive_, aided, spin_in, h);
 
   // Tire forces at the final spin, applied at the contact patch; commit the tire states.
   for (int i = 0; i < kNumWheels; ++i) {
@@ -240,8 +271,15 @@ void Simulation::substep(const DriverInputs& in, double h) {
     tire_state_[i] = out.next;
     if (cp.contacts > 0 && pk[i].fz > 0.0) {
       W.add_wheel_force(i, out.f.fx * tx[i] + out.f.fy * ty[i], cp.point);
-      W.add_wheel_torque(i, out.f.mz * cp.normal);
+      W.add_wheel_torque(i, out.f.mz * cp.normal + out.f.mx * tx[i]);
     }
+    // Gyroscopic moment of the spinning wheel. The ODE wheel bodies do not spin (the driveline integrates the
+    // spin), so the precession torque of the spin's angular momentum L = I w a is applied here: turning the axle
+    // a at the wheel body's rate Omega takes dL/dt = Omega x L from the car, whose reaction L x Omega acts on the
+    // wheel (in a turn it rolls the car outward; about 26 N m a wheel at 130 km/h and 0.2 rad/s).
+    const Vec3 L = car_.tire(i).spin_inertia * (drive_.wheel_speed[i] + pitch_spin[i]) * wk[i].spin_axis;
+    ws.gyro_torque = L.cross(wk[i].body.angular_velocity);
+    W.add_wheel_torque(i, ws.gyro_torque);
     ws.fz = pk[i].fz;
     ws.force = out.f;
     ws.slip_ratio = out.slip_ratio;
@@ -324,7 +362,10 @@ void Simulation::update_snapshot(const DriverInputs& in, double dt) {
     ws.steer = w.steer_angle;
     ws.spin = drive_.wheel_speed[i];
     ws.travel = w.travel;
+    ws.abs_active = abs_.channel[i].active;
   }
+  snap_.tc_active = tc_.active;
+  snap_.tc_throttle_factor = tc_.throttle_factor;
   snap_.steer_axis_torque = {W.steer_axis_torque(kFrontLeft), W.steer_axis_torque(kFrontRight)};
   snap_.steering_wheel_torque = kingpin_torque(snap_.wheels[kFrontLeft].force, snap_.wheels[kFrontRight].force,
                                                car_.steering.mechanical_trail) /
@@ -345,7 +386,23 @@ uint64_t Simulation::state_hash() const {
   h.add(drive_.wheel_speed);
   h.add(drive_.engine.speed);
   h.add(static_cast<double>(drive_.gearbox.gear));
-  for (const TireState& t : tire_state_) { h.add(t.bristle_x); h.add(t.bristle_y); }
+  for (const TireState& t : tire_state_) {
+    h.add(t.bristle_x); h.add(t.bristle_y); h.add(t.slip_angle);
+  }
+  h.add(abs_.clock);
+  h.add(abs_.holding ? 1.0 : 0.0);
+  for (const AbsChannelState& c : abs_.channel) {
+    h.add(c.modulator);
+    h.add(static_cast<double>(c.phase));
+    h.add(c.lock_level);
+    h.add(c.last_slip);
+    h.add(c.active ? 1.0 : 0.0);
+  }
+  h.add(tc_.clock);
+  h.add(tc_.throttle_factor);
+  h.add(tc_.rate);
+  h.add(tc_.last_slip);
+  h.add(tc_.holding ? 1.0 : 0.0);
   return h.value();
 }
 

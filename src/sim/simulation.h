@@ -14,6 +14,7 @@
 #include "track/ground_query.h"
 #include "vehicle/car_params.h"
 #include "vehicle/driveline.h"
+#include "vehicle/driver_aids.h"
 #include "vehicle/tire.h"
 
 namespace apex {
@@ -36,8 +37,10 @@ struct WheelSnapshot {
   double camber = 0.0;        ///< [rad] outward
   double tire_blend = 1.0;    ///< [-] 0 = standstill (bristle) model, 1 = slip model
   double drive_torque = 0.0;  ///< [N m]
-  double brake_torque = 0.0;  ///< [N m] capacity applied this step
+  double brake_torque = 0.0;  ///< [N m] capacity applied this step (after the ABS modulator)
+  bool abs_active = false;    ///< the ABS channel of this wheel is regulating (vehicle/driver_aids.h)
   double arb_force = 0.0;     ///< [N] anti-roll-bar force on this wheel, positive pushes the wheel down
+  Vec3 gyro_torque{0, 0, 0};  ///< [N m] world: the spinning wheel's gyroscopic moment on the car (L x Omega)
   int surface = 0;
   bool contact = false;
 };
@@ -71,6 +74,8 @@ struct SimSnapshot {
   double clutch_engagement = 0.0;   ///< [-]
   double clutch_torque = 0.0;       ///< [N m]
   bool clutch_locked = false;       ///< engine and gearbox turned together in the last step (no clutch slip)
+  bool tc_active = false;           ///< traction control is holding the throttle back
+  double tc_throttle_factor = 1.0;  ///< [-] what traction control multiplies the driver's throttle by
   DriverInputs inputs;
   uint32_t status = kStepOk;
 };
@@ -107,7 +112,9 @@ class Simulation {
   const SimSettings& settings() const { return settings_; }
   double dt() const { return 1.0 / settings_.rate_hz; }
   const DrivelineState& driveline() const { return drive_; }
-  /// 64-bit hash of every body's state and the driveline state, bit-exact.
+  const AbsState& abs_state() const { return abs_; }
+  const TractionControlState& traction_control_state() const { return tc_; }
+  /// 64-bit hash of every body's state, the driveline state and the ABS and traction-control states, bit-exact.
   uint64_t state_hash() const;
   PhysicsWorld& physics() { return *world_; }
   const PhysicsWorld& physics() const { return *world_; }
@@ -131,6 +138,8 @@ class Simulation {
   std::array<TireState, kNumWheels> tire_state_{};
   std::array<double, kNumWheels> sag_{}, sprung_corner_mass_{};
   DrivelineState drive_;
+  AbsState abs_;
+  TractionControlState tc_;
   SimSnapshot snap_;
   Vec3 prev_velocity_{0, 0, 0};
   ChassisBuild chassis_build_;

@@ -71,13 +71,22 @@ LoadParts WeightTransfer::simulated(const SimSnapshot& s) const {
   return p;
 }
 
-LoadParts WeightTransfer::closed_form(double ax, double ay, double vx) const {
+double WeightTransfer::wheel_roll_moment(const SimSnapshot& s) {
+  const Vec3 fwd = s.chassis.orientation * Vec3::UnitX();
+  double m = 0.0;
+  for (const WheelSnapshot& w : s.wheels) m += w.force.mx + w.gyro_torque.dot(fwd);
+  return m;
+}
+
+LoadParts WeightTransfer::closed_form(double ax, double ay, double vx, double wheel_roll_moment) const {
   LoadParts p{};
   const double m = car_.chassis.total_mass, L = car_.wheelbase;
   double K = 0.0;
   for (const AxleSuspensionParams* a : {&car_.front, &car_.rear})
     K += 0.5 * a->spring_rate * a->track * a->track + a->anti_roll_rate;
-  const double M = m_s_ * h_s_ * ay;
+  // Roll moment about the ground: the sprung mass's d'Alembert moment plus the wheels' own (a moment about +x
+  // lifts the left side, so it adds to the transfer onto the right wheels as ay > 0 does).
+  const double M = m_s_ * h_s_ * ay + wheel_roll_moment;
   for (int i = 0; i < kNumWheels; ++i) {
     const AxleSuspensionParams& a = car_.axle(i);
     const bool front = i < 2, left = i % 2 == 0;
@@ -96,7 +105,9 @@ LoadParts WeightTransfer::closed_form(double ax, double ay, double vx) const {
 }
 
 void WeightTransferRecorder::record(const SimSnapshot& s) {
-  samples_.push_back({s.time, s.accel_body.x(), s.accel_body.y(), s.velocity_body.x(), wt_.simulated(s)});
+  samples_.push_back(
+      {s.time, s.accel_body.x(), s.accel_body.y(), s.velocity_body.x(), WeightTransfer::wheel_roll_moment(s),
+       wt_.simulated(s)});
 }
 
 WeightTransferRecorder::Window WeightTransferRecorder::peak_window() const {
@@ -117,12 +128,12 @@ WeightTransferRecorder::Window WeightTransferRecorder::peak_window() const {
   const size_t b = best_end + 1 - n;
   for (size_t i = b; i <= best_end; ++i) {
     const Sample& s = samples_[i];
-    w.ax += s.ax / n; w.ay += s.ay / n; w.vx += s.vx / n;
+    w.ax += s.ax / n; w.ay += s.ay / n; w.vx += s.vx / n; w.wheel_roll_moment += s.wheel_moment / n;
     for (int k = 0; k < kNumWheels; ++k) w.simulated[k] += s.parts[k] * (1.0 / n);
   }
   w.t0 = samples_[b].t;
   w.t1 = samples_[best_end].t;
-  w.closed = wt_.closed_form(w.ax, w.ay, w.vx);
+  w.closed = wt_.closed_form(w.ax, w.ay, w.vx, w.wheel_roll_moment);
   w.ok = true;
   return w;
 }

@@ -13,6 +13,9 @@
 //   M = m_s h_s ay about the ground (the Hinge-2 wheel slides along its strut and stays in the body's plane, so
 //   the roll centre is at the ground), roll stiffness K_s,a = k_a t_a^2 / 2, K = sum of all;
 //   geometric = 2 m_u r ay / t_a (each unsprung mass's own transfer).
+//   The wheels' own roll moments on the car, measured in the snapshot, join M: the tires' overturning couples Mx
+//   (a Magic Formula tire's load centre moves sideways with Fy and camber) and the spinning wheels' gyroscopic
+//   moments; both reach the body through the joints and are shared by roll stiffness like the inertial moment.
 #pragma once
 #include <array>
 #include <vector>
@@ -42,8 +45,11 @@ class WeightTransfer {
  public:
   explicit WeightTransfer(const CarParams& car);
   LoadParts simulated(const SimSnapshot& s) const;
-  /// Steady state at vehicle-frame accelerations ax, ay [m/s^2] and forward speed vx [m/s].
-  LoadParts closed_form(double ax, double ay, double vx) const;
+  /// Steady state at vehicle-frame accelerations ax, ay [m/s^2] and forward speed vx [m/s], with the wheels' roll
+  /// moments wheel_roll_moment [N m] about the car's forward axis (tire Mx + gyroscopic; 0 for a point contact).
+  LoadParts closed_form(double ax, double ay, double vx, double wheel_roll_moment = 0.0) const;
+  /// The wheels' roll moments of a snapshot [N m] about the car's forward axis: sum of tire Mx and gyroscopic.
+  static double wheel_roll_moment(const SimSnapshot& s);
   double cg_height() const { return h_; }  ///< [m] whole car, wheels included
 
  private:
@@ -62,6 +68,7 @@ class WeightTransferRecorder {
   struct Window {
     bool ok = false;
     double t0 = 0, t1 = 0, ax = 0, ay = 0, vx = 0;  ///< [s], [m/s^2], [m/s] means over the window
+    double wheel_roll_moment = 0;                    ///< [N m] mean over the window
     LoadParts simulated{}, closed{};
   };
   /// The 0.5 s window with the largest mean |a| (ax, ay combined).
@@ -70,7 +77,7 @@ class WeightTransferRecorder {
 
  private:
   struct Sample {
-    double t, ax, ay, vx;
+    double t, ax, ay, vx, wheel_moment;
     LoadParts parts;
   };
   WeightTransfer wt_;

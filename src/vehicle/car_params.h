@@ -95,6 +95,32 @@ struct BrakeParams {
   double handbrake_torque = 0.0;  ///< [N m] per rear wheel
 };
 
+/// Four-channel ABS: a brake-pressure modulator per wheel, decided from the wheel's slip ratio at a fixed control
+/// period (vehicle/driver_aids.h). Slip thresholds are magnitudes of the (negative) braking slip ratio.
+struct AbsParams {
+  bool enabled = false;
+  double release_slip = 0.0;      ///< [-] the channel dumps pressure when slip ratio < -release_slip,
+  double reapply_slip = 0.0;      ///< [-] builds it when slip ratio > -reapply_slip (< release_slip), holds between
+  double release_rate = 0.0;      ///< [1/s] modulator fall rate while dumping (1/rate: full to zero)
+  double apply_rate = 0.0;        ///< [1/s] fast rise rate while building, up to rebuild_fraction x lock level,
+  double rebuild_fraction = 1.0;  ///< [-] the lock level being the modulator when the wheel last began to lock
+  double probe_rate = 0.0;        ///< [1/s] slow rise rate above that (stepped build-up) towards full pressure
+  double control_period = 0.0;    ///< [s] the controller decides at multiples of this, whatever the sim step
+  double min_speed = 0.0;         ///< [m/s] below this car speed the driver's brake acts directly
+};
+
+/// Traction control by engine throttle: the throttle is scaled down while the driven wheels spin beyond a target
+/// slip ratio (vehicle/driver_aids.h).
+struct TractionControlParams {
+  bool enabled = false;
+  double slip_target = 0.0;          ///< [-] driven-wheel slip ratio the controller holds the wheels at
+  double slip_band = 0.0;            ///< [-] slip error at which the throttle moves at its full rate
+  double cut_rate = 0.0;             ///< [1/s] throttle-factor fall rate at slip_target + slip_band and above
+  double restore_rate = 0.0;         ///< [1/s] throttle-factor rise rate at slip_target - slip_band and below
+  double control_period = 0.0;       ///< [s] decision period, whatever the sim step
+  double min_reference_speed = 0.0;  ///< [m/s] slip = (v_roll - vx) / max(|vx|, this): sees wheelspin at rest
+};
+
 enum class DragModel { kCoefficient, kCombined };
 enum class RollingModel { kLinear, kLoad };
 
@@ -125,6 +151,8 @@ struct CarParams {
   ClutchParams clutch;
   DrivelineParams driveline;
   BrakeParams brakes;
+  AbsParams abs;
+  TractionControlParams traction_control;
   AeroParams aero;
   ResistanceParams resistance;
 

@@ -1,7 +1,7 @@
 // Engine, clutch, gearbox, differential and wheel spin integrated together, implicitly in the tire force.
 //
 // Why implicit: the wheel-spin equation I dw/dt = T - R Fx(kappa(w)) is stiff (dFx/dw = R C_kappa / |V|); explicit
-// Euler diverges below ~190 km/h at 60 Hz with the report's tire (shared/reference/low-speed-stability.md).
+// Euler diverges below ~190 km/h at 60 Hz with the report's tire (docs/tires.md, "Low speed").
 // Each wheel is solved with backward Euler (a bracketed Newton on the tire curve), brake + rolling resistance
 // treated as Coulomb friction that can hold the wheel at rest exactly. The clutch torque is the one that would
 // lock engine and carrier at the end of the step, clamped to the capacity (slip otherwise), found as the root of

@@ -46,8 +46,12 @@ double fy(const Pacejka89Coefficients& p, double Fz, double alpha, double gamma)
   const double BCD = a[3] * std::sin(2.0 * std::atan(Fz / a[4])) * (1.0 - a[5] * std::fabs(gamma));
   const double E = a[6] * Fz + a[7];
   const double Sh = a[8] * gamma + a[9] * Fz + a[10];
-  const double Sv = a[11] * Fz * Fz * gamma + a[12] * Fz * gamma + a[13] * Fz + a[14];
-  return magic(C, D, BCD, E, Sh, Sv, alpha);
+  return magic(C, D, BCD, E, Sh, fy_vertical_shift(p, Fz, gamma), alpha);
+}
+
+double fy_vertical_shift(const Pacejka89Coefficients& p, double Fz, double gamma) {
+  const auto& a = p.a;
+  return a[11] * Fz * Fz * gamma + a[12] * Fz * gamma + a[13] * Fz + a[14];
 }
 
 double mz(const Pacejka89Coefficients& p, double Fz, double alpha, double gamma) {

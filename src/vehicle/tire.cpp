@@ -18,6 +18,7 @@ using units::rad_to_deg;
 // (right-side) tire sees -alpha and returns the opposite lateral outputs: Fy_R(alpha) = -Fy_L(-alpha).
 class Pacejka89Tire final : public TireModel {
  public:
+  using TireModel::forces;
   explicit Pacejka89Tire(const TireParams& p) : TireModel(p) {
     // Peak slips depend on load only (camber moves the lateral peak by a few percent; ignored for normalising).
     for (int i = 0; i < kTable; ++i) {
@@ -27,11 +28,11 @@ class Pacejka89Tire final : public TireModel {
     }
   }
 
-  TireForces forces(double fz, double kappa, double alpha, double camber, bool mirrored) const override {
-    return compute(fz, kappa, alpha, camber, mirrored, true);
+  TireForces forces(const TireSlip& s) const override {
+    return compute(s.fz, s.slip_ratio, s.slip_angle, s.camber, s.mirrored, true);
   }
-  double longitudinal_force(double fz, double kappa, double alpha, double camber, bool mirrored) const override {
-    return compute(fz, kappa, alpha, camber, mirrored, false).fx;
+  double longitudinal_force(const TireSlip& s) const override {
+    return compute(s.fz, s.slip_ratio, s.slip_angle, s.camber, s.mirrored, false).fx;
   }
 
   // D of the magic formula: Fz (b1 Fz + b2), Fz (a1 Fz + a2), in N for Fz in kN.
@@ -49,6 +50,10 @@ class Pacejka89Tire final : public TireModel {
     const double h = 1e-4;
     return (forces(fz, h, 0.0, 0.0, false).fx - forces(fz, -h, 0.0, 0.0, false).fx) / (2.0 * h);
   }
+  // The load form F = Crr Fz at the patch, as a moment about the axle.
+  double rolling_resistance_moment(double fz, double, double) const override {
+    return params_.rolling_resistance * std::max(fz, 0.0) * params_.radius;
+  }
 
  private:
   // The combined-slip model; with_mz = false skips the aligning moment (Fx and Fy are the same either way).
@@ -62,16 +67,19 @@ class Pacejka89Tire final : public TireModel {
     auto fx0 = [&](double k) { return scale * pacejka89::fx(P, fz_kN, 100.0 * k); };
     auto fy0 = [&](double a) { return -s * scale * pacejka89::fy(P, fz_kN, rad_to_deg(s * a), gamma_deg); };
     auto mz0 = [&](double a) { return -s * scale * pacejka89::mz(P, fz_kN, rad_to_deg(s * a), gamma_deg); };
+    // The lateral vertical shift (camber thrust, conicity) in ISO signs: not bounded by the peak D.
+    const double sv = -s * scale * pacejka89::fy_vertical_shift(P, fz_kN, gamma_deg);
     const double dx = peak_fx(fz), dy = peak_fy(fz);
 
     TireForces f;
+    double wy = 1.0;  // the share of the pure lateral curve the combined model uses (its Sv is scaled alike)
     if (params_.combined_slip == CombinedSlip::kFrictionEllipse) {
       // The report's (Racer's): longitudinal first, lateral gets what the ellipse leaves.
       f.fx = fx0(kappa);
       const double u = clamp(f.fx / dx, -1.0, 1.0);
-      const double w = std::sqrt(1.0 - u * u);
-      f.fy = fy0(alpha) * w;
-      if (with_mz) f.mz = mz0(alpha) * w;
+      wy = std::sqrt(1.0 - u * u);
+      f.fy = fy0(alpha) * wy;
+      if (with_mz) f.mz = mz0(alpha) * wy;
     } else {
       // Normalised slip vector: each slip divided by its peak slip; the pure curves are evaluated at the combined
       // slip magnitude and shared out along the slip direction, so neither direction is favoured.
@@ -81,16 +89,23 @@ class Pacejka89Tire final : public TireModel {
       if (rho < 1e-9) {
         f = {fx0(kappa), fy0(alpha), with_mz ? mz0(alpha) : 0.0};
       } else {
-        const double wx = std::fabs(sx) / rho, wy = std::fabs(sy) / rho;
+        const double wx = std::fabs(sx) / rho;
+        wy = std::fabs(sy) / rho;
         f.fx = wx * fx0(std::copysign(rho * kp, kappa));
         const double a_eq = std::copysign(rho * ap, alpha);
         f.fy = wy * fy0(a_eq);
         if (with_mz) f.mz = wy * mz0(a_eq);
       }
     }
-    // Offsets (Sv) can push a raw value past the peak; keep the resultant inside the friction ellipse.
-    const double e = std::hypot(f.fx / dx, f.fy / dy);
-    if (e > 1.0) { f.fx /= e; f.fy /= e; f.mz /= e; }
+    // In combined slip the two forces can together exceed the friction ellipse; keep the offset-free part inside
+    // it. The pure curves are never clamped (each part is at most its D) and equal the formula, camber included.
+    const double fy_core = f.fy - wy * sv;
+    const double e = std::hypot(f.fx / dx, fy_core / dy);
+    if (e > 1.0) {
+      f.fx /= e;
+      f.fy = fy_core / e + wy * sv;
+      f.mz /= e;
+    }
     return f;
   }
 
@@ -104,13 +119,59 @@ class Pacejka89Tire final : public TireModel {
   std::array<double, kTable> peak_kappa_{}, peak_alpha_{};
 };
 
+// The Magic Formula (vehicle/magic_formula.h) in the patch frame. The file's coefficients describe a tyre of its
+// TYRESIDE in ISO-W; apex's frame is ISO-W of a left tyre, with camber outward. A mounting on the other side than
+// the file's is mirrored: slip angle in and Fy, Mz, Mx out change sign. Outward camber is an ISO-W inclination of
+// -camber for a left tyre and, mirrored, for a right one: the file always sees -camber for a left-side file and
+// +camber for a right-side one.
+class MagicFormulaTire final : public TireModel {
+ public:
+  using TireModel::forces;
+  explicit MagicFormulaTire(const TireParams& p)
+      : TireModel(p), pure_only_(p.mf.RBX1 == 0.0 || p.mf.RBY1 == 0.0) {}
+
+  TireForces forces(const TireSlip& s) const override {
+    const double m = mirror(s) ? -1.0 : 1.0;
+    const MfOutput o = magic_formula(params_.mf, input(s, m));
+    TireForces f{o.fx, m * o.fy, m * o.mz, m * o.mx, o.my};
+    if (pure_only_) {
+      // A file without combined-slip coefficients does not couple Fx and Fy: keep the resultant inside the
+      // ellipse of the pure peaks instead (the '89 tire's rule; tir_reader notes it).
+      const double e = std::hypot(f.fx / peak_fx(s.fz), f.fy / peak_fy(s.fz));
+      if (e > 1.0) { f.fx /= e; f.fy /= e; f.mz /= e; }
+    }
+    return f;
+  }
+  double longitudinal_force(const TireSlip& s) const override {
+    if (pure_only_) return forces(s).fx;
+    return magic_formula(params_.mf, input(s, mirror(s) ? -1.0 : 1.0), MfOutputs::kFxOnly).fx;
+  }
+  double peak_fx(double fz) const override { return std::max(std::fabs(mf_peak_mu_x(params_.mf, fz)) * fz, 1e-6); }
+  double peak_fy(double fz) const override { return std::max(std::fabs(mf_peak_mu_y(params_.mf, fz)) * fz, 1e-6); }
+  double slip_stiffness(double fz) const override { return mf_slip_stiffness(params_.mf, fz); }
+  double rolling_resistance_moment(double fz, double vx, double camber) const override {
+    return std::fabs(mf_rolling_moment(params_.mf, fz, vx, camber_in_file(camber)));
+  }
+  double relaxation_length_x(double fz) const override { return mf_relaxation_length_x(params_.mf, fz); }
+  double relaxation_length_y(double fz) const override { return mf_relaxation_length_y(params_.mf, fz); }
+
+ private:
+  bool mirror(const TireSlip& s) const { return s.mirrored != params_.mf.right_side; }
+  double camber_in_file(double camber) const { return params_.mf.right_side ? camber : -camber; }
+  MfInput input(const TireSlip& s, double m) const {
+    return {s.fz, s.slip_ratio, m * s.slip_angle, camber_in_file(s.camber), s.vx};
+  }
+  bool pure_only_;
+};
+
 }  // namespace
 
 std::unique_ptr<TireModel> make_tire_model(const TireParams& params) {
-  return std::make_unique<Pacejka89Tire>(params);  // the loader admits only "pacejka89"
+  if (params.model == TireModelKind::kMagicFormula) return std::make_unique<MagicFormulaTire>(params);
+  return std::make_unique<Pacejka89Tire>(params);
 }
 
-// Low-speed treatment (shared/reference/low-speed-stability.md). Three parts:
+// Low-speed treatment (docs/tires.md, "Low speed"). Three parts:
 //  1. Slip denominators floored at blend_low, slip ratio clamped to +-10: no 1/V singularity.
 //  2. Below blend_low the patch force comes from a damped bristle anchored to the road (cure 4): deflection
 //     delta integrates the patch sliding velocity, F = -k delta - c v, limited by the friction ellipse (then the
@@ -132,31 +193,40 @@ TireOutput patch_forces(const TireModel& model, const TireState& state, const Pa
   const double v_roll = omega * p.radius;
   const double floor_v = std::max(p.low_speed_blend_low, 0.1);
   const double v_ref = std::max(std::fabs(k.vx), floor_v);
-  out.slip_ratio = clamp((v_roll - k.vx) / v_ref, -10.0, 10.0);
-  out.slip_angle = std::atan2(k.vy, v_ref);
+  const double slip_ratio_ss = clamp((v_roll - k.vx) / v_ref, -10.0, 10.0);
+  const double slip_angle_ss = std::atan2(k.vy, v_ref);
+  const double speed = std::max(std::hypot(k.vx, k.vy), std::fabs(v_roll));
+  const double w = smoothstep(p.low_speed_blend_low, p.low_speed_blend_high, speed);
+  out.blend = w;
+  // Transient slip: the relaxed slip angle follows the kinematic one over the lateral relaxation length (exact for
+  // a slip held over the step, so the lag is the tire's whatever the step). Not in the bristle range, where the
+  // anchor model is the transient model. The longitudinal slip is not relaxed: the wheel spin is solved implicitly
+  // with the tire, and a first-order lag of the slip ratio without the carcass's damping adds a lightly damped
+  // wheel-tire mode (about 16-28 Hz, damping ratio 0.1 at speed; docs/tires.md, "Transient slip").
+  const double ry = w * k.relax_y;
+  out.slip_ratio = slip_ratio_ss;
+  out.slip_angle = (1.0 - ry) * slip_angle_ss + ry * state.slip_angle;
 
   if (k.fz <= 0.0 || k.dt <= 0.0) {
     out.next = {};
     return out;
   }
+  out.next.slip_angle = out.slip_angle;
   const double mu = k.surface_friction;
   const double m = std::max(k.corner_mass, 1.0);
+  const TireSlip slip{k.fz, out.slip_ratio, out.slip_angle, k.camber, k.mirrored, k.vx};
   TireForces ss;
   if (full) {
-    ss = model.forces(k.fz, out.slip_ratio, out.slip_angle, k.camber, k.mirrored);
-    ss.fx *= mu; ss.fy *= mu; ss.mz *= mu;
+    ss = model.forces(slip);
+    ss.fx *= mu; ss.fy *= mu; ss.mz *= mu; ss.mx *= mu;
     const double fy_cap = 0.5 * m * std::fabs(k.vy) / k.dt;
     if (std::fabs(ss.fy) > fy_cap) {
       const double r = fy_cap / std::fabs(ss.fy);
       ss.fy *= r; ss.mz *= r;
     }
   } else {
-    ss.fx = mu * model.longitudinal_force(k.fz, out.slip_ratio, out.slip_angle, k.camber, k.mirrored);
+    ss.fx = mu * model.longitudinal_force(slip);
   }
-
-  const double speed = std::max(std::hypot(k.vx, k.vy), std::fabs(v_roll));
-  const double w = smoothstep(p.low_speed_blend_low, p.low_speed_blend_high, speed);
-  out.blend = w;
 
   // Bristle: patch sliding velocity relative to the road, deflection after this step.
   const double vpx = k.vx - v_roll, vpy = k.vy;
@@ -178,12 +248,20 @@ TireOutput patch_forces(const TireModel& model, const TireState& state, const Pa
   out.f.fx = w * ss.fx + (1.0 - w) * bx;
   out.f.fy = w * ss.fy + (1.0 - w) * by;
   out.f.mz = w * ss.mz;
+  out.f.mx = w * ss.mx;
+  out.f.my = ss.my;
   out.next.bristle_x = (1.0 - w) * dx;  // the anchor is released as the steady-state model takes over
   out.next.bristle_y = (1.0 - w) * dy;
   return out;
 }
 
 }  // namespace
+
+void set_relaxation(const TireModel& model, PatchKinematics& k) {
+  const double sy = model.relaxation_length_y(k.fz);
+  const double travel = std::fabs(k.vx) * k.dt;  // [m] rolled this step
+  k.relax_y = sy > 0.0 ? std::exp(-travel / sy) : 0.0;
+}
 
 TireOutput tire_patch_forces(const TireModel& model, const TireState& state, const PatchKinematics& k,
                              double omega) {

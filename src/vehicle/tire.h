@@ -1,6 +1,12 @@
-// The vehicle tire: a steady-state force model behind one interface (Pacejka '89 today), mapped to ISO 8855
-// signs, mirrored for right-side tires, combined slip, friction scale, and the low-speed treatment that lets a car
-// stand, start and stop at any step size. Pure math: tested on a single-tire rig with no ODE.
+// The vehicle tire: a steady-state force model behind one interface (Pacejka '89 for the report's car, the Magic
+// Formula from a .tir file), in apex's patch frame, mirrored for right-side tires, with transient slip (relaxation
+// lengths) and the low-speed treatment that lets a car stand, start and stop at any step size. Pure math: tested
+// on a single-tire rig with no ODE.
+//
+// The patch frame is ISO 8855's at the contact patch: x forward along the wheel plane, y left, z along the ground
+// normal; slip angle atan(vy / |vx|) > 0 when the patch slides left (then Fy < 0 on a normal tire); camber is
+// positive with the top of the wheel leaning outward, away from the car. For a left tire this is the .tir's ISO-W
+// frame exactly; the Magic Formula model converts camber and mirrors a right-side mounting once, in tire.cpp.
 #pragma once
 #include <array>
 #include <memory>
@@ -13,26 +19,41 @@ struct TireForces {
   double fx = 0.0;  ///< [N] longitudinal, positive forward (tire frame)
   double fy = 0.0;  ///< [N] lateral, positive left
   double mz = 0.0;  ///< [N m] aligning moment, positive counter-clockwise seen from above
+  double mx = 0.0;  ///< [N m] overturning moment about the patch x axis (Magic Formula only)
+  double my = 0.0;  ///< [N m] rolling resistance moment about the spin axis, negative opposing forward rolling
+};
+
+/// The operating point of one tire.
+struct TireSlip {
+  double fz = 0.0;          ///< [N] normal load (>= 0)
+  double slip_ratio = 0.0;  ///< [-]
+  double slip_angle = 0.0;  ///< [rad] positive when the patch slides left
+  double camber = 0.0;      ///< [rad] outward
+  bool mirrored = false;    ///< mounted on the right side of the car
+  double vx = 0.0;          ///< [m/s] forward speed of the wheel centre (speed-dependent terms)
 };
 
 /// Steady-state force model of one tire (the run-time selectable part, `model = "..."` in the tire file).
 class TireModel {
  public:
   virtual ~TireModel() = default;
-  /// Combined-slip steady-state forces in ISO signs. fz [N] >= 0; slip_ratio [-]; slip_angle [rad] (positive when
-  /// the patch slides left); camber [rad] outward; mirrored: mount on the right side (lateral inputs and outputs
-  /// mirrored, so that left and right tires of a car cancel their ply-steer and conicity).
-  virtual TireForces forces(double fz, double slip_ratio, double slip_angle, double camber, bool mirrored) const = 0;
-  /// forces().fx alone (the aligning moment is skipped): what the implicit wheel-spin solve evaluates many times.
-  virtual double longitudinal_force(double fz, double slip_ratio, double slip_angle, double camber,
-                                    bool mirrored) const {
-    return forces(fz, slip_ratio, slip_angle, camber, mirrored).fx;
+  /// Combined-slip steady-state forces in the patch frame.
+  virtual TireForces forces(const TireSlip& s) const = 0;
+  TireForces forces(double fz, double slip_ratio, double slip_angle, double camber, bool mirrored) const {
+    return forces(TireSlip{fz, slip_ratio, slip_angle, camber, mirrored, 0.0});
   }
-  /// Peak longitudinal and lateral force [N] at a load (friction scale included): the friction ellipse's axes.
+  /// forces().fx alone: what the implicit wheel-spin solve evaluates many times.
+  virtual double longitudinal_force(const TireSlip& s) const { return forces(s).fx; }
+  /// Peak longitudinal and lateral force [N] at a load (scales included): the friction ellipse's axes.
   virtual double peak_fx(double fz) const = 0;
   virtual double peak_fy(double fz) const = 0;
   /// Longitudinal slip stiffness dFx/dkappa at zero slip [N per unit slip], for diagnostics and step sizing.
   virtual double slip_stiffness(double fz) const = 0;
+  /// Rolling resistance moment [N m] >= 0 that opposes the spin at load fz [N], speed vx [m/s], camber [rad].
+  virtual double rolling_resistance_moment(double fz, double vx, double camber) const = 0;
+  /// Relaxation lengths [m] of the longitudinal and lateral slip at a load; 0 = steady state (no lag).
+  virtual double relaxation_length_x(double /*fz*/) const { return 0.0; }
+  virtual double relaxation_length_y(double /*fz*/) const { return 0.0; }
   const TireParams& params() const { return params_; }
 
  protected:
@@ -43,10 +64,12 @@ class TireModel {
 /// Builds the model named by params.model; the loader has validated the name.
 std::unique_ptr<TireModel> make_tire_model(const TireParams& params);
 
-/// Per-tire state carried between steps: the bristle (anchor) deflection of the low-speed model.
+/// Per-tire state carried between steps: the bristle (anchor) deflection of the low-speed model and the relaxed
+/// (transient) slip angle.
 struct TireState {
   double bristle_x = 0.0;  ///< [m] patch displacement from its anchor, tire frame x
   double bristle_y = 0.0;  ///< [m] tire frame y
+  double slip_angle = 0.0; ///< [rad] relaxed slip angle after the last step
 };
 
 /// What the tire sees in one step, in the tire (patch) frame.
@@ -59,12 +82,18 @@ struct PatchKinematics {
   double surface_friction = 1.0; ///< [-] friction scale of the surface under the patch
   double corner_mass = 0.0;      ///< [kg] mass the patch pushes laterally (Fz/g): sizes the low-speed terms
   double dt = 0.0;               ///< [s] step
+  /// [-] share of the last step's relaxed slip angle kept this step, exp(-|vx| dt / sigma_y), from
+  /// set_relaxation(); 0 = steady-state slip (no relaxation length, or not set)
+  double relax_y = 0.0;
 };
+
+/// Fills k.relax_y from the model's lateral relaxation length at k.fz, k.vx and k.dt (once per step).
+void set_relaxation(const TireModel& model, PatchKinematics& k);
 
 struct TireOutput {
   TireForces f;              ///< force on the tire from the road, tire frame
   double slip_ratio = 0.0;   ///< [-] as used by the steady-state model
-  double slip_angle = 0.0;   ///< [rad]
+  double slip_angle = 0.0;   ///< [rad] as used by the steady-state model (relaxed when the tire has a length)
   double blend = 0.0;        ///< [-] 0 = bristle (standstill) model, 1 = steady-state slip model
   TireState next;            ///< state after this step (commit only once per step)
 };

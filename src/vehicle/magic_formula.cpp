@@ -1,0 +1,270 @@
+#include "vehicle/magic_formula.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace apex {
+namespace {
+
+constexpr double kEps = 1e-6;  // keeps B = K / (C D) finite at zero load or zero shape factor (MF-Tyre's epsilon)
+
+double sgn(double x) { return (x > 0.0) - (x < 0.0); }
+double nonzero(double x) { return x + (x < 0.0 ? -kEps : kEps); }
+double limited(double v, double lo, double hi) { return hi > lo ? std::clamp(v, lo, hi) : v; }
+
+// sin(C atan(B x - E (B x - atan(B x)))): the magic formula's shape.
+double shape(double B, double C, double E, double x) {
+  const double Bx = B * x;
+  return std::sin(C * std::atan(Bx - E * (Bx - std::atan(Bx))));
+}
+// cos(C atan(B x - E (B x - atan(B x)))): the combined-slip weighting functions' and the trail's shape.
+double cos_shape(double B, double C, double E, double x) {
+  const double Bx = B * x;
+  return std::cos(C * std::atan(Bx - E * (Bx - std::atan(Bx))));
+}
+
+// The quantities every part of the model shares (4.E1-4.E8): inputs limited to the fit's ranges, scaled nominal
+// load, normalised load and pressure increments, tan-based slip angle, sin-based inclination, friction scales.
+struct Common {
+  double fz, kappa, alpha, gamma;  // limited inputs
+  double fz0;                      // [N] Fz0' = LFZO FNOMIN
+  double dfz, dpi;                 // [-]
+  double alpha_s, gamma_s;         // alpha* = tan(alpha), gamma* = sin(gamma)
+  double lmux, lmuy;               // lambda*_mu: LMU / (1 + LMUV Vs / V0); lambda'_mu = lambda*_mu (A_mu = 1)
+};
+
+Common common(const MagicFormulaParams& p, const MfInput& in) {
+  Common c;
+  c.fz = std::max(in.fz, 0.0);
+  if (p.FZMAX > 0.0) c.fz = std::min(c.fz, p.FZMAX);
+  c.kappa = limited(in.kappa, p.KPUMIN, p.KPUMAX);
+  c.alpha = limited(in.alpha, p.ALPMIN, p.ALPMAX);
+  c.gamma = limited(in.gamma, p.CAMMIN, p.CAMMAX);
+  c.fz0 = p.LFZO * p.FNOMIN;
+  c.dfz = (c.fz - c.fz0) / c.fz0;
+  const double pres = limited(p.INFLPRES, p.PRESMIN, p.PRESMAX);
+  c.dpi = p.NOMPRES > 0.0 ? (pres - p.NOMPRES) / p.NOMPRES : 0.0;
+  c.alpha_s = std::tan(c.alpha);
+  c.gamma_s = std::sin(c.gamma);
+  const double vs = std::fabs(in.vx) * std::hypot(c.kappa, c.alpha_s);  // slip speed [m/s]
+  const double v0 = p.LONGVL > 0.0 ? p.LONGVL : 16.7;
+  c.lmux = p.LMUX / (1.0 + p.LMUV * vs / v0);
+  c.lmuy = p.LMUY / (1.0 + p.LMUV * vs / v0);
+  return c;
+}
+
+// MF 5.2 scales the inclination per force (gamma_x = LGAX gamma, ...); 6.1 uses sin(gamma) throughout.
+double gamma_x(const MagicFormulaParams& p, const Common& c) { return p.is_mf52() ? c.gamma * p.LGAX : c.gamma_s; }
+double gamma_y(const MagicFormulaParams& p, const Common& c) { return p.is_mf52() ? c.gamma * p.LGAY : c.gamma_s; }
+double gamma_z(const MagicFormulaParams& p, const Common& c) { return p.is_mf52() ? c.gamma * p.LGAZ : c.gamma_s; }
+
+struct PureX {
+  double fx0, kxk, mux;
+};
+PureX pure_x(const MagicFormulaParams& p, const Common& c) {
+  const double g = gamma_x(p, c);
+  const double Cx = p.PCX1 * p.LCX;                                                                  // (4.E11)
+  const double mux = (p.PDX1 + p.PDX2 * c.dfz) * (1.0 + p.PPX3 * c.dpi + p.PPX4 * c.dpi * c.dpi) *
+                     (1.0 - p.PDX3 * g * g) * c.lmux;                                                // (4.E13)
+  const double Dx = mux * c.fz;                                                                      // (4.E12)
+  const double Kxk = c.fz * (p.PKX1 + p.PKX2 * c.dfz) * std::exp(p.PKX3 * c.dfz) *
+                     (1.0 + p.PPX1 * c.dpi + p.PPX2 * c.dpi * c.dpi) * p.LKX;                         // (4.E15)
+  const double Bx = Kxk / (Cx * Dx + kEps);                                                          // (4.E16)
+  const double SHx = (p.PHX1 + p.PHX2 * c.dfz) * p.LHX;                                              // (4.E17)
+  const double SVx = c.fz * (p.PVX1 + p.PVX2 * c.dfz) * p.LVX * c.lmux;                              // (4.E18)
+  const double kx = c.kappa + SHx;                                                                   // (4.E10)
+  const double Ex = std::min((p.PEX1 + p.PEX2 * c.dfz + p.PEX3 * c.dfz * c.dfz) * (1.0 - p.PEX4 * sgn(kx)) * p.LEX,
+                             1.0);                                                                   // (4.E14)
+  return {Dx * shape(Bx, Cx, Ex, kx) + SVx, Kxk, mux};                                               // (4.E9)
+}
+
+struct PureY {
+  double fy0, kya, muy, By, Cy, SHy, SVy;
+};
+PureY pure_y(const MagicFormulaParams& p, const Common& c, double g) {
+  const double Cy = p.PCY1 * p.LCY;                                                                  // (4.E21)
+  const double muy = (p.PDY1 + p.PDY2 * c.dfz) * (1.0 + p.PPY3 * c.dpi + p.PPY4 * c.dpi * c.dpi) *
+                     (1.0 - p.PDY3 * g * g) * c.lmuy;                                                // (4.E23)
+  const double Dy = muy * c.fz;                                                                      // (4.E22)
+  const double Kya = p.PKY1 * c.fz0 * (1.0 + p.PPY1 * c.dpi) * (1.0 - p.PKY3 * std::fabs(g)) *
+                     std::sin(p.PKY4 * std::atan(c.fz / ((p.PKY2 + p.PKY5 * g * g) * (1.0 + p.PPY2 * c.dpi) * c.fz0))) *
+                     p.LKY;                                                                          // (4.E25)
+  const double Kya_s = nonzero(Kya);
+  const double SVyg = c.fz * (p.PVY3 + p.PVY4 * c.dfz) * g * p.LKYC * c.lmuy;                        // (4.E28)
+  double SHy = (p.PHY1 + p.PHY2 * c.dfz) * p.LHY;                                                    // (4.E27)
+  if (p.is_mf52()) {
+    SHy += p.PHY3 * g * p.LKYC;  // MF 5.2: a camber shift of its own
+  } else {
+    const double Kyg0 = c.fz * (p.PKY6 + p.PKY7 * c.dfz) * (1.0 + p.PPY5 * c.dpi) * p.LKYC;           // (4.E30)
+    SHy += (Kyg0 * g - SVyg) / Kya_s;
+  }
+  const double SVy = c.fz * (p.PVY1 + p.PVY2 * c.dfz) * p.LVY * c.lmuy + SVyg;                       // (4.E29)
+  const double ay = c.alpha_s + SHy;                                                                 // (4.E20)
+  const double Ey = std::min((p.PEY1 + p.PEY2 * c.dfz) *
+                                 (1.0 + p.PEY5 * g * g - (p.PEY3 + p.PEY4 * g) * sgn(ay)) * p.LEY,
+                             1.0);                                                                   // (4.E24)
+  const double By = Kya / (Cy * Dy + kEps);                                                          // (4.E26)
+  return {Dy * shape(By, Cy, Ey, ay) + SVy, Kya, muy, By, Cy, SHy, SVy};                             // (4.E19)
+}
+
+// Combined-slip weighting of Fx by the slip angle (4.E50-4.E57).
+double weight_x(const MagicFormulaParams& p, const Common& c) {
+  const double g = gamma_x(p, c);
+  const double Bxa = (p.RBX1 + p.RBX3 * g * g) * std::cos(std::atan(p.RBX2 * c.kappa)) * p.LXAL;
+  const double Cxa = p.RCX1;
+  const double Exa = std::min(p.REX1 + p.REX2 * c.dfz, 1.0);
+  const double SHxa = p.RHX1;
+  return cos_shape(Bxa, Cxa, Exa, c.alpha_s + SHxa) / cos_shape(Bxa, Cxa, Exa, SHxa);
+}
+
+struct WeightY {
+  double gyk, svyk;
+};
+// Combined-slip weighting of Fy by the longitudinal slip, and the kappa-induced side force (4.E58-4.E67).
+WeightY weight_y(const MagicFormulaParams& p, const Common& c, double muy) {
+  const double g = gamma_y(p, c);
+  const double DVyk = muy * c.fz * (p.RVY1 + p.RVY2 * c.dfz + p.RVY3 * g) * std::cos(std::atan(p.RVY4 * c.alpha_s));
+  const double SVyk = DVyk * std::sin(p.RVY5 * std::atan(p.RVY6 * c.kappa)) * p.LVYKA;
+  const double SHyk = p.RHY1 + p.RHY2 * c.dfz;
+  const double Byk = (p.RBY1 + p.RBY4 * g * g) * std::cos(std::atan(p.RBY2 * (c.alpha_s - p.RBY3))) * p.LYKA;
+  const double Cyk = p.RCY1;
+  const double Eyk = std::min(p.REY1 + p.REY2 * c.dfz, 1.0);
+  return {cos_shape(Byk, Cyk, Eyk, c.kappa + SHyk) / cos_shape(Byk, Cyk, Eyk, SHyk), SVyk};
+}
+
+double slip_stiffness_at(const MagicFormulaParams& p, const Common& c) { return pure_x(p, c).kxk; }
+
+}  // namespace
+
+MfOutput magic_formula(const MagicFormulaParams& p, const MfInput& in, MfOutputs what) {
+  MfOutput out;
+  if (!(in.fz > 0.0)) return out;
+  const Common c = common(p, in);
+  const PureX px = pure_x(p, c);
+  out.fx = weight_x(p, c) * px.fx0;                                                                  // (4.E50)
+  if (what == MfOutputs::kFxOnly) return out;
+
+  const double gy = gamma_y(p, c), gz = gamma_z(p, c);
+  const PureY py = pure_y(p, c, gy);
+  const WeightY wy = weight_y(p, c, py.muy);
+  out.fy = wy.gyk * py.fy0 + wy.svyk;                                                                // (4.E58)
+
+  // Aligning moment: pneumatic trail on the camber-free side force plus the residual moment and Fx's arm.
+  const double R0 = p.UNLOADED_RADIUS;
+  const double Kya_s = nonzero(py.kya);
+  const double SHt = p.QHZ1 + p.QHZ2 * c.dfz + (p.QHZ3 + p.QHZ4 * c.dfz) * gz;                       // (4.E35)
+  const double at = c.alpha_s + SHt;                                                                 // (4.E34)
+  const double SHf = py.SHy + py.SVy / Kya_s;                                                        // (4.E38)
+  const double ar = c.alpha_s + SHf;                                                                 // (4.E37)
+  const double Bt = (p.QBZ1 + p.QBZ2 * c.dfz + p.QBZ3 * c.dfz * c.dfz) * (1.0 + p.QBZ4 * gz + p.QBZ5 * std::fabs(gz)) *
+                    p.LKY / c.lmuy;                                                                  // (4.E40)
+  const double Ct = p.QCZ1;                                                                          // (4.E41)
+  const double Dt0 = c.fz * (R0 / c.fz0) * (p.QDZ1 + p.QDZ2 * c.dfz) * (1.0 - p.PPZ1 * c.dpi) * p.LTR;  // (4.E42)
+  const double Dt = Dt0 * (1.0 + (p.is_mf52() ? p.QDZ3 * gz : p.QDZ3 * std::fabs(gz)) + p.QDZ4 * gz * gz);  // (4.E43)
+  const double Et = std::min((p.QEZ1 + p.QEZ2 * c.dfz + p.QEZ3 * c.dfz * c.dfz) *
+                                 (1.0 + (p.QEZ4 + p.QEZ5 * gz) * (2.0 / M_PI) * std::atan(Bt * Ct * at)),
+                             1.0);                                                                   // (4.E44)
+  const double cos_a = std::cos(c.alpha);
+  const double Br = p.QBZ9 * p.LKY / c.lmuy + p.QBZ10 * py.By * py.Cy;                               // (4.E45)
+  double Dr;                                                                                         // (4.E47)
+  if (p.is_mf52()) {
+    Dr = c.fz * R0 * ((p.QDZ6 + p.QDZ7 * c.dfz) * p.LRES + (p.QDZ8 + p.QDZ9 * c.dfz) * gz) * c.lmuy;
+  } else {
+    Dr = c.fz * R0 *
+         ((p.QDZ6 + p.QDZ7 * c.dfz) * p.LRES +
+          ((p.QDZ8 + p.QDZ9 * c.dfz) * (1.0 + p.PPZ2 * c.dpi) + (p.QDZ10 + p.QDZ11 * c.dfz) * std::fabs(gz)) * gz *
+              p.LKZC) *
+         c.lmuy * cos_a;
+  }
+  // Combined slip: equivalent slip angles (4.E77, 4.E78), the side force without camber (4.E74).
+  const double r = px.kxk / Kya_s;
+  const double at_eq = std::copysign(std::sqrt(at * at + r * r * c.kappa * c.kappa), at);
+  const double ar_eq = std::copysign(std::sqrt(ar * ar + r * r * c.kappa * c.kappa), ar);
+  const double fy_no_camber = gy == 0.0 ? wy.gyk * py.fy0 : wy.gyk * pure_y(p, c, 0.0).fy0;
+  const double t = Dt * cos_shape(Bt, Ct, Et, at_eq) * cos_a;                                        // (4.E73)
+  const double mzr = Dr * std::cos(std::atan(Br * ar_eq));                                           // (4.E75)
+  const double s = R0 * (p.SSZ1 + p.SSZ2 * (out.fy / c.fz0) + (p.SSZ3 + p.SSZ4 * c.dfz) * gz) * p.LS;  // (4.E76)
+  out.mz = -t * fy_no_camber + mzr + s * out.fx;                                                    // (4.E71)
+
+  // Overturning couple (4.E69).
+  const double g = c.gamma_s, fyn = out.fy / c.fz0, fzn = c.fz / c.fz0;
+  const double q6 = std::atan(p.QSX6 * fzn);
+  out.mx = R0 * c.fz * p.LMX *
+               (p.QSX1 * p.LVMX - p.QSX2 * g * (1.0 + p.PPMX1 * c.dpi) + p.QSX3 * fyn - p.QSX12 * g * std::fabs(g) +
+                p.QSX4 * std::cos(p.QSX5 * q6 * q6) * std::sin(p.QSX7 * g + p.QSX8 * std::atan(p.QSX9 * fyn)) +
+                p.QSX10 * std::atan(p.QSX11 * fzn) * g) +
+           R0 * out.fy * p.LMX * (p.QSX13 + p.QSX14 * std::fabs(g));
+
+  out.my = mf_rolling_moment(p, in.fz, in.vx, in.gamma, out.fx);
+  return out;
+}
+
+double mf_rolling_moment(const MagicFormulaParams& p, double fz, double vx, double gamma, double fx) {
+  // 4.E70 (MF 5.2: proportional to Fz). Negative for forward rolling: it opposes the spin.
+  if (!(fz > 0.0)) return 0.0;
+  const Common c = common(p, {fz, 0.0, 0.0, gamma, vx});
+  const double v0 = p.LONGVL > 0.0 ? p.LONGVL : 16.7;
+  const double vr = vx / v0;
+  const double fnom = p.FNOMIN;
+  const double poly = p.QSY1 + p.QSY2 * fx / fnom + p.QSY3 * std::fabs(vr) + p.QSY4 * vr * vr * vr * vr;
+  double my;
+  if (p.is_mf52()) {
+    my = p.UNLOADED_RADIUS * c.fz * poly * p.LMY;
+  } else {
+    const double pr = p.NOMPRES > 0.0 ? limited(p.INFLPRES, p.PRESMIN, p.PRESMAX) / p.NOMPRES : 1.0;
+    my = p.UNLOADED_RADIUS * fnom * p.LMY * (poly + (p.QSY5 + p.QSY6 * c.fz / fnom) * c.gamma * c.gamma) *
+         std::pow(c.fz / fnom, p.QSY7) * std::pow(pr, p.QSY8);
+  }
+  return vx < 0.0 ? my : -my;
+}
+
+double magic_formula_fx0(const MagicFormulaParams& p, double fz, double kappa, double gamma) {
+  if (!(fz > 0.0)) return 0.0;
+  return pure_x(p, common(p, {fz, kappa, 0.0, gamma, 0.0})).fx0;
+}
+
+double magic_formula_fy0(const MagicFormulaParams& p, double fz, double alpha, double gamma) {
+  if (!(fz > 0.0)) return 0.0;
+  const Common c = common(p, {fz, 0.0, alpha, gamma, 0.0});
+  return pure_y(p, c, gamma_y(p, c)).fy0;
+}
+
+double mf_slip_stiffness(const MagicFormulaParams& p, double fz) {
+  return slip_stiffness_at(p, common(p, {std::max(fz, 0.0), 0.0, 0.0, 0.0, 0.0}));
+}
+
+double mf_cornering_stiffness(const MagicFormulaParams& p, double fz) {
+  return pure_y(p, common(p, {std::max(fz, 0.0), 0.0, 0.0, 0.0, 0.0}), 0.0).kya;
+}
+
+double mf_peak_mu_x(const MagicFormulaParams& p, double fz) {
+  return pure_x(p, common(p, {std::max(fz, 1.0), 0.0, 0.0, 0.0, 0.0})).mux;
+}
+
+double mf_peak_mu_y(const MagicFormulaParams& p, double fz) {
+  return pure_y(p, common(p, {std::max(fz, 1.0), 0.0, 0.0, 0.0, 0.0}), 0.0).muy;
+}
+
+double mf_relaxation_length_x(const MagicFormulaParams& p, double fz) {
+  const Common c = common(p, {std::max(fz, 0.0), 0.0, 0.0, 0.0, 0.0});
+  if (p.PTX1 != 0.0) {  // MF 5.2 form (also in many 6.1 files)
+    return std::max(c.fz * (p.PTX1 + p.PTX2 * c.dfz) * std::exp(-p.PTX3 * c.dfz) * (p.UNLOADED_RADIUS / c.fz0) *
+                        p.LSGKP,
+                    0.0);
+  }
+  if (p.LONGITUDINAL_STIFFNESS > 0.0) return std::fabs(slip_stiffness_at(p, c)) / p.LONGITUDINAL_STIFFNESS;
+  return 0.0;
+}
+
+double mf_relaxation_length_y(const MagicFormulaParams& p, double fz) {
+  const Common c = common(p, {std::max(fz, 0.0), 0.0, 0.0, 0.0, 0.0});
+  if (p.PTY1 != 0.0 && p.PTY2 != 0.0) {
+    return std::max(p.PTY1 * std::sin(2.0 * std::atan(c.fz / (p.PTY2 * c.fz0))) * p.UNLOADED_RADIUS * p.LFZO *
+                        p.LSGAL,
+                    0.0);
+  }
+  if (p.LATERAL_STIFFNESS > 0.0) return std::fabs(pure_y(p, c, 0.0).kya) / p.LATERAL_STIFFNESS;
+  return 0.0;
+}
+
+}  // namespace apex
