@@ -10,6 +10,8 @@ endfunction()
 
 apex_test(test_tire unit test_tire.cpp)
 apex_test(test_magic_formula unit test_magic_formula.cpp)
+add_test(NAME TireRig.CommandLineOnTirAndToml COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tire_rig_test.sh $<TARGET_FILE:apex> ${PROJECT_SOURCE_DIR})
+set_tests_properties(TireRig.CommandLineOnTirAndToml PROPERTIES LABELS unit TIMEOUT 60)
 apex_test(test_quarter_car rig test_quarter_car.cpp)
 apex_test(test_vehicle_statics scenario test_vehicle_statics.cpp)
 apex_test(test_vehicle_dynamics scenario test_vehicle_dynamics.cpp)

@@ -90,6 +90,12 @@ int run(const TireOptions& o) {
       throw apex::InputError(apex::Error{"", 0, "--pressure-kPa", "needs a Magic Formula tire (a .tir has pressure terms)"});
     }
     p.mf.INFLPRES = o.pressure_kPa * 1000.0;
+    if (p.mf.PRESMAX > p.mf.PRESMIN && (p.mf.INFLPRES < p.mf.PRESMIN || p.mf.INFLPRES > p.mf.PRESMAX)) {
+      char range[96];
+      std::snprintf(range, sizeof range, "outside the .tir's valid range [%g, %g] kPa", p.mf.PRESMIN / 1000.0,
+                    p.mf.PRESMAX / 1000.0);
+      throw apex::InputError(apex::Error{"", 0, "--pressure-kPa", range});
+    }
   }
   if (o.info) {
     print_info(p, report);

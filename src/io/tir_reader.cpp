@@ -359,9 +359,9 @@ MagicFormulaParams load_tir(const std::string& path, TirReport* report_out) {
         "no combined-slip coefficients (RBX1 / RBY1): Fx and Fy do not reduce each other; apex keeps the resultant "
         "inside the friction ellipse");
   }
-  if (mf_relaxation_length_x(p, p.FNOMIN * p.LFZO) <= 0.0 || mf_relaxation_length_y(p, p.FNOMIN * p.LFZO) <= 0.0) {
+  if (mf_relaxation_length_y(p, p.FNOMIN * p.LFZO) <= 0.0) {
     report.notes.push_back(
-        "no relaxation lengths (PTX1 / PTY1, or [STRUCTURAL] stiffnesses): the slip is steady state (no transient)");
+        "no lateral relaxation length (PTY1, PTY2, or [STRUCTURAL] LATERAL_STIFFNESS): the slip angle is steady state");
   }
   if (report_out) *report_out = std::move(report);
   return p;
