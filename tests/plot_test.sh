@@ -15,7 +15,7 @@ grep -q "^plot: step_time.png" run.txt || { echo "the scenario's plot was not dr
 "$apex" plot step.csv --kind wheel-load --out wl.svg > /dev/null || exit 1
 "$apex" plot step.csv --kind understeer --out us.png > /dev/null || exit 1
 "$apex" plot step.csv --kind tire --wheel fr --out tire.svg > /dev/null || exit 1
-grep -q "operating points fr" tire.svg && grep -q "Pacejka at the mean load" tire.svg || { echo "tire.svg: legend"; exit 1; }
+grep -q "operating points fr" tire.svg && grep -q "(pure slip) at the mean load" tire.svg || { echo "tire.svg: legend"; exit 1; }
 for f in gg.png us.png step_time.png; do
   [ "$(head -c 8 "$f" | od -An -tx1 | tr -d ' \n')" = "89504e470d0a1a0a" ] || { echo "$f: not a PNG"; exit 1; }
 done

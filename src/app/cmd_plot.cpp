@@ -119,7 +119,7 @@ void draw_plot(const std::string& telemetry, const std::string& kind, const std:
     ylabel = "road-wheel steer [deg]";
     style = "points pt 7 ps 0.3";
   } else if (kind == "tire") {
-    // One wheel's operating points (slip angle, Fy) over the run, and its tire's Pacejka curve at their mean load.
+    // One wheel's operating points (slip angle, Fy) over the run, and its tire model's pure-slip curve at their mean load.
     if (!tire.car) throw InputError(Error{"--kind", 0, kind, "needs the car (--car)"});
     const std::string w = tire.wheel;
     int idx = -1;
@@ -140,7 +140,10 @@ void draw_plot(const std::string& telemetry, const std::string& kind, const std:
     if (pts.x.empty()) throw InputError(Error{telemetry, 0, "", "no rolling samples for wheel " + w});
     load /= pts.x.size();
     const auto model = make_tire_model(tire.car->tire(idx));
-    Series curve{"Pacejka at the mean load " + std::to_string(static_cast<int>(load)) + " N", {}, {}};
+    const bool mf = tire.car->tire(idx).model == TireModelKind::kMagicFormula;
+    Series curve{std::string(mf ? "Magic Formula" : "Pacejka '89") + " (pure slip) at the mean load " +
+                     std::to_string(static_cast<int>(load)) + " N",
+                 {}, {}};
     const double span = std::max(units::deg_to_rad(12.0), 1.2 * a_max);
     for (int k = -200; k <= 200; ++k) {
       const double a = span * k / 200.0;

@@ -9,7 +9,7 @@
 #include "core/error.h"
 
 int main(int argc, char** argv) {
-  CLI::App app{"apex: rigid-body car driving simulator (ODE multibody, Pacejka '89 tires)"};
+  CLI::App app{"apex: rigid-body car driving simulator (ODE multibody, Magic Formula and Pacejka '89 tires)"};
   app.require_subcommand(1);
   std::map<std::string, apex::Command> commands = {
       {"run", apex::add_run_command(app)},

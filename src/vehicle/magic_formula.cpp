@@ -160,7 +160,9 @@ MfOutput magic_formula(const MagicFormulaParams& p, const MfInput& in, MfOutputs
                     p.LKY / c.lmuy;                                                                  // (4.E40)
   const double Ct = p.QCZ1;                                                                          // (4.E41)
   const double Dt0 = c.fz * (R0 / c.fz0) * (p.QDZ1 + p.QDZ2 * c.dfz) * (1.0 - p.PPZ1 * c.dpi) * p.LTR;  // (4.E42)
-  const double Dt = Dt0 * (1.0 + (p.is_mf52() ? p.QDZ3 * gz : p.QDZ3 * std::fabs(gz)) + p.QDZ4 * gz * gz);  // (4.E43)
+  // (4.E43) with the signed camber term of the 2010 paper (A60): the book's |gamma| does not match TNO's solver
+  // at negative inclination (MFeval's comparison).
+  const double Dt = Dt0 * (1.0 + p.QDZ3 * gz + p.QDZ4 * gz * gz);
   const double Et = std::min((p.QEZ1 + p.QEZ2 * c.dfz + p.QEZ3 * c.dfz * c.dfz) *
                                  (1.0 + (p.QEZ4 + p.QEZ5 * gz) * (2.0 / M_PI) * std::atan(Bt * Ct * at)),
                              1.0);                                                                   // (4.E44)
@@ -180,18 +182,23 @@ MfOutput magic_formula(const MagicFormulaParams& p, const MfInput& in, MfOutputs
   const double r = px.kxk / Kya_s;
   const double at_eq = std::copysign(std::sqrt(at * at + r * r * c.kappa * c.kappa), at);
   const double ar_eq = std::copysign(std::sqrt(ar * ar + r * r * c.kappa * c.kappa), ar);
-  const double fy_no_camber = gy == 0.0 ? wy.gyk * py.fy0 : wy.gyk * pure_y(p, c, 0.0).fy0;
+  // The side force the trail acts on: 6.1's camber-free Fy (4.E74); MF 5.2's Fy without the kappa-induced part
+  // (the MF-Tyre 5.2 manual's Mz = -t (Fy - SVyk) + Mzr + s Fx).
+  double fy_trail;
+  if (p.is_mf52()) fy_trail = out.fy - wy.svyk;
+  else fy_trail = gy == 0.0 ? wy.gyk * py.fy0 : wy.gyk * pure_y(p, c, 0.0).fy0;
   const double t = Dt * cos_shape(Bt, Ct, Et, at_eq) * cos_a;                                        // (4.E73)
   const double mzr = Dr * std::cos(std::atan(Br * ar_eq));                                           // (4.E75)
   const double s = R0 * (p.SSZ1 + p.SSZ2 * (out.fy / c.fz0) + (p.SSZ3 + p.SSZ4 * c.dfz) * gz) * p.LS;  // (4.E76)
-  out.mz = -t * fy_no_camber + mzr + s * out.fx;                                                    // (4.E71)
+  out.mz = -t * fy_trail + mzr + s * out.fx;                                                    // (4.E71)
 
-  // Overturning couple (4.E69).
-  const double g = c.gamma_s, fyn = out.fy / c.fz0, fzn = c.fz / c.fz0;
-  const double q6 = std::atan(p.QSX6 * fzn);
+  // Overturning couple (4.E69) in the form of the 2010 paper's eq. 49 that matches TNO's solver: the square inside
+  // the atan (the book drops a pair of parentheses there), loads over the unscaled FNOMIN.
+  const double g = c.gamma_s, fyn = out.fy / p.FNOMIN, fzn = c.fz / p.FNOMIN;
   out.mx = R0 * c.fz * p.LMX *
                (p.QSX1 * p.LVMX - p.QSX2 * g * (1.0 + p.PPMX1 * c.dpi) + p.QSX3 * fyn - p.QSX12 * g * std::fabs(g) +
-                p.QSX4 * std::cos(p.QSX5 * q6 * q6) * std::sin(p.QSX7 * g + p.QSX8 * std::atan(p.QSX9 * fyn)) +
+                p.QSX4 * std::cos(p.QSX5 * std::atan((p.QSX6 * fzn) * (p.QSX6 * fzn))) *
+                    std::sin(p.QSX7 * g + p.QSX8 * std::atan(p.QSX9 * fyn)) +
                 p.QSX10 * std::atan(p.QSX11 * fzn) * g) +
            R0 * out.fy * p.LMX * (p.QSX13 + p.QSX14 * std::fabs(g));
 
