@@ -31,6 +31,8 @@ add_library(apex_sim STATIC
   sim/wheel_mapping.cpp
   sim/keyboard_driver.cpp
   sim/maneuver.cpp
+  sim/maneuvers_straight.cpp
+  sim/maneuvers_handling.cpp
   sim/weight_transfer.cpp
   sim/study_car.cpp
   sim/stability_metrics.cpp
