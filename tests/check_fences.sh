@@ -25,6 +25,9 @@ for d in $core_dirs; do
   hits=$(grep -rnE '#include[[:space:]]*"(render|platform|app)/' "$src/$d" || true)
   if [ -n "$hits" ]; then echo "fence broken: src/$d includes render/, platform/ or app/:"; echo "$hits"; fail=1; fi
 done
+# The vehicle model is pure math below the simulation: it never includes sim/ (the step protocol, maneuvers).
+hits=$(grep -rnE '#include[[:space:]]*"sim/' "$src/vehicle" || true)
+if [ -n "$hits" ]; then echo "fence broken: src/vehicle includes sim/:"; echo "$hits"; fail=1; fi
 for d in render platform ui; do
   [ -d "$src/$d" ] || continue
   hits=$(grep -rnE '#include[[:space:]]*"(physics|app)/' "$src/$d" || true)

@@ -4,6 +4,8 @@
 // errors and defaults, and transient slip. No ODE involved.
 #include <gtest/gtest.h>
 
+#include "error_of.h"
+
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -44,14 +46,7 @@ std::string set_key(std::string text, const std::string& key, const std::string&
   const auto pos = m.position(2);
   return text.replace(static_cast<size_t>(pos), static_cast<size_t>(m.length(2)), value + " ");
 }
-std::string error_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
-}
+using apex::test::error_of;
 
 // Largest |f(x)| on [0, hi] by a scan refined twice around the best point.
 double peak_abs(const std::function<double(double)>& f, double hi) {

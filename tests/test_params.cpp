@@ -2,6 +2,8 @@
 // gives its exact "file:line: key: message". Bad files are a good file with one line edited, written to a temp
 // directory, so the expected line is found from the text rather than hard-coded.
 #include <gtest/gtest.h>
+
+#include "error_of.h"
 #include <unistd.h>
 
 #include <cmath>
@@ -68,15 +70,7 @@ int find_line(const std::vector<std::string>& lines, const std::string& section,
   return 0;
 }
 
-// Runs f and returns the InputError's text ("" if nothing was thrown).
-std::string error_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
-}
+using apex::test::error_of;
 
 // A copy of the C5 car and its tires in a fresh temp directory: <dir>/cars/car.toml, <dir>/tires/*.toml.
 class BadFile : public ::testing::Test {

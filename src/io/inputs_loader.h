@@ -14,7 +14,7 @@
 #include <vector>
 
 #include "core/error.h"  // apex::InputError, thrown by load()
-#include "sim/driver_inputs.h"
+#include "vehicle/driver_inputs.h"
 
 namespace apex {
 

@@ -4,7 +4,7 @@
 #include <vector>
 
 #include "core/math.h"
-#include "sim/driver_inputs.h"
+#include "vehicle/driver_inputs.h"
 
 namespace apex {
 

@@ -9,7 +9,7 @@
 #include "core/frame.h"
 #include "core/math.h"
 #include "physics/world.h"
-#include "sim/driver_inputs.h"
+#include "vehicle/driver_inputs.h"
 #include "track/ground.h"
 #include "track/ground_query.h"
 #include "vehicle/car_params.h"

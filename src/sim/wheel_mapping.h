@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "sim/driver_inputs.h"
+#include "vehicle/driver_inputs.h"
 #include "sim/force_feedback.h"
 
 namespace apex {

@@ -15,7 +15,7 @@
 #include <functional>
 
 #include "core/frame.h"
-#include "sim/driver_inputs.h"
+#include "vehicle/driver_inputs.h"
 #include "vehicle/car_params.h"
 #include "vehicle/clutch.h"
 #include "vehicle/engine.h"

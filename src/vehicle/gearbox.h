@@ -1,7 +1,7 @@
 // Gearbox 1..n, neutral, reverse, with shift time; automatic shifter from a throttle x rpm shift map (the report's
 // idea, after Short et al.) and sequential manual shifting.
 #pragma once
-#include "sim/driver_inputs.h"
+#include "vehicle/driver_inputs.h"
 #include "vehicle/car_params.h"
 
 namespace apex {

@@ -4,7 +4,7 @@
 #include <array>
 
 #include "core/frame.h"
-#include "sim/driver_inputs.h"
+#include "vehicle/driver_inputs.h"
 #include "vehicle/car_params.h"
 
 namespace apex {

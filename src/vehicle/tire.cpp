@@ -193,7 +193,7 @@ TireOutput patch_forces(const TireModel& model, const TireState& state, const Pa
   const double v_roll = omega * p.radius;
   const double floor_v = std::max(p.low_speed_blend_low, 0.1);
   const double v_ref = std::max(std::fabs(k.vx), floor_v);
-  const double slip_ratio_ss = clamp((v_roll - k.vx) / v_ref, -10.0, 10.0);
+  out.slip_ratio = clamp((v_roll - k.vx) / v_ref, -10.0, 10.0);
   const double slip_angle_ss = std::atan2(k.vy, v_ref);
   const double speed = std::max(std::hypot(k.vx, k.vy), std::fabs(v_roll));
   const double w = smoothstep(p.low_speed_blend_low, p.low_speed_blend_high, speed);
@@ -204,7 +204,6 @@ TireOutput patch_forces(const TireModel& model, const TireState& state, const Pa
   // with the tire, and a first-order lag of the slip ratio without the carcass's damping adds a lightly damped
   // wheel-tire mode (about 16-28 Hz, damping ratio 0.1 at speed; docs/tires.md, "Transient slip").
   const double ry = w * k.relax_y;
-  out.slip_ratio = slip_ratio_ss;
   out.slip_angle = (1.0 - ry) * slip_angle_ss + ry * state.slip_angle;
 
   if (k.fz <= 0.0 || k.dt <= 0.0) {

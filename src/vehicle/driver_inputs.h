@@ -1,4 +1,5 @@
-// What the driver (keyboard, wheel, script or driver model) asks of the car in one step.
+// What the driver (keyboard, wheel, script or driver model) asks of the car in one step: the vehicle model's input,
+// so it lives in vehicle/ (vehicle/ never includes sim/; tests/check_fences.sh).
 #pragma once
 #include <climits>
 
