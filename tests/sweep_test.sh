@@ -1,10 +1,10 @@
 #!/bin/sh
 # apex sweep over three CG heights on the steady-state circle: the lateral load transfer per g (front + rear, per
-# wheel, at each run's peak) grows linearly with the CG height: equal steps within 5 %, and each step within 20 %
-# of the closed form's (m_s dh ay / t split by roll stiffness). Measured: the simulated step is ~16 % above that
-# closed form, which leaves out the roll-gravity couple m_s g h phi (the CG moving sideways as the body rolls:
-# +5.5 % at 0.45 m on the C5, growing with h) and the change with h of the Magic Formula tires' camber-driven
-# overturning couples (more roll, more camber); see docs/analysis.md.
+# wheel, at each run's peak) grows linearly with the CG height: equal steps within 5 %, and each step within 15 %
+# of the closed form's (roll stiffness of suspension and tires in series, with the roll-gravity couple; see
+# docs/analysis.md). Measured: the simulated step is 8 % above the closed form's (487 vs 451 N/g) while each case's
+# transfer matches within 2 %: the closed form's derivative in h leaves out how the ride height and the tires'
+# camber-driven overturning couples change with h.
 set -e
 apex="$1"
 src="$2"
@@ -23,6 +23,6 @@ END {
   if (NR != 4) { print "expected 3 cases"; exit 1 }
   if (d1 <= 0 || d2 <= 0) { print "transfer does not grow with CG height"; exit 1 }
   r = d2 / d1; if (r < 0.95 || r > 1.05) { print "not linear"; exit 1 }
-  q = d1 / c1; if (q < 0.85 || q > 1.20) { print "step differs from the closed form"; exit 1 }
+  q = d1 / c1; if (q < 0.95 || q > 1.15) { print "step differs from the closed form"; exit 1 }
 }' "$out"
 rm -f "$out"

@@ -30,8 +30,9 @@ WeightTransferRecorder::Window run(ManeuverSpec m, std::vector<LoadParts>* all =
 double sum(const WheelLoadParts& p) { return p.static_load + p.aero + p.longitudinal + p.lateral; }
 
 // Every step of a steady-state circle run to the limit: static + aero + longitudinal + lateral is the tire load
-// within 1 %, and springs + ARB + geometric is the lateral part. At the peak (the limit, ~0.75 g) the lateral transfer of
-// each axle, and its springs and ARB shares, are the roll-stiffness closed form within 5 %, and each total within 3 %.
+// within 1 %, and springs + ARB + geometric is the lateral part. At the peak (the limit) the lateral transfer of each
+// axle, and its springs and ARB shares, are the closed form (roll stiffness of suspension and tires in series, with
+// the roll-gravity couple) within 3 %, and each total within 3 %.
 TEST(WeightTransfer, CorneringDecompositionAddsUpAndMatchesTheRollStiffnessSplit) {
   ManeuverSpec m;
   m.kind = ManeuverKind::kSteadyStateCircle;
@@ -49,9 +50,9 @@ TEST(WeightTransfer, CorneringDecompositionAddsUpAndMatchesTheRollStiffnessSplit
   EXPECT_GT(std::fabs(w.ay), 0.6 * test::g0);
   for (int i = 0; i < kNumWheels; ++i) {
     const WheelLoadParts &s = w.simulated[i], &c = w.closed[i];
-    EXPECT_NEAR(s.lateral, c.lateral, 0.05 * std::fabs(c.lateral)) << kWheelSuffix[i];
-    EXPECT_NEAR(s.springs, c.springs, 0.05 * std::fabs(c.springs)) << kWheelSuffix[i];
-    EXPECT_NEAR(s.arb, c.arb, 0.05 * std::fabs(c.arb)) << kWheelSuffix[i];
+    EXPECT_NEAR(s.lateral, c.lateral, 0.03 * std::fabs(c.lateral)) << kWheelSuffix[i];
+    EXPECT_NEAR(s.springs, c.springs, 0.03 * std::fabs(c.springs)) << kWheelSuffix[i];
+    EXPECT_NEAR(s.arb, c.arb, 0.03 * std::fabs(c.arb)) << kWheelSuffix[i];
     EXPECT_NEAR(s.total, c.total, 0.03 * c.total) << kWheelSuffix[i];
   }
 }

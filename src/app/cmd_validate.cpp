@@ -113,12 +113,14 @@ int validate(const ValidateOptions& o) {
   jobs[5].spec.final_speed = 20.0 / 3.6;
   jobs[6].spec.kind = ManeuverKind::kStepSteer;
   jobs[6].spec.initial_speed = 80.0 / 3.6;
-  // Plots next to the report: telemetry of three runs to temporary files, drawn after.
-  struct PlotSpec { size_t job; const char* kind; std::vector<std::string> channels; const char* file; const char* caption; };
+  // Plots next to the report, named after it (docs/validation.md: validation_acceleration.png ...; a 60 Hz report
+  // beside it keeps its own): telemetry of three runs to temporary files, drawn after.
+  struct PlotSpec { size_t job; const char* kind; std::vector<std::string> channels; const char* suffix; const char* caption; };
   const std::vector<PlotSpec> plots = {
-      {0, "time", {"speed", "gear"}, "validation_acceleration.png", "Acceleration from rest: speed and gear"},
-      {4, "wheel-load", {}, "validation_braking_loads.png", "Braking from 100 km/h: tire loads"},
-      {3, "understeer", {}, "validation_understeer.png", "ISO 4138 understeer curve on the 45.7 m circle"}};
+      {0, "time", {"speed", "gear"}, "_acceleration.png", "Acceleration from rest: speed and gear"},
+      {4, "wheel-load", {}, "_braking_loads.png", "Braking from 100 km/h: tire loads"},
+      {3, "understeer", {}, "_understeer.png", "ISO 4138 understeer curve on the 45.7 m circle"}};
+  const std::string stem = o.out.empty() ? std::string() : std::filesystem::path(o.out).stem().string();
   const std::filesystem::path dir = o.out.empty() ? std::filesystem::path() : std::filesystem::path(o.out).parent_path();
   if (!o.out.empty())
     for (const PlotSpec& p : plots)
@@ -166,8 +168,8 @@ int validate(const ValidateOptions& o) {
     closed.push_back({std::string(axle == 0 ? "front" : "rear") + " lateral transfer per wheel at " + fmt(cl.ay / g) +
                           " g [N]",
                       fmt(std::fabs(s), "%.0f"), fmt(std::fabs(c), "%.0f"), pct(s, c),
-                      "roll-stiffness split of m a h and the wheels' own " + fmt(cl.wheel_roll_moment, "%.0f") +
-                          " N m (tire Mx, gyroscopic); ARB part " + fmt(std::fabs(cl.simulated[r].arb), "%.0f") +
+                      "roll stiffness (suspension in series with the tires) split of m a h and the wheels' own " + fmt(cl.wheel_roll_moment, "%.0f") +
+                          " N m (tire Mx, gyroscopic), with the roll-gravity couple; ARB part " + fmt(std::fabs(cl.simulated[r].arb), "%.0f") +
                           " N (closed " + fmt(std::fabs(cl.closed[r].arb), "%.0f") + ")"});
   }
   const ManeuverResult& cd = jobs[5].result;
@@ -262,9 +264,10 @@ int validate(const ValidateOptions& o) {
   if (!o.out.empty()) {
     md << "## Plots\n\n";
     for (const PlotSpec& p : plots) {
-      draw_plot(jobs[p.job].telemetry, p.kind, p.channels, (dir / p.file).string(), p.caption);
+      const std::string file = stem + p.suffix;
+      draw_plot(jobs[p.job].telemetry, p.kind, p.channels, (dir / file).string(), p.caption);
       std::remove(jobs[p.job].telemetry.c_str());
-      md << "![" << p.caption << "](" << p.file << ")\n\n";
+      md << "![" << p.caption << "](" << file << ")\n\n";
     }
   }
   const std::string text = md.str();

@@ -80,23 +80,38 @@ double WeightTransfer::wheel_roll_moment(const SimSnapshot& s) {
 
 LoadParts WeightTransfer::closed_form(double ax, double ay, double vx, double wheel_roll_moment) const {
   LoadParts p{};
-  const double m = car_.chassis.total_mass, L = car_.wheelbase;
+  const double g = units::kStandardGravity, m = car_.chassis.total_mass, L = car_.wheelbase;
+  // Roll stiffness per axle [N m/rad]: springs and bar in parallel (the suspension), in series with the two tires'
+  // radial stiffness (a rigid tire, stiffness 0 in the file, adds no compliance).
+  std::array<double, 2> k_susp{}, k_axle{};
   double K = 0.0;
-  for (const AxleSuspensionParams* a : {&car_.front, &car_.rear})
-    K += 0.5 * a->spring_rate * a->track * a->track + a->anti_roll_rate;
-  // Roll moment about the ground: the sprung mass's d'Alembert moment plus the wheels' own (a moment about +x
-  // lifts the left side, so it adds to the transfer onto the right wheels as ay > 0 does).
-  const double M = m_s_ * h_s_ * ay + wheel_roll_moment;
+  for (int axle = 0; axle < 2; ++axle) {
+    const AxleSuspensionParams& a = car_.axle(2 * axle);
+    k_susp[axle] = 0.5 * a.spring_rate * a.track * a.track + a.anti_roll_rate;
+    const double kt = 0.5 * (car_.tire(2 * axle).vertical_stiffness + car_.tire(2 * axle + 1).vertical_stiffness);
+    const double k_tire = 0.5 * kt * a.track * a.track;
+    k_axle[axle] = k_tire > 0.0 ? k_susp[axle] * k_tire / (k_susp[axle] + k_tire) : k_susp[axle];
+    K += k_axle[axle];
+  }
+  // Roll moment about the contact plane: the sprung mass's d'Alembert moment plus the wheels' own (a moment about
+  // +x lifts the left side, so it adds to the transfer onto the right wheels as ay > 0 does), amplified by the
+  // roll-gravity couple: rolling by phi = M / K moves the sprung CG sideways by (h_s - r) phi against the contact
+  // points, which sit under the wheel centres (height r) and move with the body.
+  const double f = car_.chassis.front_weight_fraction;
+  const double r = f * car_.tire(kFrontLeft).radius + (1.0 - f) * car_.tire(kRearLeft).radius;
+  const double M = (m_s_ * h_s_ * ay + wheel_roll_moment) / (1.0 - m_s_ * g * (h_s_ - r) / K);
   for (int i = 0; i < kNumWheels; ++i) {
     const AxleSuspensionParams& a = car_.axle(i);
-    const bool front = i < 2, left = i % 2 == 0;
+    const int axle = i < 2 ? 0 : 1;
+    const bool left = i % 2 == 0;
     const double sign = left ? -1.0 : 1.0;  // ay > 0 (turning left) loads the right wheels
+    const double roll = sign * M * k_axle[axle] / K / a.track;  // this axle's share, carried by its suspension
     WheelLoadParts& w = p[i];
     w.static_load = static_[i];
-    w.aero = 0.5 * (front ? car_.aero.downforce_front : car_.aero.downforce_rear) * vx * vx;
-    w.longitudinal = (front ? -1.0 : 1.0) * m * h_ * ax / L / 2.0;
-    w.springs = sign * M * (0.5 * a.spring_rate * a.track * a.track) / K / a.track;
-    w.arb = sign * M * a.anti_roll_rate / K / a.track;
+    w.aero = 0.5 * (axle == 0 ? car_.aero.downforce_front : car_.aero.downforce_rear) * vx * vx;
+    w.longitudinal = (axle == 0 ? -1.0 : 1.0) * m * h_ * ax / L / 2.0;
+    w.springs = roll * (0.5 * a.spring_rate * a.track * a.track) / k_susp[axle];
+    w.arb = roll * a.anti_roll_rate / k_susp[axle];
     w.geometric = sign * 2.0 * car_.tire(i).mass * car_.tire(i).radius * ay / a.track;
     w.lateral = w.springs + w.arb + w.geometric;
     w.total = w.static_load + w.aero + w.longitudinal + w.lateral;
