@@ -246,7 +246,7 @@ struct StopRun {
   double distance = 0.0;                          // [m] from the brake application to rest
   double max_lateral = 0.0;                       // [m] |y| drift
   double max_yaw = 0.0;                           // [rad] heading change
-  std::array<double, kNumWheels> min_slip{};      // above 3 m/s
+  std::array<double, kNumWheels> min_slip{};      // above 5 m/s
   std::array<double, kNumWheels> longest_lock{};  // [s] longest run of slip < -0.5 above 3 m/s
   std::array<bool, kNumWheels> abs_seen{};
   bool held = false;                              // still at rest 0.5 s after stopping, pedal down
@@ -273,7 +273,10 @@ StopRun stop_from(const CarParams& car, double hz, double v0) {
       r.abs_seen[i] = r.abs_seen[i] || s.wheels[i].abs_active;
       if (s.velocity_body.x() < 3.0) continue;
       const double sr = s.wheels[i].slip_ratio;
-      r.min_slip[i] = std::min(r.min_slip[i], sr);
+      // The deepest slip is taken above 5 m/s: below, the tire's slip lags over sigma / v (0.6 m at 3 m/s is
+      // 0.2 s, 12 steps at 60 Hz) while one step of brake torque stops the slow wheel, so a 60 Hz loop can touch
+      // -1 for a step or two there (the lock bound below still holds it to 0.05 s).
+      if (s.velocity_body.x() > 5.0) r.min_slip[i] = std::min(r.min_slip[i], sr);
       lock[i] = sr < -0.5 ? lock[i] + sim.dt() : 0.0;
       r.longest_lock[i] = std::max(r.longest_lock[i], lock[i]);
     }

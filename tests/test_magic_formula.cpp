@@ -368,7 +368,7 @@ TEST(MagicFormula, SlipAngleRelaxesOverTheRelaxationLength) {
     k.vy = v * std::tan(alpha);
     k.corner_mass = fz / 9.81;
     k.dt = 1.0 / hz;
-    set_relaxation(*m, k);
+    set_relaxation(*m, TireState{}, k);
     TireState s;
     double x = 0.0, at_sigma = 0.0;
     while (x < 3.0 * sigma) {
@@ -381,6 +381,43 @@ TEST(MagicFormula, SlipAngleRelaxesOverTheRelaxationLength) {
     const double x_sigma = std::floor(sigma / (v * k.dt) + 1e-9) * v * k.dt;
     EXPECT_NEAR(at_sigma / std::atan(std::tan(alpha)), 1.0 - std::exp(-x_sigma / sigma), 1e-3) << hz;
     EXPECT_NEAR(s.slip_angle, alpha, 0.06 * alpha) << hz;  // three lengths on: within 5 % of the kinematic slip
+  }
+}
+
+// Transient slip, longitudinal: a small step in slip ratio (linear range) at constant speed builds up over the
+// relaxation length sigma_kappa, kappa' = kappa (1 - exp(-x / sigma)), the same at 60 Hz and 1 kHz. Past the
+// peak the patch slides and the force is the steady state's at once (the tangent relaxation length is 0): a
+// sliding tire does not keep its force for metres after the wheel spin changed.
+TEST(MagicFormula, SlipRatioRelaxesOverTheTangentRelaxationLength) {
+  const TireParams t = load_tire(src("params/tires/c5_rear.toml"));
+  const auto m = make_tire_model(t);
+  const double fz = 3500, v = 20.0, sigma = m->relaxation_length_x(fz);
+  ASSERT_GT(sigma, 0.2);
+  ASSERT_LT(sigma, 1.5);
+  const double kappa = 0.002;
+  for (double hz : {60.0, 1000.0}) {
+    PatchKinematics k;
+    k.fz = fz;
+    k.vx = v;
+    k.corner_mass = fz / 9.81;
+    k.dt = 1.0 / hz;
+    TireState s;
+    double x = 0.0, at_sigma = 0.0;
+    while (x < 3.0 * sigma) {
+      set_relaxation(*m, s, k);
+      const TireOutput o = tire_patch_forces(*m, s, k, v * (1.0 + kappa) / t.radius);
+      s = o.next;
+      x += v * k.dt;
+      if (x <= sigma + 1e-9) at_sigma = o.slip_ratio;
+    }
+    const double x_sigma = std::floor(sigma / (v * k.dt) + 1e-9) * v * k.dt;
+    EXPECT_NEAR(at_sigma / kappa, 1.0 - std::exp(-x_sigma / sigma), 0.01) << hz;
+    EXPECT_NEAR(s.slip_ratio, kappa, 0.06 * kappa) << hz;
+    // Sliding (slip ratio 0.5, far past the peak near 0.1): a new spin gives the steady-state slip in one step.
+    s.slip_ratio = 0.5;
+    set_relaxation(*m, s, k);
+    const TireOutput o = tire_patch_forces(*m, s, k, v * 1.4 / t.radius);
+    EXPECT_NEAR(o.slip_ratio, 0.4, 1e-9) << hz;
   }
 }
 

@@ -57,8 +57,9 @@ TEST(WeightTransfer, CorneringDecompositionAddsUpAndMatchesTheRollStiffnessSplit
   }
 }
 
-// Braking from 100 km/h at ~1 g: the front gains what the rear loses, m ax h / L within 6 % (the residual is the
-// chassis-side joint anchor's offset by the dynamic travel, docs/design.md), and no lateral part.
+// Braking from 100 km/h at ~1 g: the front gains what the rear loses (within 1 %: the rest is the body's heave in
+// the window, which the ABS's cycling excites), m ax h / L within 6 % (the residual is the chassis-side joint
+// anchor's offset by the dynamic travel, docs/design.md), and no lateral part.
 TEST(WeightTransfer, BrakingTransferIsMAHOverL) {
   ManeuverSpec m;
   m.kind = ManeuverKind::kBraking;
@@ -70,7 +71,8 @@ TEST(WeightTransfer, BrakingTransferIsMAHOverL) {
     EXPECT_NEAR(w.simulated[i].longitudinal, w.closed[i].longitudinal, 0.06 * std::fabs(w.closed[i].longitudinal));
     EXPECT_NEAR(w.simulated[i].lateral, 0.0, 20.0);
   }
-  EXPECT_NEAR(w.simulated[kFrontLeft].longitudinal, -w.simulated[kRearLeft].longitudinal, 10.0);
+  EXPECT_NEAR(w.simulated[kFrontLeft].longitudinal, -w.simulated[kRearLeft].longitudinal,
+              0.01 * std::fabs(w.simulated[kFrontLeft].longitudinal));
 }
 
 }  // namespace

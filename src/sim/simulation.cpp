@@ -214,7 +214,7 @@ void Simulation::substep(const DriverInputs& in, double h) {
     k.surface_friction = surf.friction;
     k.corner_mass = k.fz / g0;
     k.dt = h;
-    set_relaxation(*tire_model_[i], k);
+    set_relaxation(*tire_model_[i], tire_state_[i], k);
     // The tire sees the absolute spin: the driveline's relative spin plus the chassis rotation about the axle.
     pitch_spin[i] = ch.angular_velocity.dot(wk[i].spin_axis);
     WheelSpinInput& s = spin_in[i];

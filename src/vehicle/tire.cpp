@@ -185,35 +185,43 @@ std::unique_ptr<TireModel> make_tire_model(const TireParams& params) {
 //     for a given force grows at low speed and large steps.
 namespace {
 
+// [m/s] the slip ratio's denominator: |vx| floored at the low-speed blend (no 1/V singularity)
+double slip_reference_speed(const TireParams& p, double vx) {
+  return std::max(std::fabs(vx), std::max(p.low_speed_blend_low, 0.1));
+}
+
 // tire_patch_forces, or (full = false) only what f.fx needs: the spin solve's many trial evaluations.
 TireOutput patch_forces(const TireModel& model, const TireState& state, const PatchKinematics& k, double omega,
                         bool full) {
   TireOutput out;
   const TireParams& p = model.params();
   const double v_roll = omega * p.radius;
-  const double floor_v = std::max(p.low_speed_blend_low, 0.1);
-  const double v_ref = std::max(std::fabs(k.vx), floor_v);
-  out.slip_ratio = clamp((v_roll - k.vx) / v_ref, -10.0, 10.0);
+  const double v_ref = slip_reference_speed(p, k.vx);
+  const double kappa_ss = clamp((v_roll - k.vx) / v_ref, -10.0, 10.0);
   const double slip_angle_ss = std::atan2(k.vy, v_ref);
   const double speed = std::max(std::hypot(k.vx, k.vy), std::fabs(v_roll));
   const double w = smoothstep(p.low_speed_blend_low, p.low_speed_blend_high, speed);
   out.blend = w;
-  // Transient slip: the relaxed slip angle follows the kinematic one over the lateral relaxation length (exact for
-  // a slip held over the step, so the lag is the tire's whatever the step). Not in the bristle range, where the
-  // anchor model is the transient model. The longitudinal slip is not relaxed: the wheel spin is solved implicitly
-  // with the tire, and a first-order lag of the slip ratio without the carcass's damping adds a lightly damped
-  // wheel-tire mode (about 16-28 Hz, damping ratio 0.1 at speed; docs/tires.md, "Transient slip").
+  // Transient slip (docs/tires.md, "Transient slip"), not in the bristle range, where the anchor model is the
+  // transient model; both fade in with the blend.
+  // Lateral: the relaxed slip angle follows the kinematic one over the relaxation length (exact for a slip held
+  // over the step, so the lag is the tire's whatever the step).
   const double ry = w * k.relax_y;
   out.slip_angle = (1.0 - ry) * slip_angle_ss + ry * state.slip_angle;
+  // Longitudinal: the same lag of the slip ratio, over the tangent relaxation length of set_relaxation().
+  const double rx = w * k.relax_x;
+  const double kappa = (1.0 - rx) * kappa_ss + rx * state.slip_ratio;
+  out.slip_ratio = kappa;
 
   if (k.fz <= 0.0 || k.dt <= 0.0) {
     out.next = {};
     return out;
   }
   out.next.slip_angle = out.slip_angle;
+  out.next.slip_ratio = kappa;
   const double mu = k.surface_friction;
   const double m = std::max(k.corner_mass, 1.0);
-  const TireSlip slip{k.fz, out.slip_ratio, out.slip_angle, k.camber, k.mirrored, k.vx};
+  const TireSlip slip{k.fz, kappa, out.slip_angle, k.camber, k.mirrored, k.vx};
   TireForces ss;
   if (full) {
     ss = model.forces(slip);
@@ -256,10 +264,29 @@ TireOutput patch_forces(const TireModel& model, const TireState& state, const Pa
 
 }  // namespace
 
-void set_relaxation(const TireModel& model, PatchKinematics& k) {
+void set_relaxation(const TireModel& model, const TireState& state, PatchKinematics& k) {
   const double sy = model.relaxation_length_y(k.fz);
   const double travel = std::fabs(k.vx) * k.dt;  // [m] rolled this step
   k.relax_y = sy > 0.0 ? std::exp(-travel / sy) : 0.0;
+  // The slip ratio's lag (docs/tires.md, "Transient slip"): the contact point sits on a carcass spring
+  // c_x = C0 / sigma0 (C0 the slip stiffness and sigma0 the relaxation length at this load); with the contact point
+  // massless, c_x u = Fx(kappa') and du/dt = rim slip speed - v kappa' give, linearised about the last step's
+  // kappa', a first-order lag over sigma_t = sigma0 Ct / C0, Ct = dFx/dkappa there. At small slip that is sigma0;
+  // towards the peak the lag shortens, and past it (the patch sliding) the force is the steady state's. A constant
+  // sigma0 would instead keep a sliding tire's force for metres after the wheel spin changed.
+  k.relax_x = 0.0;
+  const double s0 = model.relaxation_length_x(k.fz);
+  const double c0 = s0 > 0.0 && k.fz > 0.0 ? model.slip_stiffness(k.fz) : 0.0;
+  if (c0 > 0.0) {
+    constexpr double d = 1e-3;
+    TireSlip a{k.fz, state.slip_ratio - d, state.slip_angle, k.camber, k.mirrored, k.vx};
+    TireSlip b = a;
+    b.slip_ratio += 2.0 * d;
+    const double ct = (model.longitudinal_force(b) - model.longitudinal_force(a)) / (2.0 * d);
+    const double sigma = s0 * clamp(ct / c0, 0.0, 1.0);
+    const double v = slip_reference_speed(model.params(), k.vx);
+    k.relax_x = sigma > 0.0 ? std::exp(-v * k.dt / sigma) : 0.0;
+  }
 }
 
 TireOutput tire_patch_forces(const TireModel& model, const TireState& state, const PatchKinematics& k,

@@ -65,11 +65,12 @@ class TireModel {
 std::unique_ptr<TireModel> make_tire_model(const TireParams& params);
 
 /// Per-tire state carried between steps: the bristle (anchor) deflection of the low-speed model and the relaxed
-/// (transient) slip angle.
+/// (transient) slip ratio and slip angle.
 struct TireState {
-  double bristle_x = 0.0;  ///< [m] patch displacement from its anchor, tire frame x
-  double bristle_y = 0.0;  ///< [m] tire frame y
-  double slip_angle = 0.0; ///< [rad] relaxed slip angle after the last step
+  double bristle_x = 0.0;   ///< [m] patch displacement from its anchor, tire frame x
+  double bristle_y = 0.0;   ///< [m] tire frame y
+  double slip_ratio = 0.0;  ///< [-] relaxed slip ratio after the last step
+  double slip_angle = 0.0;  ///< [rad] relaxed slip angle after the last step
 };
 
 /// What the tire sees in one step, in the tire (patch) frame.
@@ -85,10 +86,14 @@ struct PatchKinematics {
   /// [-] share of the last step's relaxed slip angle kept this step, exp(-|vx| dt / sigma_y), from
   /// set_relaxation(); 0 = steady-state slip (no relaxation length, or not set)
   double relax_y = 0.0;
+  /// [-] the same for the relaxed slip ratio, exp(-v dt / sigma_t), with the tangent relaxation length sigma_t
+  /// (set_relaxation())
+  double relax_x = 0.0;
 };
 
-/// Fills k.relax_y from the model's lateral relaxation length at k.fz, k.vx and k.dt (once per step).
-void set_relaxation(const TireModel& model, PatchKinematics& k);
+/// Fills k.relax_y and k.relax_x from the model's relaxation lengths at k.fz, k.vx, k.dt and the tire's state
+/// (once per step).
+void set_relaxation(const TireModel& model, const TireState& state, PatchKinematics& k);
 
 struct TireOutput {
   TireForces f;              ///< force on the tire from the road, tire frame
