@@ -73,6 +73,7 @@ target_link_libraries(apex_assets PUBLIC apex_io PRIVATE assimp::assimp)
 add_executable(apex
   app/main.cpp
   app/cmd_run.cpp
+  app/interrupt.cpp
   app/cmd_tire.cpp
   app/cmd_demo.cpp
   app/cmd_bench.cpp

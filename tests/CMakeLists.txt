@@ -23,7 +23,10 @@ include(${CMAKE_CURRENT_SOURCE_DIR}/params.cmake)
 
 # Ctrl-C during `apex run` leaves a complete telemetry CSV.
 add_test(NAME Telemetry.InterruptedRunLeavesCompleteCsv COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/interrupt_test.sh $<TARGET_FILE:apex>)
-set_tests_properties(Telemetry.InterruptedRunLeavesCompleteCsv PROPERTIES LABELS scenario TIMEOUT 60)
+set_tests_properties(Telemetry.InterruptedRunLeavesCompleteCsv PROPERTIES LABELS scenario TIMEOUT 90)
+# Bad command-line values, gears the car lacks, a full device and a file size limit (issue 13).
+add_test(NAME Hardening.CommandLineAndFullDisk COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/hardening_cli_test.sh $<TARGET_FILE:apex> ${PROJECT_SOURCE_DIR})
+set_tests_properties(Hardening.CommandLineAndFullDisk PROPERTIES LABELS scenario TIMEOUT 120)
 apex_test(test_track track test_track.cpp)
 apex_test(test_surfaces scenario test_surfaces.cpp)
 

@@ -253,7 +253,7 @@ TEST(Scenario, CarOverridesReplaceValuesAndRejectUnknownKeys) {
   EXPECT_EQ(err("chassis.cg_hieght_m", "0.5"), "--set: chassis.cg_hieght_m: not a key of " + car);
   EXPECT_EQ(err("chassis.cg_height_m", "\"high\""), "--set: chassis.cg_height_m: value \"\"high\"\" is not of the file's type");
   // An overridden value out of range is reported at the key's line in the file.
-  EXPECT_EQ(err("chassis.cg_height_m", "-1"), car + ":8: chassis.cg_height_m: must be > 0");
+  EXPECT_EQ(err("chassis.cg_height_m", "-1"), car + ":8: chassis.cg_height_m: must be in (0, 5]");
 }
 
 }  // namespace
@@ -278,7 +278,9 @@ TEST(Telemetry, ChannelsAndRateAreSelectable) {
       sim.step({});
       csv.write(sim.snapshot());
     }
+    csv.close();  // rows() counts the rows in the file: the last ones are written on close
     EXPECT_EQ(csv.rows(), 50u);
+    EXPECT_FALSE(csv.failed());
   }
   std::ifstream f(p);
   std::string header;

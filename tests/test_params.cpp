@@ -252,7 +252,58 @@ TEST_F(BadFile, WrongTypeBoolean) {
 
 TEST_F(BadFile, NegativeMass) {
   const int line = edit_car("chassis", "total_mass_kg", "total_mass_kg = -1470");
-  EXPECT_EQ(load_error(), at(line) + "chassis.total_mass_kg: must be > 0");
+  EXPECT_EQ(load_error(), at(line) + "chassis.total_mass_kg: must be in [50, 50000]");
+}
+
+// Physical bounds (issue 13): values that parse but that no road vehicle has are named at load time, before the
+// physics engine sees them (1e308 made ODE abort in dxNormalize4; a 1e6 N m engine or a 1e308 final drive made
+// NaN rows). The message gives the range.
+TEST_F(BadFile, ValuesNoCarHasAreOutOfTheirPhysicalRange) {
+  const struct {
+    const char *section, *key, *line, *message;
+  } cases[] = {
+      {"chassis", "total_mass_kg", "total_mass_kg = 1e308", "chassis.total_mass_kg: must be in [50, 50000]"},
+      {"chassis", "roll_inertia_kg_m2", "roll_inertia_kg_m2 = 1e308", "chassis.roll_inertia_kg_m2: must be in [1, 1e+06]"},
+      {"chassis", "wheelbase_m", "wheelbase_m = 1e308", "chassis.wheelbase_m: must be in [0.5, 20]"},
+      {"chassis", "cg_height_m", "cg_height_m = 1e308", "chassis.cg_height_m: must be in (0, 5]"},
+      {"chassis", "body_length_m", "body_length_m = 1e308", "chassis.body_length_m: must be in [0.5, 20]"},
+      {"driveline", "final_drive", "final_drive = 1e308", "driveline.final_drive: must be in [0.05, 50]"},
+      {"engine", "torque_table_N_m", "torque_table_N_m = [380, 400, 420, 440, 455, 465, 472, 475e3, 462, 440, 410, 370]",
+       "engine.torque_table_N_m[7]: must be in [0, 20000]"},
+      {"suspension.front", "spring_rate_N_per_m", "spring_rate_N_per_m = 31500e6",
+       "suspension.front.spring_rate_N_per_m: must be in [100, 1e+07]"},
+  };
+  for (const auto& c : cases) {
+    SetUp();
+    const int line = edit_car(c.section, c.key, c.line);
+    EXPECT_EQ(load_error(), at(line) + c.message) << c.key;
+  }
+}
+
+// Combinations no car has: a body lighter than 20 kg once the wheels are off (ODE's dMassCheck aborted on a total
+// below the wheels), an inertia larger than the other two together, a CG above the roof, a tire taller than the
+// wheelbase.
+TEST_F(BadFile, CombinationsNoCarHasAreNamed) {
+  int line = edit_car("chassis", "total_mass_kg", "total_mass_kg = 100");
+  EXPECT_EQ(load_error(), at(line) + "chassis.total_mass_kg: leaves 16 kg for the body after the four wheels' 84 kg; "
+                                     "it needs at least 20 kg");
+  SetUp();
+  line = edit_car("chassis", "yaw_inertia_kg_m2", "yaw_inertia_kg_m2 = 9000");
+  EXPECT_EQ(load_error(), at(line) + "chassis.yaw_inertia_kg_m2: is more than the other two together: no rigid body "
+                                     "has such inertias");
+  SetUp();
+  line = edit_car("chassis", "cg_height_m", "cg_height_m = 1.3");
+  EXPECT_NE(load_error().find(at(line) + "chassis.cg_height_m: is at or above the body's roof"), std::string::npos)
+      << load_error();
+  SetUp();
+  edit_car("chassis", "wheelbase_m", "wheelbase_m = 0.6");
+  EXPECT_NE(load_error().find("tires.front: the tire's diameter"), std::string::npos) << load_error();
+}
+
+// An empty car file names the first key it lacks, not a check that read a placeholder.
+TEST_F(BadFile, EmptyFileNamesWhatIsMissing) {
+  car_.clear();
+  EXPECT_EQ(load_error(), at(1) + "name: missing required key");
 }
 
 TEST_F(BadFile, FractionOutOfRange) {
@@ -279,7 +330,7 @@ TEST_F(BadFile, MagicFormulaTireToml) {
   int line = edit(tire, "", "inflation_pressure_kPa", "inflation_pressure_kPa = 0");
   write_text(file, join_lines(tire));
   EXPECT_EQ(error_of([&] { apex::load_tire(file.string()); }),
-            file.string() + ":" + std::to_string(line) + ": inflation_pressure_kPa: must be > 0");
+            file.string() + ":" + std::to_string(line) + ": inflation_pressure_kPa: must be in (0, 2000]");
   tire = base;
   line = edit(tire, "", "inflation_pressure_kPa", "inflation_pressure_kPa = 300");
   write_text(file, join_lines(tire));
@@ -310,7 +361,7 @@ TEST_F(BadFile, RatiosNotDescending) {
 
 TEST_F(BadFile, RatioElementRange) {
   const int line = edit_car("driveline", "gear_ratios", "gear_ratios = [2.66, 1.78, 1.30, 1.00, 0.74, -0.5]");
-  EXPECT_EQ(load_error(), at(line) + "driveline.gear_ratios[5]: must be > 0");
+  EXPECT_EQ(load_error(), at(line) + "driveline.gear_ratios[5]: must be in [0.05, 50]");
 }
 
 TEST_F(BadFile, RedlineBelowIdle) {
@@ -375,7 +426,7 @@ TEST_F(BadFile, AbsReapplyAboveRelease) {
 
 TEST_F(BadFile, TractionControlRateMustBePositive) {
   const int line = edit_car("traction_control", "cut_rate_per_s", "cut_rate_per_s = 0");
-  EXPECT_EQ(load_error(), at(line) + "traction_control.cut_rate_per_s: must be > 0");
+  EXPECT_EQ(load_error(), at(line) + "traction_control.cut_rate_per_s: must be in (0, 10000]");
 }
 
 TEST_F(BadFile, MissingAbsKey) {

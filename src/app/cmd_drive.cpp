@@ -448,11 +448,14 @@ Command add_drive_command(CLI::App& app) {
   cmd->add_flag("--fullscreen", o->fullscreen, "start fullscreen (F11 toggles)");
   cmd->add_flag("--no-vsync", o->no_vsync, "do not wait for the display's refresh");
   cmd->add_option("--time", o->time_of_day, "time of day [h], 0..24")->check(CLI::Range(0.0, 24.0));
-  cmd->add_option("--day-speed", o->day_speed, "day-night cycle speed [h per s of real time]");
+  cmd->add_option("--day-speed", o->day_speed, "day-night cycle speed [h per s of real time]")
+      ->check(CLI::Range(-3600.0, 3600.0));
   cmd->add_option("--camera", o->camera, "chase, bumper, orbit or free")->capture_default_str();
   cmd->add_option("--throttle", o->throttle, "constant throttle 0..1 (offscreen runs)")->check(CLI::Range(0.0, 1.0));
-  cmd->add_option("--steer-deg", o->steer_deg, "constant road-wheel steer [deg] added (offscreen runs)");
-  cmd->add_option("--speed-kmh", o->speed_kmh, "start rolling at this speed [km/h] in 3rd gear");
+  cmd->add_option("--steer-deg", o->steer_deg, "constant road-wheel steer [deg] added (offscreen runs)")
+      ->check(CLI::Range(-90.0, 90.0));
+  cmd->add_option("--speed-kmh", o->speed_kmh, "start rolling at this speed [km/h] in 3rd gear")
+      ->check(CLI::Range(0.0, 600.0));
   cmd->add_option("--keys", o->keys, "keyboard bindings (default params/input/keyboard.toml)");
   cmd->add_option("--wheel", o->wheel, "wheel mapping (default params/input/wheel.toml; used when the device is plugged in)");
   cmd->add_flag("!--no-hud", o->hud, "no speedometer and tachometer (F2 toggles)");

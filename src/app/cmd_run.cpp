@@ -2,14 +2,13 @@
 // writing telemetry.
 #include <CLI/CLI.hpp>
 
-#include <atomic>
-#include <csignal>
 #include <filesystem>
 #include <cstdio>
 #include <memory>
 #include <sstream>
 
 #include "app/commands.h"
+#include "app/interrupt.h"
 #include "app/plot.h"
 #include "app/scenario_run.h"
 #include "app/weight_transfer_report.h"
@@ -24,9 +23,6 @@
 
 namespace apex {
 namespace {
-
-std::atomic<bool> g_interrupted{false};
-extern "C" void on_sigint(int) { g_interrupted = true; }
 
 struct RunOptions {
   std::string scenario, analyze;
@@ -56,16 +52,15 @@ int run_scenario_file(const RunOptions& o) {
   if (!o.telemetry.channels.empty()) sc.channels = o.telemetry.channels;  // the command line wins
   if (o.telemetry.rate_hz > 0.0) sc.telemetry_rate = o.telemetry.rate_hz;
   const CarParams car = load_car(scenario_car_path(sc));
+  sc.inputs.check_gears(static_cast<int>(car.driveline.gear_ratios.size()));
   const std::string csv = !o.out.empty()                ? o.out
                           : !sc.telemetry_csv.empty() ? sc.telemetry_csv
                                                       : std::filesystem::path(o.scenario).stem().string() + ".csv";
-  g_interrupted = false;
-  auto old = std::signal(SIGINT, on_sigint);
   WeightTransferRecorder wt(car);
   StepObserver extra;
   if (o.analyze == "weight-transfer") extra = [&wt](const SimSnapshot& s) { wt.record(s); };
-  const ScenarioRun r = run_scenario(sc, car, csv, [] { return g_interrupted.load(); }, extra);
-  std::signal(SIGINT, old);
+  const InterruptScope interrupt;
+  const ScenarioRun r = run_scenario(sc, car, csv, [] { return InterruptScope::requested(); }, extra);
   std::printf("%s: %s, car %s on %s, %.0f Hz x %d substeps, %s\n", sc.name.c_str(),
               maneuver_name(sc.maneuver.kind), car.name.c_str(), r.where.c_str(), sc.settings.rate_hz,
               sc.settings.substeps, sc.solver_text.c_str());
@@ -86,9 +81,14 @@ int run_scenario_file(const RunOptions& o) {
     draw_plot(csv, kind, channels, png, sc.name);
     std::printf("plot: %s\n", png.c_str());
   }
-  if (g_interrupted) {
-    std::fprintf(stderr, "interrupted; telemetry closed after %zu complete rows\n", r.telemetry_rows);
-    return 130;
+  if (!r.telemetry_error.empty()) {
+    std::fprintf(stderr, "apex run: telemetry: %s\n", r.telemetry_error.c_str());
+    return 1;
+  }
+  if (InterruptScope::requested()) {
+    std::fprintf(stderr, "interrupted (%s); telemetry closed after %zu complete rows\n", InterruptScope::signal_name(),
+                 r.telemetry_rows);
+    return InterruptScope::exit_code();
   }
   if (!r.result.ok) {
     std::fprintf(stderr, "apex run: %s: %s\n", sc.name.c_str(), r.result.message.c_str());
@@ -100,7 +100,18 @@ int run_scenario_file(const RunOptions& o) {
 int run(const RunOptions& o) {
   if (!o.scenario.empty()) return run_scenario_file(o);
   const CarParams car = load_car(o.sim.car);
-  const GroundMesh ground = o.track.file.empty() ? make_ground(o.ground) : o.track.load().track.ground;
+  GroundMesh ground;
+  if (o.track.file.empty()) {
+    // A built-in ground: --spawn applies to it; the mesh options need a mesh.
+    if (!o.track.area.empty()) throw InputError(Error{"", 0, "--area", "needs --track (a track's sidecar names its areas)"});
+    if (!o.track.up.empty() || o.track.scale != 0.0 || !o.track.surfaces.empty())
+      throw InputError(Error{"", 0, !o.track.up.empty() ? "--up" : o.track.scale != 0.0 ? "--scale" : "--surfaces",
+                             "needs --track (it applies to a mesh)"});
+    ground = make_ground(o.ground);
+    o.track.apply_spawn(ground, {});
+  } else {
+    ground = o.track.load().track.ground;
+  }
   const std::string where = o.track.file.empty() ? o.ground : ground.name;
   InputSchedule schedule;
   DriverInputs constant;
@@ -115,28 +126,33 @@ int run(const RunOptions& o) {
     schedule = InputSchedule::constant(constant);
   }
   const int start_gear = parse_gear(o.gear);
+  const int forward_gears = static_cast<int>(car.driveline.gear_ratios.size());
+  if (start_gear > forward_gears)
+    throw InputError(Error{"", 0, "--gear", "gear " + o.gear + ", but " + o.sim.car + " has " +
+                                                std::to_string(forward_gears) + " forward gears"});
+  schedule.check_gears(forward_gears);
   Simulation sim(car, ground, o.sim.settings());
   if (o.speed_kmh != 0.0) sim.set_initial_speed(units::kmh_to_m_per_s(o.speed_kmh), start_gear);
   std::unique_ptr<TelemetryWriter> csv;
   if (!o.out.empty()) csv = open_telemetry(o.out, o.telemetry);
 
-  g_interrupted = false;
-  auto old = std::signal(SIGINT, on_sigint);
+  const InterruptScope interrupt;
   const long steps = static_cast<long>(o.duration * o.sim.hz + 0.5);
   int rc = 0;
   double peak_ax = 0.0, min_ax = 0.0, peak_ay = 0.0, max_speed = 0.0;
   for (long i = 0; i < steps; ++i) {
-    if (g_interrupted) {
-      std::fprintf(stderr, "interrupted at t = %.3f s; telemetry closed after %zu complete rows\n",
-                   sim.snapshot().time, csv ? csv->rows() : size_t{0});
-      rc = 130;
+    if (InterruptScope::requested()) {
+      rc = InterruptScope::exit_code();
       break;
     }
     DriverInputs in = schedule.at(sim.snapshot().time);
     if (i == 0 && in.gear == kGearKeep) in.gear = start_gear;
     const uint32_t status = sim.step(in);
     const SimSnapshot& s = sim.snapshot();
-    if (csv) csv->write(s);
+    if (csv) {
+      csv->write(s);
+      if (csv->failed()) break;
+    }
     peak_ax = std::max(peak_ax, s.accel_body.x());
     min_ax = std::min(min_ax, s.accel_body.x());
     peak_ay = std::max(peak_ay, std::fabs(s.accel_body.y()));
@@ -147,7 +163,6 @@ int run(const RunOptions& o) {
       break;
     }
   }
-  std::signal(SIGINT, old);
   if (csv) csv->close();
   const SimSnapshot& s = sim.snapshot();
   std::printf("car %s on %s, %.0f Hz x %d substeps, %s\n", car.name.c_str(), where.c_str(), o.sim.hz,
@@ -159,6 +174,13 @@ int run(const RunOptions& o) {
   std::printf("peak accel %.2f g, peak decel %.2f g, peak lateral %.2f g\n", peak_ax / units::kStandardGravity,
               -min_ax / units::kStandardGravity, peak_ay / units::kStandardGravity);
   if (csv) std::printf("telemetry: %s (%zu rows)\n", o.out.c_str(), csv->rows());
+  if (rc != 0 && InterruptScope::requested())
+    std::fprintf(stderr, "interrupted (%s) at t = %.3f s; telemetry closed after %zu complete rows\n",
+                 InterruptScope::signal_name(), s.time, csv ? csv->rows() : size_t{0});
+  if (csv && csv->failed()) {
+    std::fprintf(stderr, "apex run: telemetry: %s\n", csv->error().c_str());
+    return 1;
+  }
   return rc;
 }
 
@@ -186,12 +208,14 @@ Command add_run_command(CLI::App& app) {
       ->check(CLI::Range(0.0, 1e6));
   cmd->add_option("--throttle", o->throttle, "constant throttle 0..1 (without --inputs)")->check(CLI::Range(0.0, 1.0));
   cmd->add_option("--brake", o->brake, "constant brake 0..1")->check(CLI::Range(0.0, 1.0));
-  cmd->add_option("--steer-deg", o->steer_deg, "constant road-wheel steer angle [deg], positive left");
+  cmd->add_option("--steer-deg", o->steer_deg, "constant road-wheel steer angle [deg], positive left")
+      ->check(CLI::Range(-90.0, 90.0));
   cmd->add_option("--gear", o->gear, "starting gear: N, R or 1..6")->capture_default_str();
   cmd->add_flag("--handbrake", o->handbrake, "handbrake on");
   cmd->add_flag("--manual", o->manual, "no automatic shifting");
   cmd->add_option("--speed-kmh", o->speed_kmh,
-                 "start rolling at this speed [km/h], wheels spinning to match, in --gear with the clutch closed");
+                 "start rolling at this speed [km/h], wheels spinning to match, in --gear with the clutch closed")
+      ->check(CLI::Range(-150.0, 600.0));
   return [o, cmd] {
     // A scenario carries its own car, ground, rate and inputs: the flags that set those would be silently ignored.
     if (!o->scenario.empty())

@@ -133,20 +133,12 @@ Command add_tire_command(CLI::App& app) {
       "tire", "single-tire rig: Fx, Fy, Mz (and My, Mx for a .tir) of a tire file at one point, or a CSV sweep; signs "
               "as the model's own formula ('89: Fy > 0 for slip angle > 0; Magic Formula: ISO-W, Fy < 0)");
   cmd->add_option("FILE", o->file, "tire file: tire TOML or .tir tyre property file")->required();
-  const auto finite = CLI::Validator(
-      [](std::string& s) {
-        try {
-          return std::isfinite(std::stod(s)) ? std::string() : std::string("must be finite");
-        } catch (...) {
-          return std::string("must be a number");
-        }
-      },
-      "finite");
   cmd->add_option("--load-N", o->load, "vertical load [N]")->capture_default_str()->check(CLI::Range(0.0, 1e6));
-  cmd->add_option("--slip-ratio", o->slip_ratio, "slip ratio [-]")->capture_default_str()->check(finite);
-  cmd->add_option("--slip-angle-deg", o->slip_angle_deg, "slip angle [deg]")->capture_default_str()->check(finite);
+  cmd->add_option("--slip-ratio", o->slip_ratio, "slip ratio [-]")->capture_default_str()->check(CLI::Range(-10.0, 10.0));
+  cmd->add_option("--slip-angle-deg", o->slip_angle_deg, "slip angle [deg]")->capture_default_str()
+      ->check(CLI::Range(-90.0, 90.0));
   cmd->add_option("--camber-deg", o->camber_deg, "camber [deg], positive leaning outward")->capture_default_str()
-      ->check(finite);
+      ->check(CLI::Range(-45.0, 45.0));
   cmd->add_option("--speed-kmh", o->speed_kmh, "forward speed [km/h] (the Magic Formula's rolling resistance)")
       ->capture_default_str()->check(CLI::Range(-500.0, 500.0));
   cmd->add_option("--pressure-kPa", o->pressure_kPa, "inflation pressure [kPa] (Magic Formula; default the file's)")

@@ -53,7 +53,10 @@ void run_job(const CarParams& car, const SimSettings& s, Job& job) {
     if (tel) tel->write(snap);
   };
   job.result = run_maneuver(sim, job.spec, obs);
-  if (tel) tel->close();
+  if (tel) {
+    tel->close();
+    if (tel->failed()) throw InputError(Error{"", 0, "", "telemetry for the plots: " + tel->error()});
+  }
   if (job.record_loads) job.loads = rec.peak_window();
 }
 

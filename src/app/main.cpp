@@ -1,14 +1,39 @@
 // apex: one binary, several verbs. Headless verbs link no SDL, GL or OpenAL.
 #include <CLI/CLI.hpp>
 
+#include <cmath>
+#include <csignal>
 #include <cstdio>
+#include <cstdlib>
 #include <map>
 #include <string>
 
 #include "app/commands.h"
 #include "core/error.h"
 
+namespace {
+
+// Every number given on the command line must be finite: CLI11 reads "nan" and "inf" as doubles, and its Range
+// checks let NaN through (every comparison with NaN is false). One check here covers every verb's options.
+void require_finite_numbers(const CLI::App& app) {
+  for (const CLI::Option* opt : app.get_options()) {
+    if (opt->count() == 0 || opt->get_type_name().find("FLOAT") == std::string::npos) continue;
+    for (const std::string& r : opt->results()) {
+      char* end = nullptr;
+      const double v = std::strtod(r.c_str(), &end);
+      if (end != r.c_str() && !std::isfinite(v))
+        throw apex::InputError(apex::Error{"", 0, opt->get_name(), "must be a finite number, got \"" + r + "\""});
+    }
+  }
+  for (const CLI::App* sub : app.get_subcommands()) require_finite_numbers(*sub);
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
+  // Past a file size limit (ulimit -f) write(2) should fail with EFBIG, which the writers report, rather than the
+  // default SIGXFSZ killing the process with a half-written file.
+  std::signal(SIGXFSZ, SIG_IGN);
   CLI::App app{"apex: rigid-body car driving simulator (ODE multibody, Magic Formula and Pacejka '89 tires)"};
   app.require_subcommand(1);
   std::map<std::string, apex::Command> commands = {
@@ -34,6 +59,7 @@ int main(int argc, char** argv) {
     return rc == 0 ? 0 : 2;
   }
   try {
+    require_finite_numbers(app);
     for (auto* sub : app.get_subcommands())
       if (auto it = commands.find(sub->get_name()); it != commands.end()) return it->second();
   } catch (const apex::InputError& e) {

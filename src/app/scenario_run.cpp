@@ -48,10 +48,12 @@ ScenarioRun run_scenario(const Scenario& sc, const CarParams& car, const std::st
     if (csv) csv->write(s);
     if (extra) extra(s);
   };
-  out.result = run_maneuver(sim, sc.maneuver, observe, stop);
+  const StopRequest stop_or_failed = [&] { return (stop && stop()) || (csv && csv->failed()); };
+  out.result = run_maneuver(sim, sc.maneuver, observe, stop_or_failed);
   if (csv) {
     csv->close();
     out.telemetry_rows = csv->rows();
+    out.telemetry_error = csv->error();
   }
   return out;
 }

@@ -16,11 +16,12 @@ GroundMesh scenario_ground(const Scenario& sc, std::string& where);
 struct ScenarioRun {
   ManeuverResult result;
   std::string where;      ///< ground or track name
-  size_t telemetry_rows = 0;
+  size_t telemetry_rows = 0;  ///< complete rows in the telemetry file
+  std::string telemetry_error;  ///< the writer's failure ("" = none): the run stopped there
 };
 
 /// Runs `sc` with `car` (the scenario's car, possibly changed by a sweep). Telemetry goes to csv_path unless it
-/// is empty. `stop` is polled before every step (Ctrl-C).
+/// is empty. `stop` is polled before every step (Ctrl-C); a telemetry write failure stops the run too.
 ScenarioRun run_scenario(const Scenario& sc, const CarParams& car, const std::string& csv_path,
                          const StopRequest& stop = {}, const StepObserver& extra = {});
 

@@ -22,26 +22,13 @@ void TrackOptions::add_to(CLI::App& cmd, bool positional) {
   }
   cmd.add_option("--up", up, "the mesh's up axis, overriding sidecar and format: x, y, z, -x, -y, -z")
       ->check(CLI::IsMember({"x", "y", "z", "-x", "-y", "-z"}));
-  cmd.add_option("--scale", scale, "metres per mesh unit, overriding sidecar and file")->check(CLI::PositiveNumber);
+  cmd.add_option("--scale", scale, "metres per mesh unit, overriding sidecar and file")->check(CLI::Range(1e-6, 1e6));
   cmd.add_option("--surfaces", surfaces, "surface patterns and friction (default params/surfaces.toml)");
   cmd.add_option("--spawn", spawn, "start here instead: x,y,z,heading_deg (world frame, z up, metres)");
   cmd.add_option("--area", area, "start in this test area of the track's sidecar (e.g. skidpad, dragstrip)");
 }
 
-LoadedTrack TrackOptions::load(bool render_data) const {
-  TrackLoadOptions o;
-  o.up_axis = up;
-  o.scale = scale;
-  o.surfaces_file = surfaces.empty() ? default_surfaces_path() : surfaces;
-  o.render_data = render_data;
-  LoadedTrack t = load_track(file, o);
-  if (!t.track.unmatched_names.empty()) {
-    std::string names;
-    for (const auto& n : t.track.unmatched_names) names += (names.empty() ? "\"" : ", \"") + n + "\"";
-    std::fprintf(stderr, "apex: warning: %s: no surface pattern matches %s; using the default surface (%s)\n",
-                 file.c_str(), names.c_str(), o.surfaces_file.c_str());
-  }
-  GroundMesh& g = t.track.ground;
+void TrackOptions::apply_spawn(GroundMesh& g, const std::vector<TestArea>& areas) const {
   if (!spawn.empty()) {
     std::vector<double> v;
     std::stringstream ss(spawn);
@@ -60,8 +47,8 @@ LoadedTrack TrackOptions::load(bool render_data) const {
     }
     g.spawn_position = {v[0], v[1], v[2]};
     g.spawn_heading = units::deg_to_rad(v[3]);
+    g.spawn_at_height = true;  // the z asked for is used: above the ground the car drops from there
   } else if (!area.empty()) {
-    const auto& areas = t.track.areas;
     const auto it = std::find_if(areas.begin(), areas.end(), [&](const TestArea& a) { return a.name == area; });
     if (it == areas.end()) {
       std::string names;
@@ -79,6 +66,22 @@ LoadedTrack TrackOptions::load(bool render_data) const {
       throw InputError(Error{"", 0, spawn.empty() ? "--area" : "--spawn", "no ground under that point"});
     }
   }
+}
+
+LoadedTrack TrackOptions::load(bool render_data) const {
+  TrackLoadOptions o;
+  o.up_axis = up;
+  o.scale = scale;
+  o.surfaces_file = surfaces.empty() ? default_surfaces_path() : surfaces;
+  o.render_data = render_data;
+  LoadedTrack t = load_track(file, o);
+  if (!t.track.unmatched_names.empty()) {
+    std::string names;
+    for (const auto& n : t.track.unmatched_names) names += (names.empty() ? "\"" : ", \"") + n + "\"";
+    std::fprintf(stderr, "apex: warning: %s: no surface pattern matches %s; using the default surface (%s)\n",
+                 file.c_str(), names.c_str(), o.surfaces_file.c_str());
+  }
+  apply_spawn(t.track.ground, t.track.areas);
   return t;
 }
 

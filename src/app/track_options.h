@@ -2,6 +2,7 @@
 // spawn override (a point, or a named test area of the track's sidecar).
 #pragma once
 #include <string>
+#include <vector>
 
 #include "assets/track_loader.h"
 
@@ -23,6 +24,10 @@ struct TrackOptions {
   void add_to(CLI::App& cmd, bool positional = false);
   /// Loads `file` and applies --spawn / --area. Throws InputError.
   LoadedTrack load(bool render_data = false) const;
+  /// Applies --spawn (x, y and z: above the ground the car starts there and drops) or --area (one of `areas`) to
+  /// a ground, a track's or a built-in one. Throws InputError for a malformed point, an unknown area or no ground
+  /// under the point.
+  void apply_spawn(GroundMesh& g, const std::vector<TestArea>& areas) const;
 };
 
 }  // namespace apex

@@ -58,6 +58,7 @@ InputSchedule InputSchedule::load(const std::string& path) {
     add(kSteeringWheel, "steering_wheel_deg", Range::any(), units::deg_to_rad(1.0));
     if (const auto g = k.optional_string_enum("gear", {"R", "N", "1", "2", "3", "4", "5", "6", "7", "8", "9"})) {
       s.gear_steps_.emplace_back(t, parse_gear(*g));
+      s.gear_where_.push_back(Error{k.file(), k.line_of("gear"), k.key_path("gear"), ""});
     }
     if (const auto a = k.optional_boolean("automatic")) s.automatic_steps_.emplace_back(t, *a);
   }
@@ -68,6 +69,17 @@ InputSchedule InputSchedule::load(const std::string& path) {
   }
   s.end_time_ = times.empty() ? 0.0 : times.back();
   return s;
+}
+
+void InputSchedule::check_gears(int forward_gears) const {
+  for (std::size_t i = 0; i < gear_steps_.size(); ++i) {
+    if (gear_steps_[i].second > forward_gears) {
+      Error e = gear_where_[i];
+      e.message = "gear " + std::to_string(gear_steps_[i].second) + ", but the car has " +
+                  std::to_string(forward_gears) + " forward gears";
+      throw InputError(e);
+    }
+  }
 }
 
 InputSchedule InputSchedule::constant(const DriverInputs& inputs) {

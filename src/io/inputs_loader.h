@@ -32,6 +32,9 @@ class InputSchedule {
   DriverInputs at(double t_s) const;
   /// [s] time of the last keyframe; 0 for constant inputs. The run's duration is the caller's choice.
   double end_time() const { return end_time_; }
+  /// Throws apex::InputError "file:line: keyframe.gear: ..." for a forward gear the car does not have (a gear the
+  /// gearbox cannot select would leave the car in neutral without a word).
+  void check_gears(int forward_gears) const;
 
  private:
   enum Channel { kThrottle, kBrake, kClutch, kHandbrake, kSteer, kSteeringWheel, kChannelCount };
@@ -43,6 +46,7 @@ class InputSchedule {
   DriverInputs base_;  // values of channels that no keyframe sets
   std::array<std::vector<Point>, kChannelCount> channels_;
   std::vector<std::pair<double, int>> gear_steps_;        // (time, gear)
+  std::vector<Error> gear_where_;                         // each gear step's file, line and key
   std::vector<std::pair<double, bool>> automatic_steps_;  // (time, automatic)
   double end_time_ = 0.0;
 };

@@ -175,8 +175,8 @@ Scenario load_scenario(const std::string& path) {
     man.fail(man.has("final_speed_mph") ? "final_speed_mph" : "final_speed_km_per_h",
              "must be above the initial speed");
   if (m.kind == ManeuverKind::kInputs) {
-    const InputSchedule schedule = InputSchedule::load(sc.inputs_file);
-    m.inputs = [schedule](double t) { return schedule.at(t); };
+    sc.inputs = InputSchedule::load(sc.inputs_file);
+    m.inputs = [schedule = sc.inputs](double t) { return schedule.at(t); };
   }
   return sc;
 }

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "io/inputs_loader.h"
 #include "sim/maneuver.h"
 #include "sim/simulation.h"
 
@@ -22,6 +23,7 @@ struct Scenario {
   std::string solver_text = "quick:50";  ///< as written (for printing)
   ManeuverSpec maneuver;
   std::string inputs_file;    ///< kInputs: the [[keyframe]] file (resolved)
+  InputSchedule inputs;       ///< kInputs: its schedule (maneuver.inputs reads it; check_gears once the car is known)
   std::string telemetry_csv;  ///< "" = SCENARIO_STEM.csv in the current directory
   double telemetry_rate = 0;  ///< [Hz] 0 = every step
   std::vector<std::string> channels;  ///< telemetry channel selection (column names or prefixes); empty = all

@@ -1,5 +1,10 @@
 #include "io/telemetry_csv.h"
 
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cerrno>
 #include <cmath>
 #include <cstring>
 
@@ -96,13 +101,29 @@ TelemetryWriter::TelemetryWriter(const TelemetrySelection& sel) {
 }
 
 void TelemetryWriter::write(const SimSnapshot& s) {
-  if (period_ > 0.0 && s.time < next_ - 1e-9) return;
+  if (failed() || (period_ > 0.0 && s.time < next_ - 1e-9)) return;
   next_ = (period_ > 0.0 && next_ > -1e299 ? next_ : s.time) + period_;
   telemetry_values(s, all_);
   row_.resize(index_.size());
   for (size_t i = 0; i < index_.size(); ++i) row_[i] = all_[index_[i]];
   write_row(row_);
-  ++rows_;
+  ++rows_buffered_;
+  if (last_flush_ < -1e299) last_flush_ = s.time;
+  // At most one second of simulated time in memory: a killed run loses no more.
+  if (buffer_full() || s.time - last_flush_ >= 1.0) {
+    flush_buffer();
+    last_flush_ = s.time;
+  }
+}
+
+void TelemetryWriter::close() {
+  if (!failed() && rows_buffered_ > 0) flush_buffer();
+  close_file();
+}
+
+void TelemetryWriter::fail(const std::string& path, const std::string& why) {
+  rows_buffered_ = 0;
+  error_ = path + ": write failed after " + std::to_string(rows_saved_) + " complete rows: " + why;
 }
 
 std::unique_ptr<TelemetryWriter> open_telemetry(const std::string& path, const TelemetrySelection& sel) {
@@ -114,13 +135,38 @@ std::unique_ptr<TelemetryWriter> open_telemetry(const std::string& path, const T
   return std::make_unique<TelemetryCsv>(path, sel);
 }
 
+namespace {
+
+// write(2) until all of [p, p + n) is written or an error; returns the bytes written, errno set on a short count.
+size_t write_all(int fd, const char* p, size_t n) {
+  size_t done = 0;
+  while (done < n) {
+    const ssize_t w = ::write(fd, p + done, n - done);
+    if (w < 0 && errno == EINTR) continue;
+    if (w <= 0) {
+      if (w == 0) errno = ENOSPC;
+      break;
+    }
+    done += static_cast<size_t>(w);
+  }
+  return done;
+}
+
+}  // namespace
+
 TelemetryCsv::TelemetryCsv(const std::string& path, const TelemetrySelection& sel) : TelemetryWriter(sel), path_(path) {
-  f_ = std::fopen(path.c_str(), "w");
-  if (!f_) throw InputError(Error{path, 0, "", std::string("cannot open for writing: ") + std::strerror(errno)});
+  fd_ = ::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0666);
+  if (fd_ < 0) throw InputError(Error{path, 0, "", std::string("cannot open for writing: ") + std::strerror(errno)});
   const auto& c = names();
-  for (size_t i = 0; i < c.size(); ++i) buf_ += (i ? "," : "") + c[i];
-  buf_ += '\n';
-  flush_buffer();
+  std::string header;
+  for (size_t i = 0; i < c.size(); ++i) header += (i ? "," : "") + c[i];
+  header += '\n';
+  if (write_all(fd_, header.data(), header.size()) != header.size()) {
+    const std::string why = std::strerror(errno);
+    close_file();
+    throw InputError(Error{path, 0, "", "cannot write: " + why});
+  }
+  committed_ = static_cast<long long>(header.size());
 }
 
 TelemetryCsv::~TelemetryCsv() { close(); }
@@ -133,21 +179,35 @@ void TelemetryCsv::write_row(const std::vector<double>& v) {
     buf_ += tmp;
   }
   buf_ += '\n';
-  if (buf_.size() > kFlushBytes) flush_buffer();
 }
+
+bool TelemetryCsv::buffer_full() const { return buf_.size() > kFlushBytes; }
 
 void TelemetryCsv::flush_buffer() {
-  if (!f_ || buf_.empty()) return;
-  std::fwrite(buf_.data(), 1, buf_.size(), f_);
-  std::fflush(f_);
+  if (fd_ < 0 || buf_.empty()) return;
+  const size_t w = write_all(fd_, buf_.data(), buf_.size());
+  if (w == buf_.size()) {
+    committed_ += static_cast<long long>(w);
+    buf_.clear();
+    saved(rows_buffered());
+    return;
+  }
+  // Short write (full disk, quota, file size limit, I/O error): keep the complete rows that made it and cut the
+  // partial one, so the file still parses.
+  std::string why = std::strerror(errno);
+  const size_t whole = buf_.rfind('\n', w == 0 ? std::string::npos : w - 1);
+  const size_t keep = (w == 0 || whole == std::string::npos) ? 0 : whole + 1;
+  saved(static_cast<size_t>(std::count(buf_.begin(), buf_.begin() + static_cast<long>(keep), '\n')));
+  committed_ += static_cast<long long>(keep);
+  if (keep < w && ::ftruncate(fd_, committed_) != 0) why += " (and the partial last row could not be cut off)";
   buf_.clear();
+  fail(path_, why);
 }
 
-void TelemetryCsv::close() {
-  if (!f_) return;
-  flush_buffer();
-  std::fclose(f_);
-  f_ = nullptr;
+void TelemetryCsv::close_file() {
+  if (fd_ < 0) return;
+  if (::close(fd_) != 0 && !failed()) fail(path_, std::strerror(errno));
+  fd_ = -1;
 }
 
 }  // namespace apex

@@ -2,6 +2,12 @@
 
 #include <hdf5.h>
 
+#include <sys/resource.h>
+#include <sys/statvfs.h>
+
+#include <cerrno>
+#include <cstring>
+
 #include "core/error.h"
 
 namespace apex {
@@ -18,10 +24,26 @@ std::string unit_of(const std::string& name) {
   return name == "engine_rpm" ? "rpm" : "";
 }
 
+// The innermost message of libhdf5's error stack (its automatic printing is off), or the system's errno text.
+std::string hdf5_reason() {
+  std::string msg;
+  H5Ewalk2(H5E_DEFAULT, H5E_WALK_UPWARD,
+           [](unsigned, const H5E_error2_t* e, void* out) -> herr_t {
+             if (e->desc && static_cast<std::string*>(out)->empty()) *static_cast<std::string*>(out) = e->desc;
+             return 0;
+           },
+           &msg);
+  if (errno != 0) msg += std::string(msg.empty() ? "" : "; ") + std::strerror(errno);
+  return msg.empty() ? "unknown error" : msg;
+}
+
 }  // namespace
 
 TelemetryHdf5::TelemetryHdf5(const std::string& path, const TelemetrySelection& sel)
     : TelemetryWriter(sel), path_(path) {
+  // No library clean-up at exit: after a failed write (a full disk) H5Fclose fails, and libhdf5 1.10's own
+  // clean-up of that file at exit then crashes. apex closes every file it opens itself.
+  H5dont_atexit();
   H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);  // errors become InputError, not libhdf5's stack print
   file_ = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
   if (file_ < 0) throw InputError(Error{path, 0, "", "cannot create the HDF5 file"});
@@ -45,40 +67,79 @@ TelemetryHdf5::TelemetryHdf5(const std::string& path, const TelemetrySelection& 
   H5Pclose(props);
   H5Sclose(space);
   buf_.resize(names().size());
-  H5Fflush(file_, H5F_SCOPE_GLOBAL);
+  if (H5Fflush(file_, H5F_SCOPE_GLOBAL) < 0) {
+    const std::string why = hdf5_reason();
+    close_file();
+    throw InputError(Error{path, 0, "", "cannot write the HDF5 file (" + why + ")"});
+  }
 }
 
 TelemetryHdf5::~TelemetryHdf5() { close(); }
 
 void TelemetryHdf5::write_row(const std::vector<double>& v) {
   for (size_t i = 0; i < v.size(); ++i) buf_[i].push_back(v[i]);
-  if (buf_[0].size() >= kChunk) flush_buffer();
 }
+
+bool TelemetryHdf5::buffer_full() const { return !buf_.empty() && buf_[0].size() >= kChunk; }
 
 void TelemetryHdf5::flush_buffer() {
   const hsize_t n = buf_.empty() ? 0 : buf_[0].size();
   if (file_ < 0 || n == 0) return;
+  // libhdf5 cannot take back a write that fails half way (the file's end-of-allocation is already past the end of
+  // the file, and it no longer opens), so the room for this flush is checked first: with too little left the
+  // writer stops here and the file stays whole with every row so far.
+  if (const std::string short_of = room_for_flush(); !short_of.empty()) {
+    saved(0);
+    fail(path_, short_of + " (stopped before the write, the file is intact)");
+    return;
+  }
+  errno = 0;
   const hsize_t total = written_ + n;
   const hid_t mem = H5Screate_simple(1, &n, nullptr);
-  for (size_t i = 0; i < datasets_.size(); ++i) {
-    H5Dset_extent(datasets_[i], &total);
-    const hid_t fs = H5Dget_space(datasets_[i]);
-    H5Sselect_hyperslab(fs, H5S_SELECT_SET, &written_, nullptr, &n, nullptr);
-    H5Dwrite(datasets_[i], H5T_NATIVE_DOUBLE, mem, fs, H5P_DEFAULT, buf_[i].data());
-    H5Sclose(fs);
-    buf_[i].clear();
+  bool ok = mem >= 0;
+  for (size_t i = 0; i < datasets_.size() && ok; ++i) {
+    ok = H5Dset_extent(datasets_[i], &total) >= 0;
+    const hid_t fs = ok ? H5Dget_space(datasets_[i]) : -1;
+    ok = ok && fs >= 0 && H5Sselect_hyperslab(fs, H5S_SELECT_SET, &written_, nullptr, &n, nullptr) >= 0 &&
+         H5Dwrite(datasets_[i], H5T_NATIVE_DOUBLE, mem, fs, H5P_DEFAULT, buf_[i].data()) >= 0;
+    if (fs >= 0) H5Sclose(fs);
   }
-  H5Sclose(mem);
-  written_ = total;
+  if (mem >= 0) H5Sclose(mem);
+  ok = ok && H5Fflush(file_, H5F_SCOPE_GLOBAL) >= 0;
+  for (auto& b : buf_) b.clear();
+  if (ok) {
+    written_ = total;
+    saved(n);
+    return;
+  }
+  // Back to the rows that were flushed before, so no channel claims samples it does not hold.
+  for (long long d : datasets_) H5Dset_extent(d, &written_);
   H5Fflush(file_, H5F_SCOPE_GLOBAL);
+  saved(0);
+  fail(path_, std::string("HDF5 write or flush failed (") + hdf5_reason() +
+                  "); a file cut by a failed write may not open");
 }
 
-void TelemetryHdf5::close() {
+std::string TelemetryHdf5::room_for_flush() const {
+  // A flush can start a new chunk in every dataset, and grow each one's chunk index.
+  const unsigned long long need = datasets_.size() * (kChunk * sizeof(double) + 4096) + 65536;
+  hsize_t size = 0;
+  H5Fget_filesize(file_, &size);
+  struct rlimit lim {};
+  if (::getrlimit(RLIMIT_FSIZE, &lim) == 0 && lim.rlim_cur != RLIM_INFINITY && size + need > lim.rlim_cur)
+    return "the file size limit (ulimit -f, " + std::to_string(lim.rlim_cur) + " bytes) leaves no room for the next " +
+           std::to_string(need) + " bytes";
+  struct statvfs fs {};
+  if (::statvfs(path_.c_str(), &fs) == 0 && static_cast<unsigned long long>(fs.f_bavail) * fs.f_frsize < need)
+    return "no space left on the device for the next " + std::to_string(need) + " bytes";
+  return "";
+}
+
+void TelemetryHdf5::close_file() {
   if (file_ < 0) return;
-  flush_buffer();
   for (long long d : datasets_) H5Dclose(d);
   datasets_.clear();
-  H5Fclose(file_);
+  if (H5Fclose(file_) < 0 && !failed()) fail(path_, std::string("HDF5 close failed (") + hdf5_reason() + ")");
   file_ = -1;
 }
 

@@ -16,14 +16,16 @@ class TelemetryHdf5 : public TelemetryWriter {
   ~TelemetryHdf5() override;
   TelemetryHdf5(const TelemetryHdf5&) = delete;
   TelemetryHdf5& operator=(const TelemetryHdf5&) = delete;
-  void close() override;
 
   /// Reads every dataset of an apex HDF5 telemetry file: names and columns of equal length. Throws InputError.
   static void read(const std::string& path, std::vector<std::string>& names, std::vector<std::vector<double>>& cols);
 
  private:
   void write_row(const std::vector<double>& v) override;
-  void flush_buffer();
+  bool buffer_full() const override;
+  void flush_buffer() override;
+  void close_file() override;
+  std::string room_for_flush() const;  ///< "" when the disk and the file size limit allow the next flush
   std::string path_;
   long long file_ = -1;               // hid_t
   std::vector<long long> datasets_;   // hid_t per channel

@@ -12,6 +12,10 @@ namespace {
 const Range kAny = Range::any();
 const Range kPositive = Range::greater_than(0.0);
 const Range kNonNegative = Range::at_least(0.0);
+// Physical bounds (issue 13), wide enough for any road tire from a kart's to a truck's.
+const Range kWheelMass = Range::left_open(0.0, 500.0);      // [kg] wheel, tire, hub and brake
+const Range kSpinInertia = Range::left_open(0.0, 200.0);    // [kg m^2]
+const Range kBlendSpeed = Range::closed(0.0, 20.0);         // [m/s] the low-speed model's range
 
 // Pacejka '89 key names in the order of Pacejka89Coefficients (docs/tires.md).
 constexpr std::array<const char*, 15> kLateralKeys = {"a0", "a1", "a2",   "a3",   "a4",  "a5",  "a6", "a7",
@@ -62,10 +66,10 @@ TireParams load_tire(const std::string& path, TirReport* report) {
   TireParams p;
   p.source_file = path;
   const std::string model = t.selector("model", {"pacejka89", "magic_formula"});
-  p.mass = t.number("mass_kg", kPositive);
-  p.spin_inertia = t.number("spin_inertia_kg_m2", kPositive);
-  p.low_speed_blend_low = t.number("low_speed_blend_low_m_per_s", kNonNegative);
-  p.low_speed_blend_high = t.number("low_speed_blend_high_m_per_s", kPositive);
+  p.mass = t.number("mass_kg", kWheelMass);
+  p.spin_inertia = t.number("spin_inertia_kg_m2", kSpinInertia);
+  p.low_speed_blend_low = t.number("low_speed_blend_low_m_per_s", kBlendSpeed);
+  p.low_speed_blend_high = t.number("low_speed_blend_high_m_per_s", Range::left_open(0.0, 20.0));
   std::string tir;
   double pressure = 0.0;
   if (model == "pacejka89") {
@@ -74,12 +78,12 @@ TireParams load_tire(const std::string& path, TirReport* report) {
     p.combined_slip = t.string_enum("combined_slip", {"friction_ellipse", "slip_vector"}) == "friction_ellipse"
                           ? CombinedSlip::kFrictionEllipse
                           : CombinedSlip::kSlipVector;
-    p.friction_scale = t.number("friction_scale", kPositive);
-    p.radius = t.number("radius_m", kPositive);
-    p.width = t.number("width_m", kPositive);
-    p.vertical_stiffness = t.number("vertical_stiffness_N_per_m", kPositive);
-    p.vertical_damping = t.number("vertical_damping_N_s_per_m", kNonNegative);
-    p.rolling_resistance = t.number("rolling_resistance_coefficient", kNonNegative);
+    p.friction_scale = t.number("friction_scale", Range::left_open(0.0, 5.0));
+    p.radius = t.number("radius_m", Range::closed(0.05, 2.0));
+    p.width = t.number("width_m", Range::closed(0.02, 2.0));
+    p.vertical_stiffness = t.number("vertical_stiffness_N_per_m", Range::closed(1e3, 1e8));
+    p.vertical_damping = t.number("vertical_damping_N_s_per_m", Range::closed(0.0, 1e6));
+    p.rolling_resistance = t.number("rolling_resistance_coefficient", Range::closed(0.0, 0.5));
     // Coefficients are in the formula's native units (kN, percent, degrees); the tire model converts.
     const TomlTable c = t.sub("pacejka89");
     for (std::size_t i = 0; i < kLateralKeys.size(); ++i) p.pacejka.a[i] = c.number(kLateralKeys[i], kAny);
@@ -98,7 +102,7 @@ TireParams load_tire(const std::string& path, TirReport* report) {
              R"(model = "magic_formula" (the .tir file gives it))");
     p.model = TireModelKind::kMagicFormula;
     tir = t.string("tire_file");
-    pressure = t.number("inflation_pressure_kPa", kPositive) * 1000.0;
+    pressure = t.number("inflation_pressure_kPa", Range::left_open(0.0, 2000.0)) * 1000.0;
   }
   t.finish();
   if (!(p.low_speed_blend_high > p.low_speed_blend_low)) {

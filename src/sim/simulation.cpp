@@ -44,7 +44,7 @@ Simulation::Simulation(const CarParams& car, const GroundMesh& ground, const Sim
     sag_[i] = sprung_corner_mass_[i] * g0 / car_.axle(i).spring_rate;
   }
   index_ = std::make_unique<GroundIndex>(ground_);
-  last_valid_ = SpawnPose{ground_.spawn_position, ground_.spawn_heading};
+  last_valid_ = SpawnPose{ground_.spawn_position, ground_.spawn_heading, ground_.spawn_at_height};
   ChassisBuild cb;
   std::array<WheelBuild, kNumWheels> wb;
   spawn_builds(last_valid_, cb, wb);
@@ -64,6 +64,7 @@ void Simulation::spawn_builds(const SpawnPose& pose, ChassisBuild& cb, std::arra
   const auto hit = index_->below(sp.x(), sp.y(), sp.z() + 2.0);
   const Vec3 n = hit ? hit->normal : Vec3::UnitZ();
   Vec3 origin(sp.x(), sp.y(), hit ? hit->z : sp.z());
+  if (pose.at_height && sp.z() > origin.z()) origin.z() = sp.z();  // asked to start in the air: it drops
   const Vec3 heading(std::cos(pose.heading), std::sin(pose.heading), 0);
   const Vec3 fwd = (heading - n * n.dot(heading)).normalized();
   Eigen::Matrix3d R;

@@ -36,6 +36,7 @@ struct GroundMesh {
   /// normal there, and settles onto its wheels.
   Vec3 spawn_position{0, 0, 0};          ///< [m] world
   double spawn_heading = 0.0;            ///< [rad] direction the car faces, counter-clockwise from +x
+  bool spawn_at_height = false;          ///< spawn_position.z is asked for (--spawn): start there, dropping
   size_t triangle_count() const { return indices.size() / 3; }
 };
 

@@ -8,7 +8,8 @@
 namespace apex {
 
 double engine_full_torque(const EngineParams& p, double w) {
-  w = std::max(w, 0.0);
+  // A NaN speed (a diverged step: the watchdog reports it) reads as standstill, never past the table's end.
+  w = std::isfinite(w) ? std::max(w, 0.0) : 0.0;
   if (p.curve == TorqueCurveKind::kQuadratic) return std::max(0.0, p.quad_c0 + p.quad_c1 * w + p.quad_c2 * w * w);
   const auto& x = p.table_speed;
   const auto& y = p.table_torque;

@@ -1,0 +1,76 @@
+#!/bin/sh
+# Contract (issue 13): a bad command-line value is `--option: message` and exit 2, never a crash, an ODE message
+# or a silent run; a telemetry write that fails (full device, file size limit) is a message naming the file and
+# the rows kept, exit 1, and the file holds exactly those complete rows; --spawn's z is used (a drop).
+set -u
+apex="$1"
+src="$2"
+dir=$(mktemp -d)
+trap 'rm -rf "$dir"' EXIT
+fail() { echo "FAIL: $*"; exit 1; }
+
+# expect CODE TEXT ARGS...: apex ARGS exits CODE, stderr contains TEXT (unless empty) and nothing from ODE.
+expect() {
+  code="$1"
+  text="$2"
+  shift 2
+  "$apex" "$@" >"$dir/out.txt" 2>"$dir/err.txt"
+  rc=$?
+  [ "$rc" -eq "$code" ] || fail "apex $*: exit $rc, expected $code ($(head -c 300 "$dir/err.txt"))"
+  [ -z "$text" ] || grep -qF -- "$text" "$dir/err.txt" || fail "apex $*: stderr lacks '$text': $(head -c 300 "$dir/err.txt")"
+  if grep -qiE "ODE (INTERNAL )?(ERROR|Message)|dxNormalize|dMassCheck|Assertion" "$dir/err.txt"; then
+    fail "apex $*: ODE text on stderr"
+  fi
+}
+
+# Non-finite and out-of-range numbers.
+for opt in --speed-kmh --steer-deg --hz --duration --throttle --telemetry-hz; do
+  expect 2 "$opt: must be a finite number, got \"nan\"" run "$opt" nan
+done
+expect 2 '--duration: Value inf not in range' run --duration inf
+expect 2 "--speed-kmh" run --speed-kmh 1e308
+expect 2 "--steer-deg" run --steer-deg 1e308
+expect 2 '--slip-ratio: must be a finite number, got "nan"' tire "$src/params/tires/c5_front.toml" --slip-ratio nan
+expect 2 '--slip-angle-deg: Value -inf not in range' tire "$src/params/tires/c5_front.toml" --slip-angle-deg -inf
+
+# Gears the car does not have, on the command line and in a keyframe.
+expect 2 "--gear: gear 9, but" run --gear 9
+printf '[[keyframe]]\ntime_s = 0\nthrottle = 0.5\n\n[[keyframe]]\ntime_s = 1\ngear = "7"\n' > "$dir/inputs.toml"
+expect 2 "$dir/inputs.toml:7: keyframe" run --inputs "$dir/inputs.toml"
+expect 2 "gear 7, but the car has 6 forward gears" run --inputs "$dir/inputs.toml"
+
+# Mesh options without a mesh.
+expect 2 "--area: needs --track" run --area skidpad
+expect 2 "--scale: needs --track" run --scale 2
+
+# A device that is full from the first byte.
+if [ -w /dev/full ]; then
+  expect 2 "/dev/full: cannot write: No space left on device" run --out /dev/full
+fi
+
+# A file size limit reached mid-run: CSV keeps whole rows, and the count it reports is the file's.
+( ulimit -f 200; "$apex" run --duration 20 --out "$dir/cut.csv" >"$dir/out.txt" 2>"$dir/err.txt" ); rc=$?
+[ "$rc" -eq 1 ] || fail "CSV past the size limit: exit $rc, expected 1"
+rows=$(sed -n 's/.*write failed after \([0-9]*\) complete rows: File too large.*/\1/p' "$dir/err.txt")
+[ -n "$rows" ] || fail "CSV past the size limit: no 'write failed after N complete rows' ($(cat "$dir/err.txt"))"
+lines=$(wc -l < "$dir/cut.csv")
+[ "$lines" -eq $((rows + 1)) ] || fail "CSV: $lines lines for $rows rows reported"
+grep -q "^telemetry: $dir/cut.csv ($rows rows)" "$dir/out.txt" || fail "CSV: summary line does not say $rows rows"
+awk -F, 'NR == 1 { n = NF } NF != n { bad = 1 } END { exit bad }' "$dir/cut.csv" || fail "CSV: a partial row"
+[ "$(tail -c 1 "$dir/cut.csv" | od -An -c | tr -d ' ')" = '\n' ] || fail "CSV: does not end on a row"
+
+# The same for HDF5 (ulimit -f counts 512-byte blocks in dash, 1 KiB in bash): the writer stops before a flush that cannot fit, and the file opens with those rows.
+( ulimit -f 6000; "$apex" run --duration 20 --out "$dir/cut.h5" >"$dir/out.txt" 2>"$dir/err.txt" ); rc=$?
+[ "$rc" -eq 1 ] || fail "HDF5 past the size limit: exit $rc, expected 1"
+rows=$(sed -n 's/.*write failed after \([0-9]*\) complete rows.*/\1/p' "$dir/err.txt")
+[ -n "$rows" ] && [ "$rows" -gt 0 ] || fail "HDF5 past the size limit: $(cat "$dir/err.txt")"
+"$apex" telemetry "$dir/cut.h5" > "$dir/summary.txt" || fail "HDF5 past the size limit: the file does not open"
+grep -q " $rows samples," "$dir/summary.txt" || fail "HDF5: $(head -1 "$dir/summary.txt"), expected $rows samples"
+
+# --spawn's z is used: a 20 m drop onto the flat ground, landing whole.
+expect 0 "" run --spawn 0,0,20,0 --duration 4 --out "$dir/drop.csv"
+awk -F, 'NR == 1 { for (i = 1; i <= NF; i++) if ($i == "pos_z_m") z = i; next }
+         NR == 2 { z0 = $z } { zl = $z; if ($z != $z + 0) bad = 1 }
+         END { if (z0 < 19.5 || zl > 1.0 || bad) { print "drop: z from " z0 " to " zl; exit 1 } }' "$dir/drop.csv" ||
+  fail "the spawn height was not used, or the car did not land"
+echo "hardening: command line and full-disk cases pass"
