@@ -19,6 +19,7 @@ apex_test(test_driveline scenario test_driveline.cpp)
 apex_test(test_determinism determinism test_determinism.cpp)
 apex_test(test_watchdog scenario test_watchdog.cpp)
 apex_test(test_stability scenario test_stability.cpp)
+apex_test(test_physics_faults scenario test_physics_faults.cpp)
 include(${CMAKE_CURRENT_SOURCE_DIR}/params.cmake)
 
 # Ctrl-C during `apex run` leaves a complete telemetry CSV.

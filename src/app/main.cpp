@@ -65,6 +65,9 @@ int main(int argc, char** argv) {
   } catch (const apex::InputError& e) {
     std::fprintf(stderr, "%s\n", e.what());
     return 2;
+  } catch (const apex::PhysicsEngineError& e) {
+    std::fprintf(stderr, "apex: internal error: %s (please report it with the command and files used)\n", e.what());
+    return 3;
   }
   return 2;
 }

@@ -32,4 +32,12 @@ class InputError : public std::runtime_error {
   Error error_;
 };
 
+/// The physics engine refused a state apex handed it (an ODE error or failed internal check). Its checks run
+/// before ODE's, so this is a bug to report, not a user error; the command-line boundary prints it (exit 3) after
+/// the run's files are closed by unwinding.
+class PhysicsEngineError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
 }  // namespace apex

@@ -71,7 +71,7 @@ void Simulation::spawn_builds(const SpawnPose& pose, ChassisBuild& cb, std::arra
   R.col(0) = fwd;
   R.col(1) = n.cross(fwd);
   R.col(2) = n;
-  const Quat q(R);
+  const Quat q = Quat(R) * Quat(Eigen::AngleAxisd(pose.roll, Vec3::UnitX()));
   // Uneven ground under the footprint: lift the car so that no tire starts below the ground, plus 2 cm; it then
   // drops onto its wheels.
   double lift = 0.0;
@@ -121,7 +121,7 @@ void Simulation::reset_car(const SpawnPose& pose) {
   tire_state_ = {};
   abs_ = AbsState{};
   tc_ = TractionControlState{};
-  last_valid_ = pose;
+  last_valid_ = SpawnPose{pose.position, pose.heading};  // a reset from here stands the car on its wheels
   update_snapshot(DriverInputs{}, dt());
   prev_velocity_ = snap_.chassis.velocity;
 }

@@ -39,6 +39,7 @@ struct SpawnPose {
   Vec3 position{0, 0, 0};  ///< [m] on the ground (or, with at_height, where the wheels' contact plane starts)
   double heading = 0.0;    ///< [rad] counter-clockwise from +x
   bool at_height = false;  ///< start at position.z when it is above the ground (a drop), not on the ground below
+  double roll = 0.0;       ///< [rad] about the car's forward axis, positive right side down (pi: on its roof)
 };
 
 /// A spawn for a track without one: on a road-kind triangle near the middle of the mesh's footprint, facing the
