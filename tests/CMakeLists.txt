@@ -29,6 +29,7 @@ set_tests_properties(Telemetry.InterruptedRunLeavesCompleteCsv PROPERTIES LABELS
 add_test(NAME Hardening.CommandLineAndFullDisk COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/hardening_cli_test.sh $<TARGET_FILE:apex> ${PROJECT_SOURCE_DIR})
 set_tests_properties(Hardening.CommandLineAndFullDisk PROPERTIES LABELS scenario TIMEOUT 120)
 apex_test(test_track track test_track.cpp)
+apex_test(test_mesh_hardening track test_mesh_hardening.cpp)
 apex_test(test_surfaces scenario test_surfaces.cpp)
 
 # Module fences: ODE only in physics/, assimp only in assets/, no SDL/GL/OpenAL in the simulation core.

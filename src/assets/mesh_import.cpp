@@ -9,6 +9,12 @@
 #include <cctype>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
+#include <cstring>
+#include <exception>
+#include <vector>
+
+#include <pthread.h>
 
 #include "core/error.h"
 
@@ -74,14 +80,21 @@ struct Walker {
   const bool render;
   MeshData& out;
 
-  void node(const aiNode& n, const aiMatrix4x4& parent) {
-    const aiMatrix4x4 global = parent * n.mTransformation;
-    aiMatrix3x3 linear(global);
-    const bool mirrored = linear.Determinant() < 0.0f;
-    aiMatrix3x3 normal_matrix = linear;
-    normal_matrix.Inverse().Transpose();
-    for (unsigned k = 0; k < n.mNumMeshes; ++k) mesh(*scene.mMeshes[n.mMeshes[k]], n, global, linear, normal_matrix, mirrored);
-    for (unsigned c = 0; c < n.mNumChildren; ++c) node(*n.mChildren[c], global);
+  // The node tree, depth first with an explicit stack (its depth is the file's to choose, not the call stack's).
+  void tree(const aiNode& root) {
+    std::vector<std::pair<const aiNode*, aiMatrix4x4>> todo{{&root, aiMatrix4x4()}};
+    while (!todo.empty()) {
+      const auto [n, parent] = todo.back();
+      todo.pop_back();
+      const aiMatrix4x4 global = parent * n->mTransformation;
+      aiMatrix3x3 linear(global);
+      const bool mirrored = linear.Determinant() < 0.0f;
+      aiMatrix3x3 normal_matrix = linear;
+      normal_matrix.Inverse().Transpose();
+      for (unsigned k = 0; k < n->mNumMeshes; ++k)
+        mesh(*scene.mMeshes[n->mMeshes[k]], *n, global, linear, normal_matrix, mirrored);
+      for (unsigned c = n->mNumChildren; c-- > 0;) todo.emplace_back(n->mChildren[c], global);  // first child next
+    }
   }
 
   void mesh(const aiMesh& m, const aiNode& n, const aiMatrix4x4& global, const aiMatrix3x3& linear,
@@ -146,7 +159,30 @@ std::string conventional_up_axis(const std::string& path) {
   return "y";
 }
 
-MeshData import_mesh(const std::string& path, const MeshImportOptions& options) {
+namespace {
+
+// A .glb's header and chunk lengths against the file's size: assimp trusts them and allocates what they claim
+// (a lying JSON length cost 2.1 GB and 22 s before its error).
+void check_glb_header(const std::string& path) {
+  std::ifstream f(path, std::ios::binary);
+  unsigned char h[20] = {};
+  f.read(reinterpret_cast<char*>(h), sizeof h);
+  const auto u32 = [&](int at) {
+    return uint32_t(h[at]) | uint32_t(h[at + 1]) << 8 | uint32_t(h[at + 2]) << 16 | uint32_t(h[at + 3]) << 24;
+  };
+  std::error_code ec;
+  const auto size = fs::file_size(path, ec);
+  if (f.gcount() < 20 || std::memcmp(h, "glTF", 4) != 0) return;  // not binary glTF after all: assimp decides
+  const uint64_t total = u32(8), json = u32(12);
+  if (total > size)
+    throw InputError(Error{path, 0, "", "glb header says " + std::to_string(total) + " bytes, the file has " +
+                                            std::to_string(size) + " (truncated or corrupt)"});
+  if (json > total - 20)
+    throw InputError(Error{path, 0, "", "glb JSON chunk says " + std::to_string(json) + " bytes, more than the " +
+                                            std::to_string(total) + "-byte file holds (corrupt)"});
+}
+
+MeshData import_here(const std::string& path, const MeshImportOptions& options) {
   std::error_code ec;
   if (!fs::is_regular_file(path, ec)) throw InputError(Error{path, 0, "", "cannot open file"});
   static const char* kAxes[] = {"x", "y", "z", "-x", "-y", "-z"};
@@ -156,6 +192,7 @@ MeshData import_mesh(const std::string& path, const MeshImportOptions& options) 
   if (options.scale < 0.0 || !std::isfinite(options.scale)) {
     throw InputError(Error{path, 0, "scale", "must be > 0"});
   }
+  if (lower(fs::path(path).extension().string()) == ".glb") check_glb_header(path);
   Assimp::Importer imp;
   imp.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE, aiPrimitiveType_POINT | aiPrimitiveType_LINE);
   imp.SetPropertyFloat(AI_CONFIG_PP_GSN_MAX_SMOOTHING_ANGLE, 60.0f);  // keep barrier edges and kerb steps sharp
@@ -196,8 +233,44 @@ MeshData import_mesh(const std::string& path, const MeshImportOptions& options) 
     out.materials.push_back(def);
   }
   Walker w{*scene, up_rotation(out.up_axis), static_cast<float>(scale), options.render_data, out};
-  w.node(*scene->mRootNode, aiMatrix4x4());
+  w.tree(*scene->mRootNode);
   if (out.indices.empty()) throw InputError(Error{path, 0, "", "the mesh has no triangles (nothing to drive on)"});
+  return out;
+}
+
+}  // namespace
+
+MeshData import_mesh(const std::string& path, const MeshImportOptions& options) {
+  // assimp recurses over the node tree when it reads, post-processes and frees a scene; a file 20,000 levels deep
+  // overflowed the main thread's 8 MB stack (10,000 passed). The import runs on a thread with a 1 GiB stack
+  // (address space, committed only as used): over a million levels, a tree only a file of tens of megabytes of
+  // nothing but nesting could hold.
+  MeshData out;
+  std::exception_ptr error;
+  struct Job {
+    const std::string& path;
+    const MeshImportOptions& options;
+    MeshData& out;
+    std::exception_ptr& error;
+  } job{path, options, out, error};
+  pthread_attr_t attr;
+  pthread_attr_init(&attr);
+  pthread_attr_setstacksize(&attr, size_t{1} << 30);
+  pthread_t thread;
+  const auto body = [](void* p) -> void* {
+    Job& j = *static_cast<Job*>(p);
+    try {
+      j.out = import_here(j.path, j.options);
+    } catch (...) {
+      j.error = std::current_exception();
+    }
+    return nullptr;
+  };
+  const int rc = pthread_create(&thread, &attr, body, &job);
+  pthread_attr_destroy(&attr);
+  if (rc != 0) return import_here(path, options);  // no thread to be had: import here
+  pthread_join(thread, nullptr);
+  if (error) std::rethrow_exception(error);
   return out;
 }
 
