@@ -25,6 +25,18 @@ if [ ${#missing[@]} -gt 0 ]; then
   $SUDO apt-get update -qq
   DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
 fi
+# `source scripts/deps.sh fuzz` (scripts/fuzz.sh): clang and its libFuzzer runtime.
+if [ "${1:-}" = fuzz ]; then
+  fuzz=()
+  for p in clang libclang-rt-14-dev; do
+    dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || fuzz+=("$p")
+  done
+  if [ ${#fuzz[@]} -gt 0 ]; then
+    echo "apex: installing the fuzzing toolchain: ${fuzz[*]}"
+    $SUDO apt-get update -qq
+    DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends "${fuzz[@]}"
+  fi
+fi
 # `source scripts/deps.sh test` (test.sh): also the X server and key sender of the real-window driving test,
 # best effort: without them that one test is skipped, nothing fails.
 if [ "${1:-}" = test ]; then

@@ -92,7 +92,7 @@ add_executable(apex
 )
 find_package(Threads REQUIRED)
 target_link_libraries(apex PRIVATE apex_assets apex_io CLI11::CLI11 Threads::Threads)
-target_compile_definitions(apex PRIVATE APEX_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
 
 # The window, the renderer, wheels, sound: `apex drive`, `calibrate`, `sound` (APEX_BUILD_APP). The libraries
 # above never see SDL, GL or OpenAL.

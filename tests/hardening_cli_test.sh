@@ -73,4 +73,23 @@ awk -F, 'NR == 1 { for (i = 1; i <= NF; i++) if ($i == "pos_z_m") z = i; next }
          NR == 2 { z0 = $z } { zl = $z; if ($z != $z + 0) bad = 1 }
          END { if (z0 < 19.5 || zl > 1.0 || bad) { print "drop: z from " z0 " to " zl; exit 1 } }' "$dir/drop.csv" ||
   fail "the spawn height was not used, or the car did not land"
+# A copied tree uses its own files, never the ones of the tree the binary was built in; a binary without its
+# tree says which file it lacks.
+mkdir -p "$dir/copy/build/headless/src"
+cp "$apex" "$dir/copy/build/headless/src/apex"
+( cd "$dir" && "$dir/copy/build/headless/src/apex" run --duration 0.1 >"$dir/out.txt" 2>"$dir/err.txt" ); rc=$?
+[ "$rc" -eq 2 ] && grep -q "params/cars/corvette_c5.toml: cannot open file" "$dir/err.txt" ||
+  fail "a binary without its tree: exit $rc, $(cat "$dir/err.txt")"
+cp -r "$src/params" "$dir/copy/params"
+sed -i 's/^name = .*/name = "The copy"/' "$dir/copy/params/cars/corvette_c5.toml"
+( cd "$dir" && "$dir/copy/build/headless/src/apex" run --duration 0.1 >"$dir/out.txt" 2>"$dir/err.txt" ) ||
+  fail "a copied tree: $(cat "$dir/err.txt")"
+grep -q "^car The copy on flat" "$dir/out.txt" || fail "a copied tree read another tree's car: $(head -1 "$dir/out.txt")"
+
+# A DISPLAY that names no X server: a clear message and exit 2, not an invisible window that never exits.
+if "$apex" drive --help >/dev/null 2>&1; then
+  DISPLAY=:87 WAYLAND_DISPLAY= timeout 60 "$apex" drive --frames 3 >"$dir/out.txt" 2>"$dir/err.txt"; rc=$?
+  [ "$rc" -eq 2 ] || fail "drive with DISPLAY=:87 (no server): exit $rc, expected 2"
+  grep -q "no X server answers at DISPLAY=:87" "$dir/err.txt" || fail "drive with no X server: $(cat "$dir/err.txt")"
+fi
 echo "hardening: command line and full-disk cases pass"

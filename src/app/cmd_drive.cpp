@@ -318,7 +318,7 @@ int drive(const DriveOptions& o) {
     frame_ms_avg = frame ? 0.9 * frame_ms_avg + 0.1 * ms : ms;
     if (frame >= 10) bench_total_ms += ms, bench_ms.push_back(ms);  // the first frames warm the driver
 
-    const bool last_frame = o.offscreen && frame + 1 >= o.frames;
+    const bool last_frame = o.frames > 0 && frame + 1 >= o.frames;  // in a window too: a timed look
     ui.begin_frame();
     if (info && !o.offscreen) {
       ImGui::SetNextWindowPos(ImVec2(8, static_cast<float>(window.height()) - 8), ImGuiCond_Always, ImVec2(0, 1));

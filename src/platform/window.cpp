@@ -17,8 +17,25 @@ bool display_available() {
 
 Window::Window(const WindowOptions& o) : offscreen_(o.offscreen), fullscreen_(o.fullscreen) {
   if (o.offscreen) setenv("SDL_VIDEODRIVER", "offscreen", 1);
-  if (SDL_Init(SDL_INIT_VIDEO | SDL_INIT_EVENTS) != 0)
+  // A DISPLAY naming no X server that answers made SDL fall back to a driver that shows nothing (offscreen):
+  // a window nobody can see, waiting for keys nobody can press. With only DISPLAY set, SDL is asked for X11
+  // alone, and a fallback that shows nothing is refused either way.
+  const char* x = std::getenv("DISPLAY");
+  const char* wl = std::getenv("WAYLAND_DISPLAY");
+  const bool x_only = !o.offscreen && !std::getenv("SDL_VIDEODRIVER") && x && *x && !(wl && *wl);
+  if (x_only) SDL_SetHint(SDL_HINT_VIDEODRIVER, "x11");
+  const std::string no_display = "start the X server, or render without one: apex drive --offscreen --frames 60 "
+                                 "--screenshot shots/";
+  if (SDL_Init(SDL_INIT_VIDEO | SDL_INIT_EVENTS) != 0) {
+    if (x_only) throw PlatformError("no X server answers at DISPLAY=" + std::string(x) + "; " + no_display);
     throw PlatformError(std::string("SDL_Init(video) failed: ") + SDL_GetError());
+  }
+  const std::string driver = SDL_GetCurrentVideoDriver() ? SDL_GetCurrentVideoDriver() : "";
+  if (!o.offscreen && (driver == "offscreen" || driver == "dummy" || driver == "evdev")) {
+    SDL_QuitSubSystem(SDL_INIT_VIDEO | SDL_INIT_EVENTS);
+    throw PlatformError("no display answers (SDL fell back to its \"" + driver + "\" driver, which shows nothing); " +
+                        no_display);
+  }
   SDL_GL_SetAttribute(SDL_GL_CONTEXT_MAJOR_VERSION, 3);
   SDL_GL_SetAttribute(SDL_GL_CONTEXT_MINOR_VERSION, 3);
   SDL_GL_SetAttribute(SDL_GL_CONTEXT_PROFILE_MASK, SDL_GL_CONTEXT_PROFILE_CORE);

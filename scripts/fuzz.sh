@@ -1,0 +1,60 @@
+#!/usr/bin/env bash
+# Fuzzes every loader (tests/fuzz/fuzz_target.cpp) with libFuzzer, ASan and UBSan for SECONDS each (default 30):
+#   scripts/fuzz.sh [SECONDS] [TARGET ...]
+# Builds the fuzz preset (clang), seeds each target from the shipped files of its kind plus tests/corpus/TARGET/
+# (the regression inputs: every earlier finding), first replays that regression corpus, then fuzzes. A finding
+# (crash, sanitizer report, leak, timeout) stops with its input saved as build/fuzz/findings/TARGET-crash-...; add
+# it to tests/corpus/TARGET/ with the fix. Exit 1 on any finding. Hours per target: docs/reliability.md.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+seconds="${1:-30}"
+shift || true
+all=(car tire tir inputs scenario surfaces keyboard wheel sidecar telemetry mesh)
+targets=("$@")
+[ "${#targets[@]}" -gt 0 ] || targets=("${all[@]}")
+source scripts/deps.sh fuzz
+cmake --preset fuzz >/dev/null
+cmake --build --preset fuzz -j"$(nproc)" >/dev/null
+out=build/fuzz
+mkdir -p "$out/findings"
+
+# seed TARGET: the shipped files of the target's kind (the mesh target's first byte picks the format).
+seed() {
+  local t="$1" d="$out/seeds/$1"
+  rm -rf "$d" && mkdir -p "$d"
+  case "$t" in
+    car) cp params/cars/*.toml "$d/" ;;
+    tire) cp params/tires/*.toml "$d/" ;;
+    tir) cp params/tires/*.tir tests/data/*.tir "$d/" ;;
+    inputs) cp scenarios/timed_inputs_keyframes.toml "$d/" ;;
+    scenario) cp scenarios/*.toml "$d/" ;;
+    surfaces) cp params/surfaces.toml "$d/" ;;
+    keyboard) cp params/input/keyboard.toml "$d/" ;;
+    wheel) cp params/input/wheel.toml "$d/" ;;
+    sidecar) find tracks -name '*.toml' -exec cp {} "$d/" \; ;;
+    telemetry) ;;  # tests/corpus/telemetry holds a short CSV from apex run
+    mesh) ;;  # tests/corpus/mesh holds small seeds of each format
+  esac
+}
+
+status=0
+for t in "${targets[@]}"; do
+  seed "$t"
+  mkdir -p "tests/corpus/$t" "$out/work/$t"
+  bin="$out/tests/fuzz/fuzz_$t"
+  flags=(-timeout=10 -rss_limit_mb=2048 -max_len=65536 -artifact_prefix="$out/findings/$t-")
+  # The regression corpus first: every input must pass as it is.
+  if compgen -G "tests/corpus/$t/*" >/dev/null; then
+    "$bin" "${flags[@]}" -runs=0 "tests/corpus/$t" >"$out/findings/$t-regression.log" 2>&1 ||
+      { echo "fuzz $t: a regression input fails (see $out/findings/$t-regression.log)"; status=1; continue; }
+  fi
+  if "$bin" "${flags[@]}" -max_total_time="$seconds" -print_final_stats=1 "$out/work/$t" "$out/seeds/$t" \
+       "tests/corpus/$t" >"$out/findings/$t.log" 2>&1; then
+    echo "fuzz $t: ${seconds} s, $(grep -o 'stat::number_of_executed_units: [0-9]*' "$out/findings/$t.log" |
+      grep -o '[0-9]*$') runs, no finding"
+  else
+    echo "fuzz $t: FINDING (see $out/findings/$t.log)"
+    status=1
+  fi
+done
+exit "$status"
