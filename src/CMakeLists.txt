@@ -80,6 +80,7 @@ add_executable(apex
   app/cmd_track.cpp
   app/track_options.cpp
   app/cmd_bench_stability.cpp
+  app/cmd_bench_soak.cpp
   app/paths.cpp
   app/sim_options.cpp
   app/scenario_run.cpp

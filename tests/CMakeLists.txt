@@ -25,6 +25,12 @@ include(${CMAKE_CURRENT_SOURCE_DIR}/params.cmake)
 # Ctrl-C during `apex run` leaves a complete telemetry CSV.
 add_test(NAME Telemetry.InterruptedRunLeavesCompleteCsv COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/interrupt_test.sh $<TARGET_FILE:apex>)
 set_tests_properties(Telemetry.InterruptedRunLeavesCompleteCsv PROPERTIES LABELS scenario TIMEOUT 90)
+# Two minutes of driving at 1 kHz on the default circuit (the one-hour soak's CI version, issue 13): no NaN and
+# flat memory (apex bench soak's verdicts). Its step-time verdict is a speed target, for the bench command alone:
+# here other tests share the cores.
+add_test(NAME Soak.TwoMinutesAt1kHz COMMAND $<TARGET_FILE:apex> bench soak --duration-s 120)
+set_tests_properties(Soak.TwoMinutesAt1kHz PROPERTIES LABELS scenario TIMEOUT 300
+                     PASS_REGULAR_EXPRESSION "NaN steps: 0 \\(must be 0\\): ok.*memory growth after the first window: [0-9.]+ MB \\(must be <= 8\\): ok")
 # Bad command-line values, gears the car lacks, a full device and a file size limit (issue 13).
 add_test(NAME Hardening.CommandLineAndFullDisk COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/hardening_cli_test.sh $<TARGET_FILE:apex> ${PROJECT_SOURCE_DIR})
 set_tests_properties(Hardening.CommandLineAndFullDisk PROPERTIES LABELS scenario TIMEOUT 120)

@@ -111,7 +111,12 @@ Command add_bench_command(CLI::App& app) {
   o->track.add_to(*step);
   step->add_option("--steps", o->steps, "steps to time for each car")->capture_default_str()->check(CLI::Range(100, 10000000));
   const Command stability = add_bench_stability_command(*bench);
-  return [o, step, stability] { return step->parsed() ? run(*o) : stability(); };
+  const Command soak = add_bench_soak_command(*bench);
+  return [o, step, stability, soak] {
+    if (step->parsed()) return run(*o);
+    const int r = soak();
+    return r >= 0 ? r : stability();
+  };
 }
 
 }  // namespace apex

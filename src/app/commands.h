@@ -26,5 +26,6 @@ Command add_plot_command(CLI::App& app);
 Command add_drive_command(CLI::App& app);
 /// `bench stability`, registered on the bench subcommand by add_bench_command.
 Command add_bench_stability_command(CLI::App& bench);
+Command add_bench_soak_command(CLI::App& bench);
 
 }  // namespace apex
