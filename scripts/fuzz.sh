@@ -5,6 +5,8 @@
 # (the regression inputs: every earlier finding), first replays that regression corpus, then fuzzes. A finding
 # (crash, sanitizer report, leak, timeout) stops with its input saved as build/fuzz/findings/TARGET-crash-...; add
 # it to tests/corpus/TARGET/ with the fix. Exit 1 on any finding. Hours per target: docs/reliability.md.
+# APEX_FUZZ_RUNS=N (CI): a fixed seed and at most N inputs per target, so a run explores the same inputs on every
+# machine (a slower one a prefix of them) and CI cannot fail by chance.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds="${1:-30}"
@@ -43,6 +45,7 @@ for t in "${targets[@]}"; do
   mkdir -p "tests/corpus/$t" "$out/work/$t"
   bin="$out/tests/fuzz/fuzz_$t"
   flags=(-timeout=10 -rss_limit_mb=2048 -max_len=65536 -artifact_prefix="$out/findings/$t-")
+  [ -z "${APEX_FUZZ_RUNS:-}" ] || flags+=(-seed=1 -runs="$APEX_FUZZ_RUNS")
   # The regression corpus first: every input must pass as it is.
   if compgen -G "tests/corpus/$t/*" >/dev/null; then
     "$bin" "${flags[@]}" -runs=0 "tests/corpus/$t" >"$out/findings/$t-regression.log" 2>&1 ||
