@@ -74,5 +74,17 @@ TEST(MeshHardening, GlbWithLyingLengthsIsRefusedFromItsHeader) {
   }
 }
 
+// A file whose content is not its extension's format is refused before assimp asks every other importer to try:
+// a 28-byte ".glb" holding "ghneOSNJ{vertexarray (attrib" (found by fuzz_mesh) overflowed a heap buffer in the
+// importer that took it up.
+TEST(MeshHardening, ContentThatIsNotTheExtensionsFormatIsRefused) {
+  const fs::path f = temp("notglb.glb");
+  std::ofstream(f, std::ios::binary) << "ghneOSNJ{vertexarray (attrib";
+  EXPECT_EQ(test::error_of([&] { import_mesh(f.string()); }),
+            f.string() + ": cannot import mesh: the content is not what its extension (.glb) says: no importer of "
+                         "that format recognises it");
+  fs::remove(f);
+}
+
 }  // namespace
 }  // namespace apex

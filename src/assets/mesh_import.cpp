@@ -1,5 +1,6 @@
 #include "assets/mesh_import.h"
 
+#include <assimp/BaseImporter.h>
 #include <assimp/Importer.hpp>
 #include <assimp/material.h>
 #include <assimp/postprocess.h>
@@ -9,6 +10,7 @@
 #include <cctype>
 #include <cmath>
 #include <filesystem>
+#include <set>
 #include <fstream>
 #include <cstring>
 #include <exception>
@@ -182,6 +184,26 @@ void check_glb_header(const std::string& path) {
                                             std::to_string(total) + "-byte file holds (corrupt)"});
 }
 
+// The importers registered for the file's extension must recognise its content. Otherwise assimp falls back to
+// asking every importer whether it can read the bytes, and hands garbage to parsers never meant for it (fuzzing
+// found a heap overflow in one on a 28-byte ".glb" that was not one: tests/corpus/mesh/).
+void check_format_matches_extension(Assimp::Importer& imp, const std::string& path) {
+  std::string ext = lower(fs::path(path).extension().string());
+  if (!ext.empty()) ext.erase(0, 1);
+  bool known = false;
+  for (size_t i = 0; i < imp.GetImporterCount(); ++i) {
+    Assimp::BaseImporter* b = imp.GetImporter(i);
+    std::set<std::string> exts;
+    b->GetExtensionList(exts);
+    if (exts.count(ext) == 0) continue;
+    known = true;
+    if (b->CanRead(path, imp.GetIOHandler(), false)) return;
+  }
+  throw InputError(Error{path, 0, "", known ? "cannot import mesh: the content is not what its extension (." + ext +
+                                                  ") says: no importer of that format recognises it"
+                                            : "cannot import mesh: no importer reads the extension \"." + ext + "\""});
+}
+
 MeshData import_here(const std::string& path, const MeshImportOptions& options) {
   std::error_code ec;
   if (!fs::is_regular_file(path, ec)) throw InputError(Error{path, 0, "", "cannot open file"});
@@ -194,6 +216,7 @@ MeshData import_here(const std::string& path, const MeshImportOptions& options) 
   }
   if (lower(fs::path(path).extension().string()) == ".glb") check_glb_header(path);
   Assimp::Importer imp;
+  check_format_matches_extension(imp, path);
   imp.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE, aiPrimitiveType_POINT | aiPrimitiveType_LINE);
   imp.SetPropertyFloat(AI_CONFIG_PP_GSN_MAX_SMOOTHING_ANGLE, 60.0f);  // keep barrier edges and kerb steps sharp
   unsigned flags = aiProcess_Triangulate | aiProcess_SortByPType;
