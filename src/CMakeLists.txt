@@ -68,6 +68,9 @@ add_library(apex_assets STATIC
 )
 target_include_directories(apex_assets PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(apex_assets PUBLIC apex_io PRIVATE assimp::assimp)
+# mesh_import.cpp's Assimp::aiAssertViolation (throws where the library's aborts) must be in the binary's dynamic
+# symbol table to take the library's place.
+target_link_options(apex_assets INTERFACE "LINKER:--export-dynamic-symbol=_ZN6Assimp17aiAssertViolationEPKcS1_i")
 
 # The one binary. Without APEX_BUILD_APP it has only the headless verbs and links no SDL, GL or OpenAL.
 add_executable(apex

@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <string>
 
 #include "assets/mesh_import.h"
@@ -83,6 +84,20 @@ TEST(MeshHardening, ContentThatIsNotTheExtensionsFormatIsRefused) {
   EXPECT_EQ(test::error_of([&] { import_mesh(f.string()); }),
             f.string() + ": cannot import mesh: the content is not what its extension (.glb) says: no importer of "
                          "that format recognises it");
+  fs::remove(f);
+}
+
+// libassimp's internal assertions (on in Debian's build) abort the process; apex's handler makes them the file's
+// error. The input is fuzz_mesh's finding (tests/corpus/mesh/regression_ac3d_assimp_assert: its first byte picks
+// the AC3D format), which failed TriangulateProcess.cpp's check.
+TEST(MeshHardening, AnImportersFailedAssertionIsTheFilesError) {
+  std::ifstream in(std::string(APEX_SOURCE_DIR) + "/tests/corpus/mesh/regression_ac3d_assimp_assert", std::ios::binary);
+  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  ASSERT_GT(bytes.size(), 10u);
+  const fs::path f = temp("assert.ac");
+  std::ofstream(f, std::ios::binary) << bytes.substr(1);
+  const std::string e = test::error_of([&] { import_mesh(f.string()); });
+  EXPECT_EQ(e.rfind(f.string() + ": cannot import mesh: the importer failed its own check (", 0), 0u) << e;
   fs::remove(f);
 }
 

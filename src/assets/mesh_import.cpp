@@ -11,6 +11,8 @@
 #include <cmath>
 #include <filesystem>
 #include <set>
+#include <stdexcept>
+#include <string>
 #include <fstream>
 #include <cstring>
 #include <exception>
@@ -19,6 +21,20 @@
 #include <pthread.h>
 
 #include "core/error.h"
+
+// Debian's libassimp is built with its internal assertions on (ASSIMP_BUILD_DEBUG), and a failed one calls
+// abort(): a malformed AC3D file tripped TriangulateProcess.cpp's (found by fuzz_mesh). This definition takes the
+// place of the library's own (exported from the binary: src/CMakeLists.txt) and throws instead; the import turns
+// it into the file's error.
+namespace Assimp {
+struct AssertionFailed : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+[[noreturn]] void aiAssertViolation(const char* expression, const char* file, int line) {
+  throw AssertionFailed(std::string("the importer failed its own check (") + (expression ? expression : "?") +
+                        " at " + (file ? file : "?") + ":" + std::to_string(line) + ")");
+}
+}  // namespace Assimp
 
 namespace apex {
 namespace {
@@ -223,7 +239,12 @@ MeshData import_here(const std::string& path, const MeshImportOptions& options) 
   if (options.render_data) {
     flags |= aiProcess_JoinIdenticalVertices | aiProcess_GenSmoothNormals | aiProcess_CalcTangentSpace;
   }
-  const aiScene* scene = imp.ReadFile(path, flags);
+  const aiScene* scene = nullptr;
+  try {
+    scene = imp.ReadFile(path, flags);
+  } catch (const Assimp::AssertionFailed& e) {
+    throw InputError(Error{path, 0, "", std::string("cannot import mesh: ") + e.what()});
+  }
   if (!scene || !scene->mRootNode || (scene->mFlags & AI_SCENE_FLAGS_INCOMPLETE)) {
     std::string why = imp.GetErrorString();
     if (why.empty()) why = "the file holds no complete scene";
