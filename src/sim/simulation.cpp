@@ -388,7 +388,7 @@ uint64_t Simulation::state_hash() const {
   h.add(drive_.engine.speed);
   h.add(static_cast<double>(drive_.gearbox.gear));
   for (const TireState& t : tire_state_) {
-    h.add(t.bristle_x); h.add(t.bristle_y); h.add(t.slip_angle);
+    h.add(t.bristle_x); h.add(t.bristle_y); h.add(t.slip_ratio); h.add(t.slip_angle);
   }
   h.add(abs_.clock);
   h.add(abs_.holding ? 1.0 : 0.0);
