@@ -112,10 +112,10 @@ Command add_bench_command(CLI::App& app) {
   step->add_option("--steps", o->steps, "steps to time for each car")->capture_default_str()->check(CLI::Range(100, 10000000));
   const Command stability = add_bench_stability_command(*bench);
   const Command soak = add_bench_soak_command(*bench);
-  return [o, step, stability, soak] {
+  const CLI::App* soak_cmd = bench->get_subcommand("soak");
+  return [o, step, stability, soak, soak_cmd] {
     if (step->parsed()) return run(*o);
-    const int r = soak();
-    return r >= 0 ? r : stability();
+    return soak_cmd->parsed() ? soak() : stability();
   };
 }
 

@@ -148,7 +148,7 @@ Command add_bench_soak_command(CLI::App& bench) {
   cmd->add_option("--duration-s", o->duration, "simulated time [s] (3600: the one-hour soak)")
       ->capture_default_str()->check(CLI::Range(20.0, 1e6));
   cmd->add_option("--seed", o->seed, "random inputs' seed")->capture_default_str();
-  return [o, cmd] { return cmd->parsed() ? run(*o) : -1; };
+  return [o] { return run(*o); };
 }
 
 }  // namespace apex

@@ -12,8 +12,6 @@ namespace apex {
 namespace {
 
 const Range kAny = Range::any();
-const Range kPositive = Range::greater_than(0.0);
-const Range kNonNegative = Range::at_least(0.0);
 const Range kUnit = Range::closed(0.0, 1.0);
 
 // Physical bounds (issue 13): every dimensional key has a range that holds any road vehicle, from a kart to a

@@ -10,8 +10,6 @@ namespace apex {
 namespace {
 
 const Range kAny = Range::any();
-const Range kPositive = Range::greater_than(0.0);
-const Range kNonNegative = Range::at_least(0.0);
 // Physical bounds (issue 13), wide enough for any road tire from a kart's to a truck's.
 const Range kWheelMass = Range::left_open(0.0, 500.0);      // [kg] wheel, tire, hub and brake
 const Range kSpinInertia = Range::left_open(0.0, 200.0);    // [kg m^2]

@@ -68,7 +68,6 @@ void run(const uint8_t* data, size_t size) {
   else if (t == "mesh") {
     apex::TrackLoadOptions o;
     o.surfaces_file = std::string(APEX_SOURCE_DIR) + "/params/surfaces.toml";
-    o.sidecar_file = "";
     apex::load_track(write(data + (size ? 1 : 0), size ? size - 1 : 0, mesh_name(data, size)), o);
   }
 }
