@@ -20,7 +20,7 @@ cmake --build --preset fuzz -j"$(nproc)" >/dev/null
 out=build/fuzz
 mkdir -p "$out/findings"
 # Leaks inside third-party libraries only (each one explained in the file).
-export LSAN_OPTIONS="suppressions=$PWD/tests/fuzz/lsan.supp:print_suppressions=0"
+export LSAN_OPTIONS="suppressions=$PWD/tests/sanitizer/lsan.supp:print_suppressions=0"
 
 # seed TARGET: the shipped files of the target's kind (the mesh target's first byte picks the format).
 seed() {

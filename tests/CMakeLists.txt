@@ -109,3 +109,16 @@ if(APEX_BUILD_APP)
   set_tests_properties(Render.OffscreenFrames PROPERTIES LABELS render TIMEOUT 120
                        ENVIRONMENT "SDL_VIDEODRIVER=offscreen;LP_NUM_THREADS=2")
 endif()
+
+# Time budgets scale under the sanitizers (the asan preset: ASan + UBSan at -O1 run the physics several times
+# slower); the checks themselves do not change. The TIMEOUT values above are for the optimised build.
+if(APEX_SANITIZE)
+  get_property(apex_tests DIRECTORY PROPERTY TESTS)
+  foreach(t IN LISTS apex_tests)
+    get_test_property(${t} TIMEOUT seconds)
+    if(seconds)
+      math(EXPR seconds "${seconds} * 6")
+      set_tests_properties(${t} PROPERTIES TIMEOUT ${seconds})
+    endif()
+  endforeach()
+endif()
