@@ -40,6 +40,9 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(tomlplusplus CONFIG REQUIRED)
 find_package(CLI11 CONFIG REQUIRED)
 find_package(assimp CONFIG REQUIRED)
+# Textures: SGI .rgb of TORCS / Speed Dreams tracks, TIFF, DDS, ... (pkg-config: Debian's CMake config of
+# OpenImageIO also demands its command-line tools, package openimageio-tools).
+pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 pkg_check_modules(HDF5 REQUIRED IMPORTED_TARGET hdf5)  # telemetry .h5 files (io/telemetry_hdf5)
 if(APEX_BUILD_APP)

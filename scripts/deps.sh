@@ -7,6 +7,7 @@ APEX_PACKAGES=(build-essential cmake pkg-config git
   libhdf5-dev        # telemetry as HDF5 (io/telemetry: .h5 files that h5py, pandas, MATLAB open)
   gnuplot-nox        # apex plot draws its PNG and SVG files with gnuplot
   libassimp-dev libstb-dev
+  libopenimageio-dev # textures in every format track libraries use (SGI .rgb of TORCS / Speed Dreams, TIFF, DDS)
   libsdl2-dev        # apex drive, calibrate, wheels: window, GL context, events, joysticks, haptics (APEX_BUILD_APP)
   libopenal-dev      # car sound (apex drive, apex sound)
   libglew-dev        # apex drive: OpenGL 3.3 core entry points

@@ -17,6 +17,7 @@ uniform samplerCube u_env;
 uniform vec4 u_base_color;
 uniform float u_roughness;
 uniform int u_kind;  // 0 opaque, 1 paint, 2 glass, 3 headlight, 4 taillight
+uniform int u_alpha_test;  // 1: a cut-out texture (trees, fences): texels with alpha below one half are not drawn
 uniform int u_has_normal_map, u_shadows, u_reflections, u_env_pass, u_headlights, u_braking, u_is_car;
 uniform float u_env_max_lod;
 uniform vec3 u_eye, u_sun_dir, u_sun_color, u_moon_color, u_ambient_sky, u_horizon;
@@ -37,6 +38,7 @@ float shadow_factor(vec3 n) {
 
 void main() {
   vec4 tex = texture(u_albedo, v_uv);
+  if (u_alpha_test == 1 && tex.a < 0.5) discard;
   vec3 albedo = tex.rgb * u_base_color.rgb;
   vec3 n = normalize(v_normal);
   if (!gl_FrontFacing) n = -n;

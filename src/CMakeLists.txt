@@ -61,13 +61,16 @@ add_library(apex_io STATIC
 target_include_directories(apex_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(apex_io PUBLIC apex_sim tomlplusplus::tomlplusplus PRIVATE PkgConfig::HDF5)
 
-# Mesh import (assimp) and tracks from mesh files; no GL.
+# Mesh import (assimp), image files (OpenImageIO: SGI .rgb and the other formats stb lacks) and tracks from mesh
+# files; no GL.
 add_library(apex_assets STATIC
   assets/mesh_import.cpp
+  assets/image_file.cpp
+  assets/texture_lookup.cpp
   assets/track_loader.cpp
 )
 target_include_directories(apex_assets PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(apex_assets PUBLIC apex_io PRIVATE assimp::assimp)
+target_link_libraries(apex_assets PUBLIC apex_io PRIVATE assimp::assimp PkgConfig::OIIO)
 # mesh_import.cpp's Assimp::aiAssertViolation (throws where the library's aborts) must be in the binary's dynamic
 # symbol table to take the library's place.
 target_link_options(apex_assets INTERFACE "LINKER:--export-dynamic-symbol=_ZN6Assimp17aiAssertViolationEPKcS1_i")
@@ -136,7 +139,7 @@ if(APEX_BUILD_APP)
     render/snapshot_pose.cpp
   )
   target_include_directories(apex_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-  target_link_libraries(apex_render PUBLIC apex_io apex_sim GLEW::GLEW OpenGL::GL PRIVATE PkgConfig::STB)
+  target_link_libraries(apex_render PUBLIC apex_io apex_sim GLEW::GLEW OpenGL::GL PRIVATE apex_assets)
 
   # Dear ImGui screens over the window: the HUD (gauges, mirror, telemetry overlay) and the wheel calibration.
   add_library(apex_ui STATIC

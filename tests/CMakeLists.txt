@@ -36,6 +36,9 @@ add_test(NAME Hardening.CommandLineAndFullDisk COMMAND ${CMAKE_CURRENT_SOURCE_DI
 set_tests_properties(Hardening.CommandLineAndFullDisk PROPERTIES LABELS scenario TIMEOUT 120)
 apex_test(test_track track test_track.cpp)
 apex_test(test_mesh_hardening track test_mesh_hardening.cpp)
+# Tracks from the wild: a TORCS-style AC3D track with SGI textures written by the test (OpenImageIO).
+apex_test(test_track_library track test_track_library.cpp ac3d_track_fixture.cpp)
+target_link_libraries(test_track_library PRIVATE PkgConfig::OIIO)
 apex_test(test_surfaces scenario test_surfaces.cpp)
 
 # Module fences: ODE only in physics/, assimp only in assets/, no SDL/GL/OpenAL in the simulation core.

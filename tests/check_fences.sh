@@ -12,6 +12,7 @@ check() {  # pattern, allowed dir, description
 }
 check '#include[[:space:]]*<ode/' physics "ODE"
 check '#include[[:space:]]*<assimp/' assets "assimp"
+check '#include[[:space:]]*<OpenImageIO/' assets "OpenImageIO"
 core_dirs="core vehicle track physics sim io assets"
 for d in $core_dirs; do
   [ -d "$src/$d" ] || continue

@@ -29,7 +29,7 @@ TEST(DefaultTrack, HasTheAdvertisedLayoutSurfacesAndAreas) {
   EXPECT_EQ(t.name, "Apex Park");
   EXPECT_EQ(t.clean.non_finite_triangles + t.clean.degenerate_triangles, 0u);  // the generator writes clean data
   EXPECT_EQ(t.clean.flipped_triangles, 0u);                                    // and winds every face correctly
-  EXPECT_TRUE(t.unmatched_names.empty());
+  EXPECT_TRUE(t.unmatched().empty());
   // Every surface kind the issue asks for is present.
   std::vector<size_t> count(g.surfaces.size(), 0);
   for (uint16_t s : g.triangle_surface) ++count[s];

@@ -79,7 +79,9 @@ TEST(PhysicsFaults, DropFrom500m) {
   const Outcome o = run(sim, DriverInputs{}, 14.0);
   EXPECT_TRUE(o.all_finite);
   EXPECT_EQ(o.status & kStepNonFinite, 0u) << describe_status(o.status, sim.snapshot());
-  if (o.status == kStepOk) EXPECT_LT(o.end_speed, 2.0);  // landed and stopped
+  if (o.status == kStepOk) {
+    EXPECT_LT(o.end_speed, 2.0);  // landed and stopped
+  }
   expect_reset_recovers(sim);
 }
 

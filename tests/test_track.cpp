@@ -126,7 +126,7 @@ TEST(TrackLoad, ObjFixtureYUpSurfacesFromMaterialAndNodeNames) {
   for (uint16_t s : g.triangle_surface) n_asphalt += s == asphalt, n_grass += s == grass;
   EXPECT_EQ(n_asphalt, 2);  // material "asphalt"
   EXPECT_EQ(n_grass, 2);    // material "Material.001" matches nothing; node "verge" matches grass
-  EXPECT_TRUE(t.track.unmatched_names.empty());
+  EXPECT_TRUE(t.track.unmatched().empty());
   // Spawn: on the road (x < 50), with road ahead.
   EXPECT_LT(g.spawn_position.x(), 50.0);
   EXPECT_FALSE(t.track.spawn_from_sidecar);
@@ -253,7 +253,9 @@ TEST(TrackLoad, UnmatchedNamesFallBackToTheDefaultAndAreListedOnce) {
                                    "o Plane.001\nv 50 0 -50\nv 80 0 -50\nv 80 0 50\nv 50 0 50\nf 5 8 7\nf 5 7 6\n");
   const LoadedTrack t = load_track(dir + "/m.obj", options());
   // assimp names the material "DefaultMaterial" for both objects; listed once.
-  ASSERT_EQ(t.track.unmatched_names.size(), 1u);
+  ASSERT_EQ(t.track.unmatched().size(), 1u);
+  EXPECT_EQ(t.track.unmatched()[0].name, "DefaultMaterial");
+  EXPECT_EQ(t.track.unmatched()[0].triangles, 4u);  // both objects, counted together
   for (uint16_t s : t.track.ground.triangle_surface) EXPECT_EQ(t.track.ground.surfaces[s].name, "asphalt");
 }
 

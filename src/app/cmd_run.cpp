@@ -105,7 +105,7 @@ int run(const RunOptions& o) {
     // A built-in ground: --spawn applies to it; the mesh options need a mesh.
     if (!o.track.area.empty()) throw InputError(Error{"", 0, "--area", "needs --track (a track's sidecar names its areas)"});
     if (!o.track.up.empty() || o.track.scale != 0.0 || !o.track.surfaces.empty())
-      throw InputError(Error{"", 0, !o.track.up.empty() ? "--up" : o.track.scale != 0.0 ? "--scale" : "--surfaces",
+      throw InputError(Error{"", 0, !o.track.up.empty() ? "--up" : o.track.scale != 0.0 ? "--scale" : "--surfaces-file",
                              "needs --track (it applies to a mesh)"});
     ground = make_ground(o.ground);
     o.track.apply_spawn(ground, {});
@@ -221,7 +221,7 @@ Command add_run_command(CLI::App& app) {
     if (!o->scenario.empty())
       for (const char* f : {"--car", "--hz", "--substeps", "--solver", "--ground", "--track", "--inputs", "--duration",
                             "--throttle", "--brake", "--steer-deg", "--gear", "--handbrake", "--manual", "--speed-kmh",
-                            "--area", "--spawn", "--up", "--scale", "--surfaces"})
+                            "--area", "--spawn", "--up", "--scale", "--surfaces-file"})
         if (cmd->get_option_no_throw(f) && cmd->count(f) > 0)
           throw InputError(Error{"", 0, f, "not used with a scenario file (set it in the scenario: docs/scenarios.md)"});
     if (o->scenario.empty() && !o->analyze.empty())

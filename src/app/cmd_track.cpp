@@ -33,8 +33,14 @@ double polyline_length(const std::vector<Vec3>& p, bool closed) {
   return l;
 }
 
-int info(const TrackOptions& o) {
-  const LoadedTrack lt = o.load();
+struct InfoOptions {
+  TrackOptions track;
+  bool surfaces = false;  ///< --surfaces: every name and the surface it gave
+};
+
+int info(const InfoOptions& io) {
+  const TrackOptions& o = io.track;
+  const LoadedTrack lt = o.load(true);  // with render data: the textures are checked as apex drive would
   const Track& t = lt.track;
   const GroundMesh& g = t.ground;
   const auto t0 = std::chrono::steady_clock::now();
@@ -58,12 +64,24 @@ int info(const TrackOptions& o) {
               hi.z());
   std::vector<size_t> count(g.surfaces.size(), 0);
   for (uint16_t s : g.triangle_surface) ++count[std::min<size_t>(s, count.size() - 1)];
-  std::printf("  surfaces:\n");
+  std::printf("  surfaces (index as in telemetry's surface_* channels):\n");
   for (size_t s = 0; s < g.surfaces.size(); ++s) {
     if (count[s] == 0) continue;
-    std::printf("    %-10s %-8s friction x%.2f, rolling resistance x%.1f: %zu triangles\n", g.surfaces[s].name.c_str(),
+    std::printf("    %2zu %-10s %-8s friction x%.2f, rolling resistance x%.1f: %zu triangles\n", s, g.surfaces[s].name.c_str(),
                 kind_name(g.surfaces[s].kind), g.surfaces[s].friction, g.surfaces[s].rolling_resistance, count[s]);
   }
+  if (io.surfaces) {
+    std::printf("  names (%zu), most triangles first: surface, what matched\n", t.surface_names.size());
+    for (const SurfaceNameUse& u : t.surface_names) {
+      std::printf("    %-32s %-10s %-8s %zu triangles\n", u.name.c_str(), g.surfaces[u.surface].name.c_str(),
+                  u.source.c_str(), u.triangles);
+    }
+  }
+  size_t textured = 0;
+  for (const MeshMaterial& m : lt.mesh.materials) textured += !m.base_color_texture.empty();
+  std::printf("  materials: %zu, %zu with a base-colour texture found and readable, %zu texture%s missing\n",
+              lt.mesh.materials.size(), textured, lt.mesh.missing_textures.size(),
+              lt.mesh.missing_textures.size() == 1 ? "" : "s");
   const GroundIndex index(g);
   const Vec3& sp = g.spawn_position;
   std::printf("  spawn (%s): (%.2f, %.2f, %.2f) m heading %.1f deg, %.0f m of road ahead\n",
@@ -86,11 +104,12 @@ int info(const TrackOptions& o) {
 }  // namespace
 
 Command add_track_command(CLI::App& app) {
-  auto o = std::make_shared<TrackOptions>();
+  auto o = std::make_shared<InfoOptions>();
   CLI::App* track = app.add_subcommand("track", "mesh tracks");
   track->require_subcommand(1);
   CLI::App* cmd = track->add_subcommand("info", "what the loader makes of a track mesh");
-  o->add_to(*cmd, true);
+  o->track.add_to(*cmd, true);
+  cmd->add_flag("--surfaces", o->surfaces, "list every material, texture, node or mesh name and the surface it gave");
   return [o] { return info(*o); };
 }
 

@@ -23,7 +23,7 @@ void TrackOptions::add_to(CLI::App& cmd, bool positional) {
   cmd.add_option("--up", up, "the mesh's up axis, overriding sidecar and format: x, y, z, -x, -y, -z")
       ->check(CLI::IsMember({"x", "y", "z", "-x", "-y", "-z"}));
   cmd.add_option("--scale", scale, "metres per mesh unit, overriding sidecar and file")->check(CLI::Range(1e-6, 1e6));
-  cmd.add_option("--surfaces", surfaces, "surface patterns and friction (default params/surfaces.toml)");
+  cmd.add_option("--surfaces-file", surfaces, "surface patterns and friction (default params/surfaces.toml)");
   cmd.add_option("--spawn", spawn, "start here instead: x,y,z,heading_deg (world frame, z up, metres)");
   cmd.add_option("--area", area, "start in this test area of the track's sidecar (e.g. skidpad, dragstrip)");
 }
@@ -75,11 +75,26 @@ LoadedTrack TrackOptions::load(bool render_data) const {
   o.surfaces_file = surfaces.empty() ? default_surfaces_path() : surfaces;
   o.render_data = render_data;
   LoadedTrack t = load_track(file, o);
-  if (!t.track.unmatched_names.empty()) {
+  const std::vector<SurfaceNameUse> unmatched = t.track.unmatched();
+  if (!unmatched.empty()) {
     std::string names;
-    for (const auto& n : t.track.unmatched_names) names += (names.empty() ? "\"" : ", \"") + n + "\"";
-    std::fprintf(stderr, "apex: warning: %s: no surface pattern matches %s; using the default surface (%s)\n",
-                 file.c_str(), names.c_str(), o.surfaces_file.c_str());
+    for (size_t k = 0; k < std::min<size_t>(5, unmatched.size()); ++k)
+      names += (k ? ", \"" : "\"") + unmatched[k].name + "\" (" + std::to_string(unmatched[k].triangles) + ")";
+    const std::string& def = t.track.ground.surfaces[unmatched[0].surface].name;
+    std::fprintf(stderr,
+                 "apex: warning: %s: %zu name%s no surface pattern of %s and use%s the default, %s; most "
+                 "triangles: %s%s (apex track info %s --surfaces lists them all)\n",
+                 file.c_str(), unmatched.size(), unmatched.size() == 1 ? " matches" : "s match", o.surfaces_file.c_str(),
+                 unmatched.size() == 1 ? "s" : "",
+                 def.c_str(), names.c_str(), unmatched.size() > 5 ? ", ..." : "", file.c_str());
+  }
+  const std::vector<std::string>& missing = t.mesh.missing_textures;
+  if (!missing.empty()) {
+    std::string names;
+    for (size_t k = 0; k < std::min<size_t>(4, missing.size()); ++k) names += (k ? ", " : "") + missing[k];
+    std::fprintf(stderr, "apex: warning: %s: %zu texture%s cannot be found or read and draw%s in the material's "
+                 "colour: %s%s\n", file.c_str(), missing.size(), missing.size() == 1 ? "" : "s",
+                 missing.size() == 1 ? "s" : "", names.c_str(), missing.size() > 4 ? ", ..." : "");
   }
   apply_spawn(t.track.ground, t.track.areas);
   return t;

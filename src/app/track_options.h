@@ -16,7 +16,7 @@ struct TrackOptions {
   std::string file;      ///< mesh file; "" = none (verbs decide: built-in ground or the default track)
   std::string up;        ///< --up override
   double scale = 0.0;    ///< --scale override [m per unit]
-  std::string surfaces;  ///< --surfaces; "" = params/surfaces.toml
+  std::string surfaces;  ///< --surfaces-file; "" = params/surfaces.toml
   std::string spawn;     ///< --spawn "x,y,z,heading_deg"
   std::string area;      ///< --area NAME
 

@@ -13,9 +13,12 @@ struct MeshMaterial {
   std::array<float, 4> base_color{1, 1, 1, 1};  ///< linear RGBA factor
   float roughness = 0.8f;                       ///< [-]
   float metallic = 0.0f;                        ///< [-]
-  std::string base_color_texture;               ///< file path as resolved against the mesh's folder; "" if none
+  /// Texture files, found on disk and readable (assets/texture_lookup); "" if none, or not found or not readable
+  /// (then listed in MeshData::missing_textures). Collision-only imports leave them "".
+  std::string base_color_texture;
   std::string normal_texture;
   std::string roughness_texture;                ///< metallic-roughness (glTF) or specular/shininess map
+  std::string texture_name;                     ///< the base-colour texture as the file names it: a surface hint
 };
 
 /// A run of triangles with one material, from one node of the source file.
@@ -37,6 +40,7 @@ struct MeshData {
   std::vector<uint32_t> indices;      ///< three per triangle, counter-clockwise seen from the front
   std::vector<MeshPart> parts;
   std::vector<MeshMaterial> materials;
+  std::vector<std::string> missing_textures;  ///< "name (reason)" once each: named but not found or not readable
   std::string up_axis;                ///< the source's up axis that was converted from ("y", "z", "-y", ...)
   double scale = 1.0;                 ///< [m per source unit] applied
   bool had_normals = true;            ///< false: normals were generated (smooth)

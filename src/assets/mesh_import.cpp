@@ -20,6 +20,8 @@
 
 #include <pthread.h>
 
+#include "assets/texture_lookup.h"
+#include "core/text.h"
 #include "core/error.h"
 
 // Debian's libassimp is built with its internal assertions on (ASSIMP_BUILD_DEBUG), and a failed one calls
@@ -41,11 +43,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string lower(std::string s) {
-  std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  return s;
-}
-
 // Rotation taking the source's up axis to +z (right-handed, so winding is kept): world = R * source.
 aiMatrix3x3 up_rotation(const std::string& up) {
   if (up == "z") return aiMatrix3x3(1, 0, 0, 0, 1, 0, 0, 0, 1);
@@ -56,19 +53,18 @@ aiMatrix3x3 up_rotation(const std::string& up) {
   return aiMatrix3x3(1, 0, 0, 0, -1, 0, 0, 0, -1);                   // "-z": (x, y, z) -> (x, -y, -z)
 }
 
-std::string texture(const aiMaterial& m, std::initializer_list<aiTextureType> types, const fs::path& dir) {
+// The first texture of the first of `types` the material has, as the file names it (resolved later:
+// assets/texture_lookup). AC3D's multi-layer materials (TORCS .acc: base, tiled, skids, shad) give their first
+// layer, the base colour.
+std::string texture(const aiMaterial& m, std::initializer_list<aiTextureType> types) {
   for (aiTextureType t : types) {
     aiString s;
-    if (m.GetTextureCount(t) > 0 && m.GetTexture(t, 0, &s) == AI_SUCCESS && s.length > 0) {
-      const std::string name = s.C_Str();
-      if (name[0] == '*') return name;  // embedded in the file (glb): kept as assimp's reference
-      return (dir / fs::path(name)).lexically_normal().string();
-    }
+    if (m.GetTextureCount(t) > 0 && m.GetTexture(t, 0, &s) == AI_SUCCESS && s.length > 0) return s.C_Str();
   }
   return "";
 }
 
-MeshMaterial material(const aiMaterial& m, const fs::path& dir) {
+MeshMaterial material(const aiMaterial& m) {
   MeshMaterial out;
   aiString name;
   if (m.Get(AI_MATKEY_NAME, name) == AI_SUCCESS) out.name = name.C_Str();
@@ -79,10 +75,10 @@ MeshMaterial material(const aiMaterial& m, const fs::path& dir) {
   float f = 0.0f;
   if (m.Get(AI_MATKEY_ROUGHNESS_FACTOR, f) == AI_SUCCESS) out.roughness = f;
   if (m.Get(AI_MATKEY_METALLIC_FACTOR, f) == AI_SUCCESS) out.metallic = f;
-  out.base_color_texture = texture(m, {aiTextureType_BASE_COLOR, aiTextureType_DIFFUSE}, dir);
-  out.normal_texture = texture(m, {aiTextureType_NORMALS, aiTextureType_NORMAL_CAMERA, aiTextureType_HEIGHT}, dir);
-  out.roughness_texture = texture(m, {aiTextureType_DIFFUSE_ROUGHNESS, aiTextureType_UNKNOWN, aiTextureType_SHININESS},
-                                  dir);
+  out.base_color_texture = texture(m, {aiTextureType_BASE_COLOR, aiTextureType_DIFFUSE});
+  out.texture_name = out.base_color_texture;
+  out.normal_texture = texture(m, {aiTextureType_NORMALS, aiTextureType_NORMAL_CAMERA, aiTextureType_HEIGHT});
+  out.roughness_texture = texture(m, {aiTextureType_DIFFUSE_ROUGHNESS, aiTextureType_UNKNOWN, aiTextureType_SHININESS});
   return out;
 }
 
@@ -220,6 +216,39 @@ void check_format_matches_extension(Assimp::Importer& imp, const std::string& pa
                                             : "cannot import mesh: no importer reads the extension \"." + ext + "\""});
 }
 
+bool is_ac3d(const std::string& path) {
+  const std::string ext = lower(fs::path(path).extension().string());
+  return ext == ".ac" || ext == ".acc" || ext == ".ac3d";
+}
+
+// AC3D as TORCS and Speed Dreams write it (.acc) gives an object several texture layers (`texture "a.rgb" base`,
+// `texture "shadow2.rgb" tiled`, `texture empty_texture_no_mapping shad`), the name unquoted when it means none.
+// assimp keeps the last line and reads an unquoted name as "ERROR", so a road would draw its shadow layer. Each
+// object keeps its first layer, the base colour, and an unquoted name is quoted. (Each surface reference's extra
+// uv pairs, one per layer, assimp already skips.)
+std::string ac3d_first_layer(std::istream& in) {
+  std::string out, line;
+  bool have_texture = false;
+  while (std::getline(in, line)) {
+    size_t at = line.find_first_not_of(" \t");
+    const std::string_view word = at == std::string::npos ? std::string_view() : std::string_view(line).substr(at);
+    if (word.rfind("OBJECT", 0) == 0) have_texture = false;
+    if (word.rfind("texture", 0) == 0 && (word.size() == 7 || word[7] == ' ' || word[7] == '\t')) {
+      if (have_texture) continue;
+      have_texture = true;
+      const size_t name = line.find_first_not_of(" \t", at + 7);
+      if (name != std::string::npos && line[name] != '"') {
+        const size_t end = line.find_first_of(" \t\r", name);
+        line = line.substr(0, name) + '"' + line.substr(name, end - name) + '"' +
+               (end == std::string::npos ? "" : line.substr(end));
+      }
+    }
+    out += line;
+    out += '\n';
+  }
+  return out;
+}
+
 MeshData import_here(const std::string& path, const MeshImportOptions& options) {
   std::error_code ec;
   if (!fs::is_regular_file(path, ec)) throw InputError(Error{path, 0, "", "cannot open file"});
@@ -241,7 +270,13 @@ MeshData import_here(const std::string& path, const MeshImportOptions& options) 
   }
   const aiScene* scene = nullptr;
   try {
-    scene = imp.ReadFile(path, flags);
+    if (is_ac3d(path)) {
+      std::ifstream in(path, std::ios::binary);
+      const std::string text = ac3d_first_layer(in);
+      scene = imp.ReadFileFromMemory(text.data(), text.size(), flags, "ac");
+    } else {
+      scene = imp.ReadFile(path, flags);
+    }
   } catch (const Assimp::AssertionFailed& e) {
     throw InputError(Error{path, 0, "", std::string("cannot import mesh: ") + e.what()});
   }
@@ -269,8 +304,7 @@ MeshData import_here(const std::string& path, const MeshImportOptions& options) 
   if (out.up_axis.empty()) out.up_axis = conventional_up_axis(path);
   if (scale == 0.0) scale = 1.0;
   out.scale = scale;
-  const fs::path dir = fs::path(path).parent_path();
-  for (unsigned i = 0; i < scene->mNumMaterials; ++i) out.materials.push_back(material(*scene->mMaterials[i], dir));
+  for (unsigned i = 0; i < scene->mNumMaterials; ++i) out.materials.push_back(material(*scene->mMaterials[i]));
   if (out.materials.empty()) {
     MeshMaterial def;
     def.name = "default";
@@ -279,6 +313,11 @@ MeshData import_here(const std::string& path, const MeshImportOptions& options) 
   Walker w{*scene, up_rotation(out.up_axis), static_cast<float>(scale), options.render_data, out};
   w.tree(*scene->mRootNode);
   if (out.indices.empty()) throw InputError(Error{path, 0, "", "the mesh has no triangles (nothing to drive on)"});
+  if (options.render_data) {
+    resolve_textures(out, options.texture_dirs);
+  } else {
+    for (MeshMaterial& m : out.materials) m.base_color_texture = m.normal_texture = m.roughness_texture = "";
+  }
   return out;
 }
 

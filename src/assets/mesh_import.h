@@ -3,6 +3,7 @@
 #pragma once
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "assets/mesh_data.h"
 
@@ -16,6 +17,8 @@ struct MeshImportOptions {
   double scale = 0.0;
   /// Also compute what only the renderer needs (tangents, uv fix-ups). Collision-only loads skip it.
   bool render_data = true;
+  /// Folders searched for textures after the mesh's own (render_data only; assets/texture_lookup.h).
+  std::vector<std::string> texture_dirs;
 };
 
 /// The up axis a format uses by convention ("y" or "z") for a file name's extension.

@@ -1,8 +1,10 @@
 #include "assets/track_loader.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
+#include <map>
 
 #include "assets/mesh_import.h"
 #include "core/error.h"
@@ -13,34 +15,73 @@
 
 namespace apex {
 
-std::vector<uint16_t> assign_surfaces(const MeshData& mesh, const SurfaceTable& table, const TrackSidecar* sidecar,
-                                      std::vector<std::string>& unmatched) {
-  std::vector<uint16_t> tri(mesh.triangle_count(), static_cast<uint16_t>(table.default_index));
+namespace {
+
+// A material whose texture is missing and whose own colour is white (AC3D's usual "rgb 1 1 1") would draw white:
+// it draws in its surface's stand-in colour instead (surfaces.toml color_srgb), from its first part's surface.
+void stand_in_colours(MeshData& mesh, const std::vector<uint16_t>& tri_surface, const std::vector<Surface>& surfaces) {
+  std::vector<int> surface_of(mesh.materials.size(), -1);
   for (const MeshPart& p : mesh.parts) {
-    const std::string& mat = mesh.materials[std::min<size_t>(p.material, mesh.materials.size() - 1)].name;
-    int s = -1;
-    if (sidecar) {  // an explicit mapping wins over the patterns
-      for (size_t k = 0; k < sidecar->surface_overrides.size() && s < 0; ++k) {
+    const size_t m = std::min<size_t>(p.material, mesh.materials.size() - 1);
+    if (surface_of[m] < 0 && p.index_count > 0) surface_of[m] = tri_surface[p.first_index / 3];
+  }
+  const auto linear = [](float c) { return c <= 0.04045f ? c / 12.92f : std::pow((c + 0.055f) / 1.055f, 2.4f); };
+  for (size_t m = 0; m < mesh.materials.size(); ++m) {
+    MeshMaterial& mm = mesh.materials[m];
+    const bool white = std::min({mm.base_color[0], mm.base_color[1], mm.base_color[2]}) > 0.9f;
+    if (mm.texture_name.empty() || !mm.base_color_texture.empty() || !white || surface_of[m] < 0) continue;
+    const auto& c = surfaces[surface_of[m]].color_srgb;
+    mm.base_color = {linear(c[0]), linear(c[1]), linear(c[2]), mm.base_color[3]};
+  }
+}
+
+}  // namespace
+
+std::vector<uint16_t> assign_surfaces(const MeshData& mesh, const SurfaceTable& table, const TrackSidecar* sidecar,
+                                      std::vector<SurfaceNameUse>& uses) {
+  std::vector<uint16_t> tri(mesh.triangle_count(), static_cast<uint16_t>(table.default_index));
+  std::map<std::pair<std::string, std::string>, size_t> at;  // (name, source) -> index in uses
+  for (const MeshPart& p : mesh.parts) {
+    const MeshMaterial& m = mesh.materials[std::min<size_t>(p.material, mesh.materials.size() - 1)];
+    // A texture is known by its file's stem ("tr-asphalt-bw3_n" of "../textures/tr-asphalt-bw3_n.rgb").
+    const std::string texture = std::filesystem::path(m.texture_name).stem().string();
+    const std::pair<const char*, const std::string*> names[] = {
+        {"material", &m.name}, {"texture", &texture}, {"node", &p.node_name}, {"mesh", &p.mesh_name}};
+    SurfaceNameUse use;
+    use.surface = -1;
+    if (sidecar) {  // an explicit mapping by exact name wins over the patterns
+      for (size_t k = 0; k < sidecar->surface_overrides.size() && use.surface < 0; ++k) {
         const auto& [name, surface] = sidecar->surface_overrides[k];
-        if (name != mat && name != p.node_name && name != p.mesh_name) continue;
-        s = table.find(surface);
-        if (s < 0) {
+        if (std::none_of(std::begin(names), std::end(names), [&](const auto& n) { return *n.second == name; }) &&
+            name != m.texture_name) {
+          continue;
+        }
+        use = {name, "sidecar", table.find(surface), 0};
+        if (use.surface < 0) {
           throw InputError(Error{sidecar->file, sidecar->surface_override_lines[k], "surfaces." + name,
                                  "no surface is called \"" + surface + "\" in the surfaces file"});
         }
       }
     }
-    if (s < 0) s = table.match(mat);
-    if (s < 0) s = table.match(p.node_name);
-    if (s < 0) s = table.match(p.mesh_name);
-    if (s < 0) {
-      s = table.default_index;
-      const std::string name = !mat.empty() ? mat : !p.node_name.empty() ? p.node_name : p.mesh_name;
-      if (std::find(unmatched.begin(), unmatched.end(), name) == unmatched.end()) unmatched.push_back(name);
+    for (const auto& [source, name] : names) {
+      if (use.surface >= 0) break;
+      if (!name->empty() && table.match(*name) >= 0) use = {*name, source, table.match(*name), 0};
     }
+    if (use.surface < 0) {  // listed under its most telling name: the texture's in a track library
+      use.surface = table.default_index;
+      use.source = "default";
+      for (const std::string* n : {&texture, &m.name, &p.node_name, &p.mesh_name})
+        if (use.name.empty()) use.name = *n;
+    }
+    const size_t count = p.index_count / 3;
+    const auto [it, fresh] = at.try_emplace({use.name, use.source}, uses.size());
+    if (fresh) uses.push_back(use);
+    uses[it->second].triangles += count;
     std::fill(tri.begin() + p.first_index / 3, tri.begin() + (p.first_index + p.index_count) / 3,
-              static_cast<uint16_t>(s));
+              static_cast<uint16_t>(use.surface));
   }
+  std::stable_sort(uses.begin(), uses.end(),
+                   [](const SurfaceNameUse& a, const SurfaceNameUse& b) { return a.triangles > b.triangles; });
   return tri;
 }
 
@@ -65,6 +106,7 @@ LoadedTrack load_track(const std::string& mesh_path, const TrackLoadOptions& opt
   imp.up_axis = !options.up_axis.empty() ? options.up_axis : sidecar.up_axis.value_or("");
   imp.scale = options.scale > 0.0 ? options.scale : sidecar.scale.value_or(0.0);
   imp.render_data = options.render_data;
+  imp.texture_dirs = sidecar.texture_paths;
   out.mesh = import_mesh(mesh_path, imp);
   track.up_axis = out.mesh.up_axis;
   track.scale = out.mesh.scale;
@@ -72,8 +114,9 @@ LoadedTrack load_track(const std::string& mesh_path, const TrackLoadOptions& opt
   RawTriangles raw;
   raw.positions.assign(out.mesh.positions.begin(), out.mesh.positions.end());
   raw.indices = out.mesh.indices;
-  raw.triangle_surface = assign_surfaces(out.mesh, surfaces, has_sidecar ? &sidecar : nullptr, track.unmatched_names);
+  raw.triangle_surface = assign_surfaces(out.mesh, surfaces, has_sidecar ? &sidecar : nullptr, track.surface_names);
   raw.surfaces = surfaces.surfaces();
+  if (options.render_data) stand_in_colours(out.mesh, raw.triangle_surface, raw.surfaces);
   track.ground = build_ground(std::move(raw), mesh_path, &track.clean);
   if (!options.render_data) {  // the ground holds the collision copy; free the import's
     out.mesh.positions = {};

@@ -25,11 +25,13 @@ struct LoadedTrack {
 /// Throws InputError for every problem with the files, naming the file (and line and key for TOML).
 LoadedTrack load_track(const std::string& mesh_path, const TrackLoadOptions& options);
 
-/// Per-triangle surface indices for a mesh's parts (material name first, then node name, then sidecar overrides
-/// by exact name); names that matched nothing are appended to `unmatched` once each.
+/// Per-triangle surface indices for a mesh's parts: the sidecar's [surfaces] by exact name (material, texture,
+/// node or mesh) first, then the surfaces file's patterns in the material name, the base-colour texture's file
+/// name, the node name and the mesh name, in that order; else the default. `uses` gets one entry per deciding
+/// name with its triangle count, most triangles first.
 struct SurfaceTable;
 struct TrackSidecar;
 std::vector<uint16_t> assign_surfaces(const MeshData& mesh, const SurfaceTable& table, const TrackSidecar* sidecar,
-                                      std::vector<std::string>& unmatched);
+                                      std::vector<SurfaceNameUse>& uses);
 
 }  // namespace apex

@@ -3,17 +3,10 @@
 #include <algorithm>
 #include <cctype>
 
+#include "core/text.h"
 #include "io/toml_reader.h"
 
 namespace apex {
-namespace {
-
-std::string lower(std::string s) {
-  std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  return s;
-}
-
-}  // namespace
 
 int SurfaceTable::match(const std::string& name) const {
   const std::string n = lower(name);
@@ -48,6 +41,11 @@ SurfaceTable load_surfaces(const std::string& path) {
     r.surface.rolling_resistance = s.number("rolling_resistance_scale", Range::at_least(0.0));
     const std::string kind = s.string_enum("kind", {"road", "runoff", "barrier"});
     r.surface.kind = kind == "road" ? SurfaceKind::kRoad : kind == "runoff" ? SurfaceKind::kRunoff : SurfaceKind::kBarrier;
+    if (s.has("color_srgb")) {
+      const std::vector<double> c = s.number_array("color_srgb", Range::closed(0.0, 1.0), 3);
+      if (c.size() != 3) s.fail("color_srgb", "expected [r, g, b], each 0 to 1");
+      r.surface.color_srgb = {static_cast<float>(c[0]), static_cast<float>(c[1]), static_cast<float>(c[2])};
+    }
     t.rules.push_back(std::move(r));
   }
   root.finish();

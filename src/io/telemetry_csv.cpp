@@ -24,7 +24,8 @@ const char* const kWheelChannels[][2] = {
     {"fz", "N"},       {"fx", "N"},         {"fy", "N"},         {"mz", "N_m"},
     {"slip_ratio", ""}, {"slip_angle", "rad"}, {"travel", "m"},  {"wheel_speed", "rad_per_s"},
     {"steer", "rad"},   {"camber", "rad"},   {"drive_torque", "N_m"}, {"brake_torque", "N_m"},
-    {"tire_blend", ""}, {"arb_force", "N"},      {"abs_active", ""},
+    {"tire_blend", ""}, {"arb_force", "N"},      {"abs_active", ""},  {"on_road", ""},
+    {"surface", ""},
 };
 
 }  // namespace
@@ -74,6 +75,8 @@ void telemetry_values(const SimSnapshot& s, std::vector<double>& v) {
   per_wheel([](const WheelSnapshot& w) { return w.tire_blend; });
   per_wheel([](const WheelSnapshot& w) { return w.arb_force; });
   per_wheel([](const WheelSnapshot& w) { return w.abs_active ? 1.0 : 0.0; });
+  per_wheel([](const WheelSnapshot& w) { return w.on_road ? 1.0 : 0.0; });
+  per_wheel([](const WheelSnapshot& w) { return static_cast<double>(w.surface); });
   put(s.steer_axis_torque[0]); put(s.steer_axis_torque[1]);
   put(s.steering_wheel_torque);
   put(units::rad_per_s_to_rpm(s.engine_speed));

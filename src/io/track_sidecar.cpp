@@ -37,6 +37,13 @@ TrackSidecar load_track_sidecar(const std::string& path) {
     if (t.has("name")) s.name = t.string("name");
     s.up_axis = t.optional_string_enum("up_axis", {"x", "y", "z", "-x", "-y", "-z"});
     s.scale = t.optional_number("scale", Range::greater_than(0.0));
+    if (t.has("texture_paths")) {  // relative to the sidecar's folder
+      const std::filesystem::path dir = std::filesystem::path(path).parent_path();
+      for (const std::string& d : t.string_array("texture_paths"))
+        s.texture_paths.push_back((std::filesystem::path(d).is_absolute() ? std::filesystem::path(d) : dir / d)
+                                      .lexically_normal()
+                                      .string());
+    }
   }
   if (root.has("spawn")) {
     const TomlTable t = root.sub("spawn");

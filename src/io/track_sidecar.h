@@ -14,6 +14,7 @@ struct TrackSidecar {
   std::string name;
   std::optional<std::string> up_axis;      ///< "x", "y", "z", "-x", "-y", "-z"
   std::optional<double> scale;             ///< [m per mesh unit]
+  std::vector<std::string> texture_paths;  ///< folders searched for textures after the mesh's, as paths from here
   bool has_spawn = false;
   Vec3 spawn_position{0, 0, 0};            ///< [m] world
   double spawn_heading = 0.0;              ///< [rad]

@@ -67,7 +67,7 @@ GpuMesh::GpuMesh(const MeshData& m, TextureCache& textures) {
     g.roughness = mm.roughness;
     g.kind = material_kind(mm.name);
     g.albedo = mm.base_color_texture.empty() ? textures.solid(0xffffffffu)
-                                              : textures.get(mm.base_color_texture, true, 0xffffffffu);
+                                              : textures.get(mm.base_color_texture, true, 0xffffffffu, &g.cutout);
     g.has_normal_map = !mm.normal_texture.empty();
     g.normal = g.has_normal_map ? textures.get(mm.normal_texture, false, 0x8080ffffu) : textures.solid(0x8080ffffu);
     materials_.push_back(g);

@@ -18,6 +18,7 @@ struct GpuMaterial {
   float roughness = 0.8f;
   GLuint albedo = 0, normal = 0;
   bool has_normal_map = false;
+  bool cutout = false;  ///< the albedo has texels with alpha below one half (trees, fences): alpha-tested
   MaterialKind kind = MaterialKind::kOpaque;
 };
 

@@ -144,9 +144,12 @@ void Renderer::draw_mesh(const GpuMesh& mesh, const Eigen::Matrix4f& model, cons
   glBindVertexArray(mesh.vao());
   for (const GpuPart& p : mesh.parts()) {
     const GpuMaterial& m = mesh.materials()[p.material];
-    if (&s == &mesh_) {
+    s.set("u_alpha_test", m.cutout ? 1 : 0);
+    if (m.cutout || &s == &mesh_) {
       glActiveTexture(GL_TEXTURE0);
       glBindTexture(GL_TEXTURE_2D, m.albedo);
+    }
+    if (&s == &mesh_) {
       glActiveTexture(GL_TEXTURE1);
       glBindTexture(GL_TEXTURE_2D, m.normal);
       s.set("u_base_color", m.base_color);
@@ -183,6 +186,7 @@ void Renderer::draw_shadow(const FrameView& v) {
   shadow_.use();
   active_ = &shadow_;
   shadow_.set("u_view_proj", light_view_proj_);
+  shadow_.set("u_albedo", 0);
   draw_mesh(*track_, Eigen::Matrix4f::Identity(), Eigen::Matrix4f::Identity(), false);
   const auto cm = car_matrices(v.car);
   draw_mesh(*body_, cm[0], cm[0], true);

@@ -1,15 +1,16 @@
 #include "render/texture.h"
 
-#include <stb_image.h>
-
 #include <cstdio>
+
+#include "assets/image_file.h"
+#include "core/error.h"
 
 namespace apex {
 
 
 TextureCache::~TextureCache() {
-  for (auto& [k, t] : files_)
-    if (t) glDeleteTextures(1, &t);
+  for (auto& [k, f] : files_)
+    if (f.id) glDeleteTextures(1, &f.id);
   for (auto& [k, t] : solids_) glDeleteTextures(1, &t);
 }
 
@@ -27,34 +28,35 @@ GLuint TextureCache::solid(unsigned rgba) {
   return t;
 }
 
-GLuint TextureCache::get(const std::string& path, bool srgb, unsigned fallback_rgba) {
+GLuint TextureCache::get(const std::string& path, bool srgb, unsigned fallback_rgba, bool* cutout) {
   const std::string key = path + (srgb ? "#srgb" : "#linear");
-  if (auto it = files_.find(key); it != files_.end()) return it->second ? it->second : solid(fallback_rgba);
-  stbi_set_flip_vertically_on_load(1);
-  int w = 0, h = 0, n = 0;
-  unsigned char* data = stbi_load(path.c_str(), &w, &h, &n, 4);
-  if (!data) {
-    std::fprintf(stderr, "apex: %s: cannot load texture (%s); using a solid colour\n", path.c_str(),
-                 stbi_failure_reason() ? stbi_failure_reason() : "unknown reason");
-    files_[key] = 0;
-    return solid(fallback_rgba);
+  auto it = files_.find(key);
+  if (it == files_.end()) {
+    File f;
+    try {
+      const Image img = read_image(path);
+      f.cutout = img.cutout;
+      glGenTextures(1, &f.id);
+      glBindTexture(GL_TEXTURE_2D, f.id);
+      glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+      glTexImage2D(GL_TEXTURE_2D, 0, srgb ? GL_SRGB8_ALPHA8 : GL_RGBA8, img.width, img.height, 0, GL_RGBA,
+                   GL_UNSIGNED_BYTE, img.rgba.data());
+      glGenerateMipmap(GL_TEXTURE_2D);
+      glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
+      glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+      glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_REPEAT);
+      glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_REPEAT);
+      if (anisotropy_ > 1 && GLEW_EXT_texture_filter_anisotropic)
+        glTexParameterf(GL_TEXTURE_2D, GL_TEXTURE_MAX_ANISOTROPY_EXT, static_cast<float>(anisotropy_));
+      else
+        glTexParameterf(GL_TEXTURE_2D, GL_TEXTURE_LOD_BIAS, -0.5f);
+    } catch (const InputError& e) {
+      std::fprintf(stderr, "apex: warning: %s; using a solid colour\n", e.what());
+    }
+    it = files_.emplace(key, f).first;
   }
-  GLuint t = 0;
-  glGenTextures(1, &t);
-  glBindTexture(GL_TEXTURE_2D, t);
-  glTexImage2D(GL_TEXTURE_2D, 0, srgb ? GL_SRGB8_ALPHA8 : GL_RGBA8, w, h, 0, GL_RGBA, GL_UNSIGNED_BYTE, data);
-  stbi_image_free(data);
-  glGenerateMipmap(GL_TEXTURE_2D);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_REPEAT);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_REPEAT);
-  if (anisotropy_ > 1 && GLEW_EXT_texture_filter_anisotropic)
-    glTexParameterf(GL_TEXTURE_2D, GL_TEXTURE_MAX_ANISOTROPY_EXT, static_cast<float>(anisotropy_));
-  else
-    glTexParameterf(GL_TEXTURE_2D, GL_TEXTURE_LOD_BIAS, -0.5f);
-  files_[key] = t;
-  return t;
+  if (cutout) *cutout = it->second.cutout;
+  return it->second.id ? it->second.id : solid(fallback_rgba);
 }
 
 }  // namespace apex

@@ -291,6 +291,8 @@ void Simulation::substep(const DriverInputs& in, double h) {
     ws.drive_torque = drive_.drive_torque[i];
     ws.surface = cp.surface;
     ws.contact = cp.contacts > 0;
+    ws.on_road = ws.contact && ground_.surfaces[std::min<size_t>(cp.surface, ground_.surfaces.size() - 1)].kind ==
+                                   SurfaceKind::kRoad;
   }
 
   // Suspension: spring exact, damper matched to the step, bump/rebound by the direction of travel. The spring force

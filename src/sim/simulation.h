@@ -41,8 +41,9 @@ struct WheelSnapshot {
   bool abs_active = false;    ///< the ABS channel of this wheel is regulating (vehicle/driver_aids.h)
   double arb_force = 0.0;     ///< [N] anti-roll-bar force on this wheel, positive pushes the wheel down
   Vec3 gyro_torque{0, 0, 0};  ///< [N m] world: the spinning wheel's gyroscopic moment on the car (L x Omega)
-  int surface = 0;
+  int surface = 0;            ///< index into the ground's surfaces of the patch's triangle (last contact)
   bool contact = false;
+  bool on_road = false;       ///< in contact with a road-kind surface (road or curb): track limits
 };
 
 /// Runtime conditions found during a step (never exceptions).

@@ -2,6 +2,7 @@
 // follow, and the built-in test grounds (flat, slope5, slope15, skidpad, dragstrip). Tracks loaded from meshes
 // (assets/track_loader) produce the same struct.
 #pragma once
+#include <array>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -21,6 +22,9 @@ struct Surface {
   double friction = 1.0;           ///< [-] multiplies the tire's grip
   double rolling_resistance = 1.0; ///< [-] multiplies the tire's rolling-resistance coefficient
   SurfaceKind kind = SurfaceKind::kRoad;
+  /// [-] sRGB, 0 to 1: what a part of this surface draws in when its texture is missing and its material gives
+  /// no colour of its own (white), so a track with unreadable textures is not drawn white.
+  std::array<float, 3> color_srgb{0.5f, 0.5f, 0.5f};
 };
 
 struct GroundMesh {

@@ -115,43 +115,106 @@ double road_run_length(const GroundIndex& index, const Vec3& p, double heading, 
   return max_distance;
 }
 
-SpawnPose choose_spawn(const GroundIndex& index, const std::string& what) {
+namespace {
+
+// Whether a car footprint (half length a, half width b [m]) centred at p facing `heading` has all four corners on
+// road-kind ground within 0.5 m of p's height.
+bool footprint_on_road(const GroundIndex& index, const Vec3& p, double heading, double a, double b) {
+  const Vec2 f(std::cos(heading), std::sin(heading)), l(-f.y(), f.x());
+  for (const double sf : {-a, a})
+    for (const double sl : {-b, b}) {
+      const Vec2 q = p.head<2>() + sf * f + sl * l;
+      const auto hit = index.below(q.x(), q.y(), p.z() + 0.5);
+      if (!hit || !is_road(index.ground(), hit->surface) || hit->z < p.z() - 0.5) return false;
+    }
+  return true;
+}
+
+// The point across the road from p (along `heading`'s normal) midway between the road's edges.
+Vec3 centred_across(const GroundIndex& index, const Vec3& p, double heading) {
+  const double left = road_run_length(index, p, heading + 0.5 * units::kPi, 0.25, 50.0);
+  const double right = road_run_length(index, p, heading - 0.5 * units::kPi, 0.25, 50.0);
+  const Vec2 side(-std::sin(heading), std::cos(heading));
+  const Vec2 xy = p.head<2>() + 0.5 * (left - right) * side;
+  const auto hit = index.below(xy.x(), xy.y(), p.z() + 1.0);
+  return Vec3(xy.x(), xy.y(), hit ? hit->z : p.z());
+}
+
+}  // namespace
+
+SpawnPose choose_spawn(const GroundIndex& index, const std::string& what, const SpawnSearch& search) {
   const GroundMesh& g = index.ground();
-  double x_min = 1e300, x_max = -1e300, y_min = 1e300, y_max = -1e300;
-  for (size_t i = 0; i + 2 < g.vertices.size(); i += 3) {
-    x_min = std::min(x_min, g.vertices[i]), x_max = std::max(x_max, g.vertices[i]);
-    y_min = std::min(y_min, g.vertices[i + 1]), y_max = std::max(y_max, g.vertices[i + 1]);
-  }
-  const Vec2 centre(0.5 * (x_min + x_max), 0.5 * (y_min + y_max));
-  // The road triangle (nearly level: normal within ~25 degrees of vertical) whose centroid is nearest the centre.
-  double best_d = 1e300;
-  Vec3 best{0, 0, 0};
+  // Level road triangles (normal within ~25 degrees of vertical), with their areas for sampling.
+  std::vector<uint32_t> road;
+  std::vector<double> cumulative;
+  double area = 0.0;
   for (size_t t = 0; t < g.triangle_count(); ++t) {
     if (!is_road(g, g.triangle_surface[t]) || triangle_normal(g, t).z() < 0.9) continue;
+    const Vec3 a = vertex(g, g.indices[3 * t]), b = vertex(g, g.indices[3 * t + 1]), c = vertex(g, g.indices[3 * t + 2]);
+    area += 0.5 * (b - a).cross(c - a).norm();
+    road.push_back(static_cast<uint32_t>(t));
+    cumulative.push_back(area);
+  }
+  if (road.empty()) {
+    throw InputError(Error{what, 0, "", "no drivable road surface to spawn on (no level triangle whose material, "
+                                        "texture or object name maps to a road surface); map a name to asphalt "
+                                        "in the track's sidecar [surfaces] table, or give a spawn point"});
+  }
+  // Candidates spread evenly over the road's area; through each, the straight line that stays on the road the
+  // longest (both ways), every 5 degrees, then refined every 0.5 degrees around the best.
+  const int n = std::min<int>(search.candidates, static_cast<int>(road.size()));
+  double best_len = -1.0, best_h = 0.0;
+  Vec3 best_p{0, 0, 0};
+  const auto through = [&](const Vec3& p, double h, double step) {
+    return road_run_length(index, p, h, step, search.max_length) +
+           road_run_length(index, p, h + units::kPi, step, search.max_length);
+  };
+  for (int k = 0; k < n; ++k) {
+    const double at = (k + 0.5) / n * area;
+    const size_t i = static_cast<size_t>(std::lower_bound(cumulative.begin(), cumulative.end(), at) - cumulative.begin());
+    const uint32_t t = road[std::min(i, road.size() - 1)];
     const Vec3 c = (vertex(g, g.indices[3 * t]) + vertex(g, g.indices[3 * t + 1]) + vertex(g, g.indices[3 * t + 2])) / 3.0;
-    const double d = (c.head<2>() - centre).squaredNorm();
-    if (d < best_d) best_d = d, best = c;
+    for (int d = 0; d < 36; ++d) {
+      const double h = d * units::kPi / 36.0, len = through(c, h, 2.0);
+      if (len > best_len + 1e-9) best_len = len, best_h = h, best_p = c;
+    }
   }
-  if (best_d == 1e300) {
-    throw InputError(Error{what, 0, "", "no drivable road surface to spawn on (no level triangle whose material "
-                                        "maps to a road surface); map a material to asphalt in the track's "
-                                        "sidecar [surfaces] table, or give a spawn point"});
+  for (int d = -10; d <= 10; ++d) {
+    const double h = best_h + d * units::kPi / 360.0, len = through(best_p, h, 1.0);
+    if (len > best_len + 1e-9) best_len = len, best_h = h;
   }
+  // Facing along the straight: the hint's way if there is one, else towards +x / +y.
+  Vec2 f(std::cos(best_h), std::sin(best_h));
+  const Vec2 prefer = search.forward.squaredNorm() > 0.0 ? search.forward : Vec2(1.0, 1e-3);
+  if (f.dot(prefer) < 0.0) best_h += units::kPi, f = -f;
+  // Start a fifth of the way along the straight (room to accelerate ahead), centred across the road, moved on
+  // in 2 m steps until all four wheels stand on road.
+  const double back = road_run_length(index, best_p, best_h + units::kPi, 1.0, search.max_length);
+  const double straight = back + road_run_length(index, best_p, best_h, 1.0, search.max_length);
   SpawnPose pose;
-  pose.position = best;
-  double longest = -1.0;
-  for (int k = 0; k < 72; ++k) {
-    const double h = k * units::kPi / 36.0;
-    const double run = road_run_length(index, best, h) + 0.25 * road_run_length(index, best, h + units::kPi);
-    if (run > longest + 1e-9) longest = run, pose.heading = h;
+  pose.heading = best_h;
+  pose.position = best_p;
+  // The ground along the straight at signed distance u from best_p, followed in 1 m steps (so a bridge over
+  // the road is not taken for it).
+  const auto along = [&](double u) -> std::optional<Vec3> {
+    Vec3 q = best_p;
+    const double dir = u < 0.0 ? -1.0 : 1.0;
+    for (double w = 1.0; w <= std::abs(u) + 1e-9; w += 1.0) {
+      const Vec2 xy = best_p.head<2>() + dir * w * f;
+      const auto hit = index.below(xy.x(), xy.y(), q.z() + 1.0);
+      if (!hit || hit->z < q.z() - 1.0) return std::nullopt;
+      q = Vec3(xy.x(), xy.y(), hit->z);
+    }
+    return q;
+  };
+  bool placed = false;
+  for (double s = std::min(0.2 * straight, 100.0); s <= 0.8 * straight && !placed; s += 2.0) {
+    const auto q = along(s - back);
+    if (!q) continue;
+    const Vec3 p = centred_across(index, *q, best_h);
+    if (footprint_on_road(index, p, best_h, search.half_length, search.half_width)) pose.position = p, placed = true;
   }
-  // Centre the car across the road at that point.
-  const double left = road_run_length(index, best, pose.heading + 0.5 * units::kPi, 0.25, 50.0);
-  const double right = road_run_length(index, best, pose.heading - 0.5 * units::kPi, 0.25, 50.0);
-  const Vec2 side(-std::sin(pose.heading), std::cos(pose.heading));
-  const Vec2 xy = best.head<2>() + 0.5 * (left - right) * side;
-  const auto hit = index.below(xy.x(), xy.y(), best.z() + 1.0);
-  pose.position = Vec3(xy.x(), xy.y(), hit ? hit->z : best.z());
+  if (!placed) pose.position = centred_across(index, best_p, best_h);
   return pose;
 }
 

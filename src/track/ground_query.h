@@ -42,10 +42,20 @@ struct SpawnPose {
   double roll = 0.0;       ///< [rad] about the car's forward axis, positive right side down (pi: on its roof)
 };
 
-/// A spawn for a track without one: on a road-kind triangle near the middle of the mesh's footprint, facing the
-/// direction (of 72, every 5 degrees) along which the road runs furthest without leaving road surfaces. Throws
-/// InputError when the mesh has no upward-facing road triangle; `what` names the file in the message.
-SpawnPose choose_spawn(const GroundIndex& index, const std::string& what);
+/// How choose_spawn searches.
+struct SpawnSearch {
+  int candidates = 160;      ///< points spread evenly over the road's area
+  double max_length = 800.0; ///< [m] longest straight measured each way
+  double half_length = 2.4;  ///< [m] the footprint that must stand on road: a car's wheels with a margin
+  double half_width = 1.1;   ///< [m]
+  Vec2 forward{0, 0};        ///< preferred direction of travel (e.g. from a start/finish gate); zero: none
+};
+
+/// A spawn for a track without one: on the longest straight of the road (the longest line through any of
+/// `search.candidates` points over the road that stays on road-kind, level ground), a fifth of the way along it,
+/// facing along it, centred across the road, with the footprint's four corners on road. Throws InputError when
+/// the mesh has no level road triangle; `what` names the file in the message.
+SpawnPose choose_spawn(const GroundIndex& index, const std::string& what, const SpawnSearch& search = {});
 
 /// Distance [m] from p along the horizontal direction `heading` over road-kind ground, sampled every `step` [m]
 /// and stopping at `max_distance`: the room ahead of a spawn.

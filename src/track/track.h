@@ -26,6 +26,14 @@ struct TestArea {
   double grade = 0.0;      ///< [-] rise over run of a slope
 };
 
+/// How a mesh's names mapped to surfaces: one entry per deciding name (apex track info --surfaces).
+struct SurfaceNameUse {
+  std::string name;       ///< the name that matched; for "default", the part's texture, material, node or mesh name
+  std::string source;     ///< "sidecar", "material", "texture", "node", "mesh", or "default" (nothing matched)
+  int surface = 0;        ///< index into GroundMesh::surfaces
+  size_t triangles = 0;   ///< triangles it decided, before the collision clean-up
+};
+
 struct Track {
   std::string name;
   std::string source;                ///< mesh file as given
@@ -38,7 +46,14 @@ struct Track {
   std::vector<TestArea> areas;
   bool spawn_from_sidecar = false;   ///< false: chosen by choose_spawn
   GroundCleanReport clean;
-  std::vector<std::string> unmatched_names;  ///< material/node names that fell back to the default surface
+  std::vector<SurfaceNameUse> surface_names;  ///< most triangles first
+  /// The names nothing matched (they got the default surface), most triangles first.
+  std::vector<SurfaceNameUse> unmatched() const {
+    std::vector<SurfaceNameUse> u;
+    for (const SurfaceNameUse& n : surface_names)
+      if (n.source == "default") u.push_back(n);
+    return u;
+  }
   std::string up_axis;               ///< the mesh file's up axis used ("y", "z", ...)
   double scale = 1.0;                ///< [m per mesh unit]
 };

@@ -1,0 +1,166 @@
+// Tracks from the wild (issue 14): a TORCS-style AC3D track with SGI textures, written by the test
+// (ac3d_track_fixture.h), loads with every texture found, its surfaces from the texture names, and a spawn on
+// the longest straight of the road.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <map>
+
+#include "ac3d_track_fixture.h"
+#include "assets/image_file.h"
+#include "assets/texture_lookup.h"
+#include "assets/track_loader.h"
+#include "core/error.h"
+#include "support.h"
+#include "track/ground_query.h"
+#include "track_fixtures.h"
+
+namespace apex {
+namespace {
+
+using test::Ac3dTrack;
+
+const test::Ac3dTrack& fixture() {
+  static const Ac3dTrack t = test::write_ac3d_track(test::temp_dir("ac3d_library"));
+  return t;
+}
+
+const LoadedTrack& loaded() {
+  static const LoadedTrack t = [] {
+    TrackLoadOptions o;
+    o.surfaces_file = test::source_path("params/surfaces.toml");
+    o.render_data = true;
+    return load_track(fixture().mesh, o);
+  }();
+  return t;
+}
+
+// The material of the first part whose node name starts with `node`.
+const MeshMaterial& material_of(const MeshData& m, const std::string& node) {
+  for (const MeshPart& p : m.parts)
+    if (p.node_name.rfind(node, 0) == 0) return m.materials.at(p.material);
+  throw std::runtime_error("no part " + node);
+}
+
+int surface_index(const GroundMesh& g, const std::string& name) {
+  for (size_t i = 0; i < g.surfaces.size(); ++i)
+    if (g.surfaces[i].name == name) return static_cast<int>(i);
+  return -1;
+}
+
+TEST(TrackLibrary, SgiTexturesReadAsRgbaWithTheirAlpha) {
+  fixture();
+  // The asphalt texture: SGI, 3 channels -> opaque RGBA whose mean is what the fixture wrote (exact: 8-bit).
+  const Image a = read_image(fixture().dir + "/tr-asphalt-bw3_n.rgb");
+  EXPECT_EQ(a.format, "sgi");
+  ASSERT_EQ(a.width, 32);
+  double r = 0;
+  int opaque = 0;
+  for (size_t i = 0; i < a.rgba.size(); i += 4) r += a.rgba[i], opaque += a.rgba[i + 3] == 255;
+  EXPECT_EQ(opaque, 32 * 32);
+  EXPECT_NEAR(r / (32 * 32), fixture().asphalt_mean.x(), 1e-9);
+  EXPECT_FALSE(a.cutout);
+  // The tree card: 4 channels with transparent texels -> drawn cut out.
+  const Image tree = read_image(fixture().dir + "/textures/tree-2.rgb");
+  EXPECT_TRUE(tree.has_alpha);
+  EXPECT_TRUE(tree.cutout);
+  // One channel (grey) -> r = g = b.
+  const Image bw = read_image(fixture().dir + "/concrete-bridge.rgb");
+  EXPECT_EQ(bw.rgba[0], bw.rgba[1]);
+  EXPECT_EQ(bw.rgba[1], bw.rgba[2]);
+  // Not an image: an InputError naming the file, never a crash.
+  test::write_file(fixture().dir + "/garbage.rgb", "not an image at all");
+  try {
+    read_image(fixture().dir + "/garbage.rgb");
+    FAIL() << "garbage read as an image";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("garbage.rgb: cannot read image"), std::string::npos) << e.what();
+  }
+}
+
+TEST(TrackLibrary, EveryTextureIsFoundByNameCaseStemOrTexturePath) {
+  const MeshData& m = loaded().mesh;
+  const std::string d = fixture().dir;
+  // Next to the mesh, as named.
+  EXPECT_EQ(material_of(m, "TKMN").base_color_texture, d + "/tr-asphalt-bw3_n.rgb");
+  // Named "TR-Curb-L.rgb", shipped as tr-curb-l.rgb: ignoring case.
+  EXPECT_EQ(material_of(m, "TKRS").base_color_texture, d + "/tr-curb-l.rgb");
+  // Named .rgb, shipped .png: by its stem.
+  EXPECT_EQ(material_of(m, "TERR").base_color_texture, d + "/tr-grass-bw2.png");
+  // In the sidecar's texture_paths.
+  EXPECT_EQ(material_of(m, "B0RT").base_color_texture, d + "/textures/tr-barrier-bw.rgb");
+  EXPECT_EQ(material_of(m, "trees").base_color_texture, d + "/textures/tree-2.rgb");
+  // The multi-layer road material draws its first (base) layer; the layer names survive as the texture name.
+  EXPECT_EQ(material_of(m, "TKMN").texture_name, "tr-asphalt-bw3_n.rgb");
+  // Exactly one texture is missing, listed once with its reason; its white material draws in the stand-in colour
+  // of its surface (the default, asphalt: sRGB 0.22 -> linear 0.040), never white.
+  ASSERT_EQ(m.missing_textures.size(), 1u);
+  EXPECT_EQ(m.missing_textures[0], "sponsor-board.rgb (not found)");
+  const MeshMaterial& board = material_of(m, "hoarding");
+  EXPECT_TRUE(board.base_color_texture.empty());
+  EXPECT_NEAR(board.base_color[0], 0.040, 0.002);
+}
+
+TEST(TrackLibrary, LookupRulesInOrder) {
+  const std::string d = test::temp_dir("texture_lookup");
+  std::filesystem::create_directories(d + "/a");
+  std::filesystem::create_directories(d + "/b");
+  test::write_file(d + "/a/Grass.PNG", "x");
+  test::write_file(d + "/b/grass.rgb", "x");
+  test::write_file(d + "/b/road.jpg", "x");
+  const TextureFinder f({d + "/a", d + "/b"});
+  EXPECT_EQ(f.find("grass.png"), d + "/a/Grass.PNG");    // case ignored, first folder first
+  EXPECT_EQ(f.find("grass.rgb"), d + "/b/grass.rgb");    // an exact name wins over another extension
+  EXPECT_EQ(f.find("C:\\tracks\\road.rgb"), d + "/b/road.jpg");  // a Windows path: its file name, then its stem
+  EXPECT_EQ(f.find("missing.rgb"), "");
+}
+
+TEST(TrackLibrary, SurfacesComeFromTheTextureNames) {
+  const Track& t = loaded().track;
+  const GroundMesh& g = t.ground;
+  std::map<std::string, size_t> n;
+  for (uint16_t s : g.triangle_surface) ++n[g.surfaces[s].name];
+  const int stations = static_cast<int>(std::round(Ac3dTrack::kLength / 2.0));
+  // Every road quad (2 triangles per 2 m station) is asphalt; the curbs (both edges of both turns) are curbs;
+  // the terrain's 10 m grid is grass; walls, trees and bridge piers collide on both sides (doubled).
+  EXPECT_EQ(n["asphalt"], 2u * stations + 4u);  // + the hoarding nothing matches (the default), two-sided
+  EXPECT_GT(n["curb"], 0u);
+  EXPECT_EQ(n["grass"], 2u * 60 * 36);
+  EXPECT_EQ(n["concrete"], 2u + 2u * 2 * 2);     // the deck, and its two piers made two-sided
+  EXPECT_EQ(n["barrier"], 2u * (2 * stations + 2 * 8));
+  // Where each came from: the material ("ac3dmat1") says nothing, so the texture decides.
+  for (const SurfaceNameUse& u : t.surface_names) {
+    if (u.name == "tr-asphalt-bw3_n" || u.name == "tr-grass-bw2" || u.name == "tr-barrier-bw") {
+      EXPECT_EQ(u.source, "texture") << u.name;
+    }
+  }
+  const auto un = t.unmatched();
+  ASSERT_EQ(un.size(), 1u);
+  EXPECT_EQ(un[0].name, "sponsor-board");  // listed by its texture's name
+  EXPECT_EQ(un[0].triangles, 2u);
+}
+
+TEST(TrackLibrary, SpawnIsOnTheLongestStraightOfTheRoadFacingAlongIt) {
+  const GroundMesh& g = loaded().track.ground;
+  const Vec3& p = g.spawn_position;
+  // On a straight (|y| = R within a metre: centred across the 12 m road), not on the bridge deck (z = 6 m) nor the
+  // 48 m of the bridge's span, and far enough along for the car to be on the straight, not in a turn.
+  EXPECT_NEAR(std::abs(p.y()), Ac3dTrack::kRadius, 1.0);
+  EXPECT_NEAR(p.z(), 0.0, 0.01);
+  EXPECT_LT(std::abs(p.x()), Ac3dTrack::kStraight / 2 - 10.0);
+  // Facing along the straight within 1 degree.
+  EXPECT_LT(std::abs(std::sin(g.spawn_heading)), std::sin(1.0 * 3.14159265 / 180));
+  // All four wheels on the road: the car settles with every patch on asphalt (telemetry's on_road_*).
+  const CarParams car = test::c5();
+  Simulation sim(car, g, test::at_rate(250));
+  for (int i = 0; i < 500; ++i) sim.step(DriverInputs{});
+  const SimSnapshot& s = sim.snapshot();
+  for (int i = 0; i < kNumWheels; ++i) {
+    EXPECT_TRUE(s.wheels[i].on_road) << "wheel " << i;
+    EXPECT_EQ(s.wheels[i].surface, surface_index(g, "asphalt")) << "wheel " << i;
+  }
+  EXPECT_EQ(s.status, kStepOk);
+}
+
+}  // namespace
+}  // namespace apex
