@@ -104,8 +104,9 @@ if(APEX_BUILD_APP)
   set_tests_properties(Drive.RealWindowKeyboardPullsAway PROPERTIES LABELS render TIMEOUT 240 SKIP_RETURN_CODE 77
                        RUN_SERIAL TRUE)
 
-  add_executable(test_render test_render.cpp)
-  target_link_libraries(test_render PRIVATE apex_render apex_platform apex_assets apex_io GTest::gtest_main)
+  add_executable(test_render test_render.cpp ac3d_track_fixture.cpp)
+  target_link_libraries(test_render PRIVATE apex_render apex_platform apex_assets apex_io GTest::gtest_main
+                        PkgConfig::OIIO)
   target_compile_definitions(test_render PRIVATE APEX_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   # One process for all of them: the track and shaders load once (~3 s) instead of once per test.
   add_test(NAME Render.OffscreenFrames COMMAND test_render)

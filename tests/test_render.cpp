@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <functional>
+#include <map>
 #include <memory>
 
 #include "assets/mesh_import.h"
@@ -13,7 +14,9 @@
 #include "platform/window.h"
 #include "render/renderer.h"
 #include "render/snapshot_pose.h"
+#include "ac3d_track_fixture.h"
 #include "support.h"
+#include "track_fixtures.h"
 
 namespace apex {
 namespace {
@@ -385,6 +388,57 @@ TEST_F(Render, WholeDayCycleStaysFiniteAndNightDarkerThanDay) {
 // The chase camera rests 6.5 m behind and 2 m above a car driving straight at 30 m/s (the velocity feed-forward
 // leaves no lag), and in a spin (yaw 3 rad/s while sliding on at 20 m/s, slowing at 0.8 g, as after losing the
 // rear at speed) it never closes in to under 4.5 m horizontally, where it would look through the car.
+// Issue 14: a TORCS-style AC3D track with SGI textures (ac3d_track_fixture.h) is drawn with its textures: the
+// frame is not one colour (a track drawn all white or all in one stand-in colour would be), and the road under
+// the camera has the asphalt texture's hue (chromaticity within 0.05 of the texture's mean, which lighting and
+// tone mapping scale but barely tint at noon) and is not white.
+TEST_F(Render, Ac3dTrackDrawsItsSgiTexturesNotWhite) {
+  const test::Ac3dTrack fx = test::write_ac3d_track(test::temp_dir("render_ac3d"));
+  TrackLoadOptions to;
+  to.render_data = true;
+  to.surfaces_file = test::source_path("params/surfaces.toml");
+  const LoadedTrack t = load_track(fx.mesh, to);
+  ASSERT_EQ(t.mesh.missing_textures.size(), 1u);  // the fixture's one deliberately missing board texture
+  const MeshData body = import_mesh(test::source_path("models/apex_car/apex_car.gltf"));
+  const MeshData wheel = import_mesh(test::source_path("models/apex_car/wheel.gltf"));
+  RenderSettings rs;
+  rs.anisotropy = 1;
+  rs.bloom = false;
+  rs.motion_blur = false;
+  Renderer r(rs, test::source_path("shaders"), t.mesh, body, wheel, car_model_placement(*car_));
+  const Vec3& sp = t.track.ground.spawn_position;
+  FrameView v;
+  v.car = car_pose(Eigen::Vector3f(0, 0, -100));  // the car out of sight below the ground
+  v.time_of_day = 12.0f;
+  const float h = static_cast<float>(t.track.ground.spawn_heading);
+  v.camera.eye = Eigen::Vector3f(float(sp.x()), float(sp.y()), float(sp.z()) + 4.0f);
+  v.camera.target = v.camera.eye + Eigen::Vector3f(std::cos(h) * 0.5f, std::sin(h) * 0.5f, -1.0f);
+  r.render(v, kW, kH);
+  r.render(v, kW, kH);
+  Image img;
+  img.w = window_->width(), img.h = window_->height();
+  img.px = window_->read_back();
+  if (const char* dir = std::getenv("APEX_RENDER_TEST_DUMP")) {
+    std::string err;
+    window_->save_png(std::string(dir) + "/ac3d_track.png", err);
+  }
+  window_->swap();
+  std::map<int, int> bins;  // 4 bits per channel
+  for (size_t i = 0; i < img.px.size(); i += 4) ++bins[(img.px[i] >> 4) << 8 | (img.px[i + 1] >> 4) << 4 | img.px[i + 2] >> 4];
+  int most = 0;
+  for (const auto& [k, n] : bins) most = std::max(most, n);
+  EXPECT_LT(most, kW * kH / 2) << "one colour covers half the frame";
+  // The road straight below the camera: the middle of the frame.
+  const int x0 = kW * 2 / 5, x1 = kW * 3 / 5, y0 = kH * 2 / 5, y1 = kH * 3 / 5;
+  const double R = img.mean(0, x0, y0, x1, y1), G = img.mean(1, x0, y0, x1, y1), B = img.mean(2, x0, y0, x1, y1);
+  const Vec3 m = fx.asphalt_mean;
+  const double sum = R + G + B, msum = m.sum();
+  EXPECT_NEAR(R / sum, m.x() / msum, 0.05) << R << " " << G << " " << B;
+  EXPECT_NEAR(G / sum, m.y() / msum, 0.05);
+  EXPECT_NEAR(B / sum, m.z() / msum, 0.05);
+  EXPECT_LT(std::max({R, G, B}), 230.0) << "drawn white";
+}
+
 TEST(Camera, ChaseFollowsAtItsDistanceAndKeepsClearOfASpinningCar) {
   CameraRig rig;
   CameraSubject s{{0, 0, 0.5f}, Eigen::Quaternionf::Identity(), {30, 0, 0}};
