@@ -17,6 +17,7 @@ add_library(apex_sim STATIC
   track/ground.cpp
   track/ground_query.cpp
   track/track_build.cpp
+  track/centerline.cpp
   physics/ode_library.cpp
   physics/ode_world.cpp
   physics/quarter_car_rig.cpp

@@ -3,6 +3,7 @@
 // the longest straight of the road.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 
@@ -12,6 +13,8 @@
 #include "assets/track_loader.h"
 #include "core/error.h"
 #include "support.h"
+#include "sim/lap.h"
+#include "track/centerline.h"
 #include "track/ground_query.h"
 #include "track_fixtures.h"
 
@@ -160,6 +163,68 @@ TEST(TrackLibrary, SpawnIsOnTheLongestStraightOfTheRoadFacingAlongIt) {
     EXPECT_EQ(s.wheels[i].surface, surface_index(g, "asphalt")) << "wheel " << i;
   }
   EXPECT_EQ(s.status, kStepOk);
+}
+
+// The fixture's centreline is a capsule around y = 0: the distance of a point from it is exact.
+double off_fixture_line(const Vec3& p) {
+  const double cx = std::clamp(p.x(), -Ac3dTrack::kStraight / 2, Ac3dTrack::kStraight / 2);
+  return std::abs(std::hypot(p.x() - cx, p.y()) - Ac3dTrack::kRadius);
+}
+
+TEST(TrackLibrary, CenterlineIsFoundWithinHalfAMetreAsAClosedLoopWithWidthAndCurvature) {
+  const Track& t = loaded().track;
+  ASSERT_TRUE(t.centerline_extracted);  // the fixture's sidecar has no centreline
+  EXPECT_TRUE(t.ground.path_closed);
+  double worst = 0.0;
+  for (const Vec3& p : t.centerline) worst = std::max(worst, off_fixture_line(p));
+  EXPECT_LT(worst, 0.5) << "metres from the generated centreline";
+  // The lap length within 1 % of the generated 857 m; under the bridge, not over it (z = 0 everywhere).
+  double len = 0.0, zmax = 0.0;
+  for (size_t i = 0; i < t.centerline.size(); ++i) {
+    len += (t.centerline[(i + 1) % t.centerline.size()] - t.centerline[i]).norm();
+    zmax = std::max(zmax, std::abs(t.centerline[i].z()));
+  }
+  EXPECT_NEAR(len, Ac3dTrack::kLength, 0.01 * Ac3dTrack::kLength);
+  EXPECT_LT(zmax, 0.05);
+  // Width: the 12 m asphalt on the straights, 15 m with the two 1.5 m curbs in the turns (edges found to 0.1 m).
+  ASSERT_EQ(t.centerline_widths.size(), t.centerline.size());
+  for (size_t i = 0; i < t.centerline.size(); ++i) {
+    const Vec3& p = t.centerline[i];
+    const bool straight = std::abs(p.x()) < Ac3dTrack::kStraight / 2 - 5.0;
+    const bool turn = std::abs(p.x()) > Ac3dTrack::kStraight / 2 + 5.0;
+    if (straight) {
+      EXPECT_NEAR(t.centerline_widths[i], Ac3dTrack::kWidth, 0.3) << i;
+    } else if (turn) {
+      EXPECT_NEAR(t.centerline_widths[i], Ac3dTrack::kWidth + 2 * Ac3dTrack::kCurb, 0.3) << i;
+    }
+  }
+  // Curvature 1/R in the turns (the line is driven counter-clockwise: positive) and 0 on the straights.
+  const auto c = extract_centerline(GroundIndex(t.ground), t.ground.spawn_position, t.ground.spawn_heading);
+  ASSERT_TRUE(c.has_value());
+  for (size_t i = 0; i < c->points.size(); ++i) {
+    const double x = std::abs(c->points[i].x());
+    if (x < Ac3dTrack::kStraight / 2 - 12.0) {
+      EXPECT_NEAR(c->curvature[i], 0.0, 0.002) << i;
+    } else if (x > Ac3dTrack::kStraight / 2 + 12.0) {
+      EXPECT_NEAR(c->curvature[i], 1.0 / Ac3dTrack::kRadius, 0.002) << i;  // 1/60 m
+    }
+    EXPECT_NEAR(c->banking[i], 0.0, 1e-3);  // a flat road
+  }
+  // A start/finish gate across the line's start (the spawn), the road's width wide.
+  ASSERT_TRUE(t.has_start_finish);
+  EXPECT_TRUE(t.start_finish_extracted);
+  EXPECT_NEAR((t.start_finish.left - t.start_finish.right).norm(), t.centerline_widths[0], 1e-9);
+}
+
+// The driver model laps the fixture on its extracted centreline at 60 Hz: completed, no tire off the road (run-off
+// or barrier) for more than 0.5 s in all (the bound), within 3 m of the line.
+TEST(TrackLibrary, DriverModelLapsTheExtractedCenterlineAt60Hz) {
+  Simulation sim(test::c5(), loaded().track.ground, test::at_rate(60));
+  const LapResult r = run_lap(sim);
+  EXPECT_TRUE(r.completed) << r.message;
+  EXPECT_LT(r.off_road_steps / 60.0, 0.5) << "first on " << r.off_road_surface << " at " << r.off_road_at << " m";
+  EXPECT_LT(r.max_deviation, 3.0);
+  EXPECT_NEAR(r.distance, Ac3dTrack::kLength, 0.02 * Ac3dTrack::kLength);
 }
 
 }  // namespace

@@ -3,6 +3,7 @@
 #include <CLI/CLI.hpp>
 #include <sys/resource.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <memory>
@@ -87,10 +88,22 @@ int info(const InfoOptions& io) {
   std::printf("  spawn (%s): (%.2f, %.2f, %.2f) m heading %.1f deg, %.0f m of road ahead\n",
               t.spawn_from_sidecar ? "sidecar" : o.spawn.empty() && o.area.empty() ? "chosen" : "option", sp.x(),
               sp.y(), sp.z(), units::rad_to_deg(g.spawn_heading), road_run_length(index, sp, g.spawn_heading));
-  if (t.has_start_finish) std::printf("  start/finish gate, %zu sectors\n", t.sectors.size());
+  if (t.has_start_finish) {
+    std::printf("  start/finish gate%s, %zu sectors\n", t.start_finish_extracted ? " (across the extracted line)" : "",
+                t.sectors.size());
+  }
   if (!t.centerline.empty()) {
-    std::printf("  centreline: %zu points, %.0f m%s\n", t.centerline.size(), polyline_length(t.centerline, g.path_closed),
-                g.path_closed ? " (closed)" : "");
+    std::printf("  centreline (%s): %zu points, %.0f m%s", t.centerline_extracted ? "extracted" : "sidecar",
+                t.centerline.size(), polyline_length(t.centerline, g.path_closed), g.path_closed ? " (closed)" : " (open)");
+    if (!t.centerline_widths.empty()) {
+      const auto [lo, hi] = std::minmax_element(t.centerline_widths.begin(), t.centerline_widths.end());
+      std::printf(", width %.1f .. %.1f m (median %.1f)", *lo, *hi, t.road_width);
+    } else if (t.road_width > 0.0) {
+      std::printf(", width %.1f m", t.road_width);
+    }
+    std::printf("\n");
+  } else {
+    std::printf("  centreline: none found from the spawn\n");
   }
   for (const TestArea& a : t.areas) {
     std::printf("  area %-10s at (%.1f, %.1f, %.1f) m heading %.0f deg\n", a.name.c_str(), a.position.x(),

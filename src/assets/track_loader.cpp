@@ -10,6 +10,7 @@
 #include "core/error.h"
 #include "io/surfaces_loader.h"
 #include "io/track_sidecar.h"
+#include "track/centerline.h"
 #include "track/ground_query.h"
 #include "track/track_build.h"
 
@@ -147,9 +148,36 @@ LoadedTrack load_track(const std::string& mesh_path, const TrackLoadOptions& opt
                              std::to_string(p.x()) + ", " + std::to_string(p.y()) + ")"});
     }
   } else {
-    const SpawnPose pose = choose_spawn(index, mesh_path);
+    SpawnSearch search;
+    if (track.has_start_finish) {  // travel so that the gate's left end is on the left
+      const Vec3 d = track.start_finish.right - track.start_finish.left;
+      search.forward = Vec2(-d.y(), d.x());
+    }
+    const SpawnPose pose = choose_spawn(index, mesh_path, search);
     track.ground.spawn_position = pose.position;
     track.ground.spawn_heading = pose.heading;
+  }
+  if (track.centerline.empty()) {  // no sidecar centreline: follow the road from the spawn
+    if (auto c = extract_centerline(index, track.ground.spawn_position, track.ground.spawn_heading);
+        c && c->points.size() >= 3) {
+      track.centerline = c->points;
+      track.centerline_widths = c->width;
+      track.centerline_extracted = true;
+      track.ground.path_closed = c->closed;
+      track.ground.path.clear();
+      for (const Vec3& p : c->points) track.ground.path.push_back(p.head<2>());
+      std::vector<double> w = c->width;
+      std::nth_element(w.begin(), w.begin() + w.size() / 2, w.end());
+      track.road_width = w[w.size() / 2];
+      if (!track.has_start_finish && c->closed) {  // a start/finish gate across the line at its start (the spawn)
+        const Vec2 d = (c->points[1] - c->points[0]).head<2>().normalized();
+        const Vec3 n(-d.y(), d.x(), 0.0);
+        track.has_start_finish = true;
+        track.start_finish_extracted = true;
+        track.start_finish = Gate{"start/finish", c->points[0] + 0.5 * c->width[0] * n,
+                                  c->points[0] - 0.5 * c->width[0] * n};
+      }
+    }
   }
   out.load_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return out;

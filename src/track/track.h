@@ -42,7 +42,10 @@ struct Track {
   Gate start_finish;
   std::vector<Gate> sectors;
   std::vector<Vec3> centerline;      ///< [m] world, 3D (ground.path is its horizontal projection)
-  double road_width = 0.0;           ///< [m] from the sidecar, 0 if unknown
+  double road_width = 0.0;           ///< [m] from the sidecar, or the extracted line's median; 0 if unknown
+  bool centerline_extracted = false; ///< the centreline was found on the mesh (track/centerline.h), not read
+  std::vector<double> centerline_widths;  ///< [m] road width at each extracted point (empty from a sidecar)
+  bool start_finish_extracted = false;    ///< the gate lies across the extracted line's start, not from a sidecar
   std::vector<TestArea> areas;
   bool spawn_from_sidecar = false;   ///< false: chosen by choose_spawn
   GroundCleanReport clean;
