@@ -52,7 +52,8 @@ std::vector<uint16_t> assign_surfaces(const MeshData& mesh, const SurfaceTable& 
     use.surface = -1;
     if (sidecar) {  // an explicit mapping by exact name wins over the patterns
       for (size_t k = 0; k < sidecar->surface_overrides.size() && use.surface < 0; ++k) {
-        const auto& [name, surface] = sidecar->surface_overrides[k];
+        const std::string& name = sidecar->surface_overrides[k].first;  // (a lambda below uses it: no binding)
+        const std::string& surface = sidecar->surface_overrides[k].second;
         if (std::none_of(std::begin(names), std::end(names), [&](const auto& n) { return *n.second == name; }) &&
             name != m.texture_name) {
           continue;
