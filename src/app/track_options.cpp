@@ -92,9 +92,9 @@ LoadedTrack TrackOptions::load(bool render_data) const {
   if (!missing.empty()) {
     std::string names;
     for (size_t k = 0; k < std::min<size_t>(4, missing.size()); ++k) names += (k ? ", " : "") + missing[k];
-    std::fprintf(stderr, "apex: warning: %s: %zu texture%s cannot be found or read and draw%s in the material's "
-                 "colour: %s%s\n", file.c_str(), missing.size(), missing.size() == 1 ? "" : "s",
-                 missing.size() == 1 ? "s" : "", names.c_str(), missing.size() > 4 ? ", ..." : "");
+    std::fprintf(stderr, "apex: warning: %s: %zu texture%s cannot be found or read; drawn in the material's colour "
+                 "(a white one in its surface's): %s%s\n", file.c_str(), missing.size(), missing.size() == 1 ? "" : "s",
+                 names.c_str(), missing.size() > 4 ? ", ..." : "");
   }
   apply_spawn(t.track.ground, t.track.areas);
   return t;

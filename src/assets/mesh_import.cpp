@@ -55,11 +55,12 @@ aiMatrix3x3 up_rotation(const std::string& up) {
 
 // The first texture of the first of `types` the material has, as the file names it (resolved later:
 // assets/texture_lookup). AC3D's multi-layer materials (TORCS .acc: base, tiled, skids, shad) give their first
-// layer, the base colour.
+// layer, the base colour. AC3D's `empty_texture_no_mapping` (an unused layer) means none.
 std::string texture(const aiMaterial& m, std::initializer_list<aiTextureType> types) {
   for (aiTextureType t : types) {
     aiString s;
-    if (m.GetTextureCount(t) > 0 && m.GetTexture(t, 0, &s) == AI_SUCCESS && s.length > 0) return s.C_Str();
+    if (m.GetTextureCount(t) > 0 && m.GetTexture(t, 0, &s) == AI_SUCCESS && s.length > 0)
+      return lower(s.C_Str()).rfind("empty_texture", 0) == 0 ? "" : s.C_Str();
   }
   return "";
 }

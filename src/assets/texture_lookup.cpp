@@ -65,10 +65,6 @@ void resolve_textures(MeshData& mesh, const std::vector<std::string>& extra_dirs
   std::map<std::string, std::string> done;  // name as written -> resolved file ("" = missing)
   const auto resolve = [&](std::string& field) {
     if (field.empty()) return;
-    if (lower(field).rfind("empty_texture", 0) == 0) {  // AC3D's placeholder for an unused layer
-      field.clear();
-      return;
-    }
     auto [it, fresh] = done.try_emplace(field);
     if (fresh) {
       std::string why;

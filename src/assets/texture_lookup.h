@@ -32,8 +32,7 @@ class TextureFinder {
 
 /// Resolves the textures of every material of `mesh` (whose fields hold the names as the file wrote them) in the
 /// mesh's folder and then `extra_dirs`, and checks each found file opens as an image. A texture that is not
-/// found or not readable is cleared (its material draws in its own colour) and listed once in
-/// mesh.missing_textures. Names that mean "no texture" (AC3D's empty_texture_no_mapping) are cleared silently.
+/// found or not readable is cleared (its material draws in its own colour) and listed once in mesh.missing_textures.
 void resolve_textures(MeshData& mesh, const std::vector<std::string>& extra_dirs);
 
 }  // namespace apex

@@ -44,8 +44,10 @@ std::vector<uint16_t> assign_surfaces(const MeshData& mesh, const SurfaceTable& 
   std::map<std::pair<std::string, std::string>, size_t> at;  // (name, source) -> index in uses
   for (const MeshPart& p : mesh.parts) {
     const MeshMaterial& m = mesh.materials[std::min<size_t>(p.material, mesh.materials.size() - 1)];
-    // A texture is known by its file's stem ("tr-asphalt-bw3_n" of "../textures/tr-asphalt-bw3_n.rgb").
-    const std::string texture = std::filesystem::path(m.texture_name).stem().string();
+    // A texture is known by its file's stem ("tr-asphalt-bw3_n" of "..\\textures\\tr-asphalt-bw3_n.rgb").
+    std::string path = m.texture_name;
+    std::replace(path.begin(), path.end(), '\\', '/');
+    const std::string texture = std::filesystem::path(path).stem().string();
     const std::pair<const char*, const std::string*> names[] = {
         {"material", &m.name}, {"texture", &texture}, {"node", &p.node_name}, {"mesh", &p.mesh_name}};
     SurfaceNameUse use;

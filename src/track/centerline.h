@@ -24,8 +24,9 @@ struct CenterlineSearch {
   double step = 2.0;              ///< [m] between points
   double max_length = 100000.0;   ///< [m] give up following after this
   double max_half_width = 40.0;   ///< [m] road measured at most this far each side
-  /// A cross-section wider than this times the running width is a junction (a pit-lane fork, a crossing, a
-  /// paddock): the line goes straight on there without re-centring, keeping the running width.
+  /// First pass (the road's course and usual width): a cross-section wider than this times the running width is
+  /// a junction (a pit-lane fork, a crossing, a paddock), gone through straight on without re-centring. The
+  /// second pass judges junctions by which edge jumped (centerline.cpp, section()).
   double junction_ratio = 1.6;
 };
 
