@@ -28,6 +28,8 @@ add_library(apex_sim STATIC
   sim/driver_model.cpp
   sim/demo.cpp
   sim/lap.cpp
+  sim/lap_timer.cpp
+  sim/speed_profile.cpp
   sim/force_feedback.cpp
   sim/wheel_mapping.cpp
   sim/keyboard_driver.cpp

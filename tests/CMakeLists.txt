@@ -45,6 +45,12 @@ apex_test(test_surfaces scenario test_surfaces.cpp)
 add_test(NAME Architecture.ModuleFences COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_fences.sh ${PROJECT_SOURCE_DIR}/src)
 set_tests_properties(Architecture.ModuleFences PROPERTIES LABELS unit)
 apex_test(test_lap scenario test_lap.cpp)
+apex_test(test_lap_timer unit test_lap_timer.cpp)
+# `apex run --driver lap`: one line per timed lap, `lap N: TIME s` with three decimals (issue 14's format).
+add_test(NAME Lap.RunDriverLapPrintsOneLinePerLap
+         COMMAND $<TARGET_FILE:apex> run --ground skidpad --driver lap --laps 2)
+set_tests_properties(Lap.RunDriverLapPrintsOneLinePerLap PROPERTIES LABELS scenario TIMEOUT 60
+                     PASS_REGULAR_EXPRESSION "\nlap 1: [0-9]+\\.[0-9][0-9][0-9] s\nlap 2: [0-9]+\\.[0-9][0-9][0-9] s\n")
 apex_test(test_force_feedback scenario test_force_feedback.cpp)
 apex_test(test_keyboard input test_keyboard.cpp)
 apex_test(test_maneuvers scenario test_maneuvers.cpp)

@@ -7,6 +7,7 @@
 
 #include "assets/track_loader.h"
 #include "sim/lap.h"
+#include "track/centerline.h"
 #include "support.h"
 
 namespace apex {
@@ -101,7 +102,93 @@ void expect_clean_lap(const LapResult& r) {
 }
 
 TEST(DefaultTrack, DriverModelLapAt60Hz) { expect_clean_lap(lap_at(60.0)); }
+
+// Three laps timed at the sidecar's start/finish gate with the speed profile from the C5's own grip and power
+// (`apex run --driver lap`), from the grid 40 m behind the line (a standing start: lap 1 from rest): all complete at
+// 60 Hz with no tire off the road, each faster than the 0.55 g road pace's (0.7 of the C5 tires' peak is 0.70 g),
+// and the sectors add up to the lap.
+TEST(DefaultTrack, TimedLapsAtTheCarsOwnGripAt60Hz) {
+  const Track& t = default_track().track;
+  const CarParams car = test::c5();
+  Simulation sim(car, t.ground, test::at_rate(60.0));
+  LapTimer timer(t.start_finish, t.sectors);
+  LapSettings set;
+  set.limits = car_accel_limits(car);
+  const TimedLaps r = run_timed_laps(sim, timer, 3, set);
+  ASSERT_TRUE(r.completed) << r.message;
+  EXPECT_EQ(r.off_road_steps, 0);
+  EXPECT_LT(r.max_deviation, 5.0);  // the CG stays on the 12 m road
+  Simulation road(car, t.ground, test::at_rate(60.0));
+  LapTimer road_timer(t.start_finish, t.sectors);
+  const TimedLaps slow = run_timed_laps(road, road_timer, 1, LapSettings{});
+  ASSERT_TRUE(slow.completed) << slow.message;
+  for (const LapTime& lap : r.laps) {
+    std::printf("lap %d at the car's grip: %.3f s (road pace %.3f s)\n", lap.number, lap.time, slow.laps[0].time);
+    EXPECT_LT(lap.time, 0.95 * slow.laps[0].time);
+    ASSERT_EQ(lap.sectors.size(), 3u);
+    EXPECT_NEAR(lap.sectors[0] + lap.sectors[1] + lap.sectors[2], lap.time, 1e-9);
+  }
+  // Laps 2 and 3 are flying laps of the same car on the same line: the same time within 1 %; lap 1 is longer by
+  // the launch from rest.
+  EXPECT_NEAR(r.laps[2].time, r.laps[1].time, 0.01 * r.laps[1].time);
+  EXPECT_GT(r.laps[0].time, r.laps[1].time + 1.0);
+}
 TEST(DefaultTrack, DriverModelLapAt1kHz) { expect_clean_lap(lap_at(1000.0)); }
+
+/// Horizontal distance [m] from p to a closed polyline.
+double distance_to_loop(const Vec2& p, const std::vector<Vec2>& loop) {
+  double best = 1e300;
+  for (size_t i = 0; i < loop.size(); ++i) {
+    const Vec2 a = loop[i], ab = loop[(i + 1) % loop.size()] - a;
+    const double u = std::clamp((p - a).dot(ab) / ab.squaredNorm(), 0.0, 1.0);
+    best = std::min(best, (a + u * ab - p).norm());
+  }
+  return best;
+}
+
+// The automatic centreline (track/centerline.h) of the default circuit, found on the mesh from the spawn as for a
+// track without a sidecar line, agrees with the generator's own centreline (the sidecar's) within 1 m everywhere:
+// through the pit-lane tapers at both ends of the main straight, the grid and the curbs of every corner. It is as
+// long within 0.5 % and closed.
+TEST(DefaultTrack, ExtractedCenterlineAgreesWithTheSidecarsWithinAMetre) {
+  const Track& t = default_track().track;
+  const auto c = extract_centerline(GroundIndex(t.ground), t.ground.spawn_position, t.ground.spawn_heading);
+  ASSERT_TRUE(c.has_value());
+  EXPECT_TRUE(c->closed);
+  double worst = 0.0;
+  Vec3 at{0, 0, 0};
+  for (const Vec3& p : c->points) {
+    const double d = distance_to_loop(p.head<2>(), t.ground.path);
+    if (d > worst) worst = d, at = p;
+  }
+  EXPECT_LT(worst, 1.0) << "at (" << at.x() << ", " << at.y() << ")";
+  double sidecar_length = 0.0;
+  for (size_t i = 0; i < t.ground.path.size(); ++i)
+    sidecar_length += (t.ground.path[(i + 1) % t.ground.path.size()] - t.ground.path[i]).norm();
+  EXPECT_NEAR(c->length(), sidecar_length, 0.005 * sidecar_length);
+}
+
+// The driver model's lap on the extracted centreline takes the sidecar-driven lap's time within 1 % (both timed
+// at the sidecar's start/finish gate from the same grid slot, at 250 Hz, with the road pace's profile).
+TEST(DefaultTrack, LapOnTheExtractedCenterlineWithinOnePercentOfTheSidecars) {
+  const Track& t = default_track().track;
+  const auto c = extract_centerline(GroundIndex(t.ground), t.ground.spawn_position, t.ground.spawn_heading);
+  ASSERT_TRUE(c.has_value());
+  GroundMesh extracted = t.ground;
+  extracted.path.clear();
+  for (const Vec3& p : c->points) extracted.path.push_back(p.head<2>());
+  const auto lap_on = [&](const GroundMesh& g) {
+    Simulation sim(test::c5(), g, test::at_rate(250));
+    LapTimer timer(t.start_finish, t.sectors);
+    const TimedLaps r = run_timed_laps(sim, timer, 1);
+    EXPECT_TRUE(r.completed) << r.message;
+    EXPECT_EQ(r.off_road_steps, 0);
+    return r.laps.empty() ? 0.0 : r.laps[0].time;
+  };
+  const double sidecar = lap_on(t.ground), auto_line = lap_on(extracted);
+  std::printf("lap on the sidecar's centreline %.3f s, on the extracted one %.3f s\n", sidecar, auto_line);
+  EXPECT_NEAR(auto_line, sidecar, 0.01 * sidecar);
+}
 
 }  // namespace
 }  // namespace apex

@@ -5,6 +5,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <map>
 
 #include "ac3d_track_fixture.h"
@@ -12,6 +14,7 @@
 #include "assets/texture_lookup.h"
 #include "assets/track_loader.h"
 #include "core/error.h"
+#include "io/track_sidecar.h"
 #include "support.h"
 #include "sim/lap.h"
 #include "track/centerline.h"
@@ -225,6 +228,74 @@ TEST(TrackLibrary, DriverModelLapsTheExtractedCenterlineAt60Hz) {
   EXPECT_LT(r.off_road_steps / 60.0, 0.5) << "first on " << r.off_road_surface << " at " << r.off_road_at << " m";
   EXPECT_LT(r.max_deviation, 3.0);
   EXPECT_NEAR(r.distance, Ac3dTrack::kLength, 0.02 * Ac3dTrack::kLength);
+}
+
+// `apex run --track FILE --driver lap` on the fixture, which has no sidecar gate: laps timed at the gate across
+// the extracted centreline's start, where the car stands (a standing start: lap 1 from rest, then a flying lap),
+// with the speed profile from the C5's own grip, at 60 Hz. The flying lap takes the profile's planned time
+// (the integral of ds / v along the line) within 5 %: the driver model follows the plan, less its speed
+// controller's lag and its lifts at rear slip; lap 1 is longer by the launch. No tire leaves the road for more
+// than 0.5 s.
+TEST(TrackLibrary, TimedLapsAtTheExtractedGateFollowTheCarsSpeedProfile) {
+  const Track& t = loaded().track;
+  const CarParams car = test::c5();
+  Simulation sim(car, t.ground, test::at_rate(60));
+  LapTimer timer(t.start_finish, t.sectors);
+  LapSettings set;
+  set.limits = car_accel_limits(car);
+  const TimedLaps r = run_timed_laps(sim, timer, 2, set);
+  ASSERT_TRUE(r.completed) << r.message;
+  const double planned = SpeedProfile(t.ground.path, true, set.limits).planned_time();
+  std::printf("fixture laps %.3f s (standing), %.3f s (flying); planned %.3f s\n", r.laps[0].time, r.laps[1].time,
+              planned);
+  EXPECT_NEAR(r.laps[1].time, planned, 0.05 * planned);
+  EXPECT_GT(r.laps[0].time, r.laps[1].time + 1.0);  // 0 to the straight's speed costs more than a second
+  EXPECT_LT(r.off_road_steps / 60.0, 0.5);
+}
+
+// `apex track centreline FILE --write`: the extracted line goes into the sidecar (kept whole: its texture paths
+// still apply) with a start/finish gate across its first point; loaded again, the track takes the sidecar's line
+// (to the file's millimetres) with its per-point widths and the gate. Writing a second time is refused, naming
+// the key, and leaves the file as it was.
+TEST(TrackLibrary, ExtractedCenterlineWrittenToTheSidecarIsReadBack) {
+  const std::filesystem::path dir = test::temp_dir("ac3d_centerline_write");
+  const Ac3dTrack fx = test::write_ac3d_track(dir.string());
+  TrackLoadOptions o;
+  o.surfaces_file = test::source_path("params/surfaces.toml");
+  o.render_data = true;
+  const LoadedTrack first = load_track(fx.mesh, o);
+  const Track& before = first.track;
+  ASSERT_TRUE(before.centerline_extracted);
+  const auto c = extract_centerline(GroundIndex(before.ground), before.ground.spawn_position,
+                                    before.ground.spawn_heading);
+  ASSERT_TRUE(c.has_value());
+  const std::string side = sidecar_path(fx.mesh);
+  EXPECT_TRUE(write_centerline_to_sidecar(side, *c, "test"));  // the fixture's sidecar has no gate
+  const LoadedTrack after = load_track(fx.mesh, o);
+  const Track& t = after.track;
+  EXPECT_FALSE(t.centerline_extracted);
+  EXPECT_FALSE(t.start_finish_extracted);
+  EXPECT_TRUE(t.has_start_finish);
+  EXPECT_TRUE(t.ground.path_closed);
+  ASSERT_EQ(t.centerline.size(), c->points.size());
+  ASSERT_EQ(t.centerline_widths.size(), c->points.size());
+  for (size_t i = 0; i < c->points.size(); ++i) {
+    EXPECT_NEAR((t.centerline[i] - c->points[i]).norm(), 0.0, 1e-3);
+    EXPECT_NEAR(t.centerline_widths[i], c->width[i], 1e-3);
+  }
+  EXPECT_EQ(after.mesh.missing_textures, first.mesh.missing_textures);  // the sidecar's texture_paths still read
+  const auto read_text = [](const std::string& f) {
+    std::ifstream in(f, std::ios::binary);
+    return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  };
+  const std::string text = read_text(side);
+  try {
+    write_centerline_to_sidecar(side, *c, "test");
+    ADD_FAILURE() << "a second write was not refused";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.error().key, "centerline");
+  }
+  EXPECT_EQ(read_text(side), text);
 }
 
 }  // namespace

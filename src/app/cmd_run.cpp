@@ -2,6 +2,8 @@
 // writing telemetry.
 #include <CLI/CLI.hpp>
 
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <cstdio>
 #include <memory>
@@ -19,6 +21,7 @@
 #include "io/car_loader.h"
 #include "io/inputs_loader.h"
 #include "io/telemetry_csv.h"
+#include "sim/lap.h"
 #include "sim/watchdog.h"
 
 namespace apex {
@@ -30,6 +33,8 @@ struct RunOptions {
   TrackOptions track;
   std::string ground = "flat";
   std::string inputs, out, gear = "1";
+  std::string driver, target_speed = "auto";
+  int laps = 1;
   double duration = 10.0, throttle = 0.0, brake = 0.0, steer_deg = 0.0, speed_kmh = 0.0;
   bool handbrake = false, manual = false;
   TelemetrySelection telemetry;
@@ -97,10 +102,37 @@ int run_scenario_file(const RunOptions& o) {
   return 0;
 }
 
-int run(const RunOptions& o) {
-  if (!o.scenario.empty()) return run_scenario_file(o);
-  const CarParams car = load_car(o.sim.car);
+/// --target-speed: "auto" (the car's own grip), "road" (the demo's fixed 0.55 g pace) or a top speed in km/h with
+/// the car's grip.
+LapSettings lap_settings(const std::string& target, const CarParams& car) {
+  LapSettings set;
+  if (target == "road") return set;
+  set.limits = car_accel_limits(car);
+  if (target == "auto") return set;
+  double kmh = 0.0;
+  size_t used = 0;
+  try {
+    kmh = std::stod(target, &used);
+  } catch (...) {
+    used = 0;
+  }
+  if (used != target.size() || !std::isfinite(kmh) || kmh < 10.0 || kmh > 500.0)
+    throw InputError(Error{"", 0, "--target-speed", "expected auto, road or a top speed of 10..500 km/h, got \"" +
+                                                        target + "\""});
+  set.limits.v_max = std::min(set.limits.v_max, units::kmh_to_m_per_s(kmh));
+  return set;
+}
+
+/// The ground to drive and, from a track, its gates.
+struct RunGround {
   GroundMesh ground;
+  std::string where;
+  Track track;  ///< empty for a built-in ground
+};
+
+RunGround run_ground(const RunOptions& o) {
+  RunGround r;
+  GroundMesh& ground = r.ground;
   if (o.track.file.empty()) {
     // A built-in ground: --spawn applies to it; the mesh options need a mesh.
     if (!o.track.area.empty()) throw InputError(Error{"", 0, "--area", "needs --track (a track's sidecar names its areas)"});
@@ -109,10 +141,94 @@ int run(const RunOptions& o) {
                              "needs --track (it applies to a mesh)"});
     ground = make_ground(o.ground);
     o.track.apply_spawn(ground, {});
+    r.where = o.ground;
   } else {
-    ground = o.track.load().track.ground;
+    r.track = o.track.load().track;
+    ground = r.track.ground;
+    r.where = ground.name;
   }
-  const std::string where = o.track.file.empty() ? o.ground : ground.name;
+  return r;
+}
+
+/// `apex run --driver lap`: the driver model laps the track's centreline, timed at its start/finish gate (or, where
+/// it has none, a gate across the centreline at the point nearest the spawn), one line per lap.
+int run_laps(const RunOptions& o, const CarParams& car, const RunGround& rg) {
+  const GroundMesh& g = rg.ground;
+  if (g.path.size() < 3 || !g.path_closed)
+    throw InputError(Error{"", 0, "--driver", "lap needs a closed centreline, and " + rg.where + " has none" +
+                                                  (o.track.file.empty() ? " (try --ground skidpad or --track)" : "")});
+  Gate gate = rg.track.start_finish;
+  std::vector<Gate> sectors = rg.track.sectors;
+  const char* gate_from = rg.track.start_finish_extracted ? "across the extracted centreline" : "from the sidecar";
+  if (!rg.track.has_start_finish) {
+    size_t nearest = 0;
+    for (size_t i = 0; i < g.path.size(); ++i)
+      if ((g.path[i] - g.spawn_position.head<2>()).squaredNorm() <
+          (g.path[nearest] - g.spawn_position.head<2>()).squaredNorm())
+        nearest = i;
+    gate = gate_across_path(g.path, nearest, rg.track.road_width > 0.0 ? rg.track.road_width : 12.0,
+                            g.spawn_position.z());
+    sectors.clear();
+    gate_from = "across the centreline at the spawn";
+  }
+  const LapSettings set = lap_settings(o.target_speed, car);
+  Simulation sim(car, g, o.sim.settings());
+  std::unique_ptr<TelemetryWriter> csv;
+  if (!o.out.empty()) csv = open_telemetry(o.out, o.telemetry);
+  std::printf("car %s on %s, %.0f Hz x %d substeps, %s: %d lap%s, start/finish gate %s, target speed %s "
+              "(cornering %.2f g at 100 km/h, top %.0f km/h)\n",
+              car.name.c_str(), rg.where.c_str(), o.sim.hz, o.sim.substeps, o.sim.solver.c_str(), o.laps,
+              o.laps == 1 ? "" : "s", gate_from, o.target_speed.c_str(),
+              set.limits.lateral(units::kmh_to_m_per_s(100.0)) / units::kStandardGravity,
+              units::m_per_s_to_kmh(set.limits.v_max));
+  std::fflush(stdout);
+  const InterruptScope interrupt;
+  LapTimer timer(gate, sectors);
+  const TimedLaps r = run_timed_laps(
+      sim, timer, o.laps, set,
+      [&](const SimSnapshot& s) {
+        if (csv) csv->write(s);
+        return !InterruptScope::requested() && !(csv && csv->failed());
+      },
+      [](const LapTime& lap) {
+        std::printf("lap %d: %.3f s\n", lap.number, lap.time);
+        std::fflush(stdout);
+      });
+  if (csv) csv->close();
+  if (const auto best = timer.best()) {
+    const auto b = std::min_element(r.laps.begin(), r.laps.end(),
+                                    [](const LapTime& a, const LapTime& c) { return a.time < c.time; });
+    std::printf("best lap %d: %.3f s", b->number, *best);
+    if (b->sectors.size() > 1)
+      for (size_t i = 0; i < b->sectors.size(); ++i) std::printf("%s S%zu %.3f", i ? "," : " (sectors", i + 1, b->sectors[i]);
+    std::printf("%s; path deviation max %.2f m, %ld steps with a tire off the road\n",
+                b->sectors.size() > 1 ? " s)" : "", r.max_deviation, r.off_road_steps);
+  }
+  if (csv) std::printf("telemetry: %s (%zu rows)\n", o.out.c_str(), csv->rows());
+  if (csv && csv->failed()) {
+    std::fprintf(stderr, "apex run: telemetry: %s\n", csv->error().c_str());
+    return 1;
+  }
+  if (InterruptScope::requested()) {
+    std::fprintf(stderr, "interrupted (%s) at t = %.3f s after %zu lap%s; telemetry closed after %zu complete rows\n",
+                 InterruptScope::signal_name(), sim.snapshot().time, r.laps.size(), r.laps.size() == 1 ? "" : "s",
+                 csv ? csv->rows() : size_t{0});
+    return InterruptScope::exit_code();
+  }
+  if (!r.completed) {
+    std::fprintf(stderr, "apex run: lap %zu not completed: %s\n", r.laps.size() + 1, r.message.c_str());
+    return 1;
+  }
+  return 0;
+}
+
+int run(const RunOptions& o) {
+  if (!o.scenario.empty()) return run_scenario_file(o);
+  const CarParams car = load_car(o.sim.car);
+  const RunGround rg = run_ground(o);
+  if (!o.driver.empty()) return run_laps(o, car, rg);
+  const GroundMesh& ground = rg.ground;
+  const std::string& where = rg.where;
   InputSchedule schedule;
   DriverInputs constant;
   if (!o.inputs.empty()) {
@@ -216,13 +332,31 @@ Command add_run_command(CLI::App& app) {
   cmd->add_option("--speed-kmh", o->speed_kmh,
                  "start rolling at this speed [km/h], wheels spinning to match, in --gear with the clutch closed")
       ->check(CLI::Range(-150.0, 600.0));
+  cmd->add_option("--driver", o->driver,
+                  "lap: the driver model laps the track's centreline (sidecar or extracted), timed at its "
+                  "start/finish gate")
+      ->check(CLI::IsMember({"lap"}));
+  cmd->add_option("--laps", o->laps, "with --driver lap: timed laps to drive")->capture_default_str()
+      ->check(CLI::Range(1, 1000));
+  cmd->add_option("--target-speed", o->target_speed,
+                  "with --driver lap: auto (a speed profile from the car's grip, power and the curvature), road (a "
+                  "fixed 0.55 g pace) or a top speed in km/h")
+      ->capture_default_str();
   return [o, cmd] {
+    const auto given = [cmd](const char* f) { return cmd->get_option_no_throw(f) && cmd->count(f) > 0; };
+    if (o->driver.empty())
+      for (const char* f : {"--laps", "--target-speed"})
+        if (given(f)) throw InputError(Error{"", 0, f, "needs --driver lap"});
+    if (!o->driver.empty())  // the driver model sets the pedals, steering and gear, and the laps set the time
+      for (const char* f : {"--inputs", "--duration", "--throttle", "--brake", "--steer-deg", "--gear", "--handbrake",
+                            "--manual", "--speed-kmh", "--analyze"})
+        if (given(f)) throw InputError(Error{"", 0, f, "not used with --driver lap"});
     // A scenario carries its own car, ground, rate and inputs: the flags that set those would be silently ignored.
     if (!o->scenario.empty())
       for (const char* f : {"--car", "--hz", "--substeps", "--solver", "--ground", "--track", "--inputs", "--duration",
                             "--throttle", "--brake", "--steer-deg", "--gear", "--handbrake", "--manual", "--speed-kmh",
-                            "--area", "--spawn", "--up", "--scale", "--surfaces-file"})
-        if (cmd->get_option_no_throw(f) && cmd->count(f) > 0)
+                            "--area", "--spawn", "--up", "--scale", "--surfaces-file", "--driver"})
+        if (given(f))
           throw InputError(Error{"", 0, f, "not used with a scenario file (set it in the scenario: docs/scenarios.md)"});
     if (o->scenario.empty() && !o->analyze.empty())
       throw InputError(Error{"", 0, "--analyze", "needs a scenario file"});

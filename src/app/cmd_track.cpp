@@ -1,17 +1,22 @@
 // apex track info FILE: what the loader made of a mesh track: triangles, clean-up, bounds, surfaces, spawn,
 // gates, load time and memory, and the time for the physics engine to make it collision-ready.
+// apex track centreline FILE [--write]: the centreline found on the mesh, compared with the sidecar's, written to
+// the sidecar on request.
 #include <CLI/CLI.hpp>
 #include <sys/resource.h>
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <memory>
 
 #include "app/commands.h"
 #include "app/track_options.h"
 #include "core/units.h"
+#include "io/track_sidecar.h"
 #include "physics/world.h"
+#include "track/centerline.h"
 #include "track/ground_query.h"
 
 namespace apex {
@@ -114,16 +119,81 @@ int info(const InfoOptions& io) {
   return 0;
 }
 
+/// Horizontal distance [m] from p to the polyline `line` (closed: through its closing segment).
+double distance_to_line(const Vec2& p, const std::vector<Vec3>& line, bool closed) {
+  double best = 1e300;
+  const size_t n = line.size(), segments = closed ? n : n - 1;
+  for (size_t i = 0; i < segments; ++i) {
+    const Vec2 a = line[i].head<2>(), b = line[(i + 1) % n].head<2>(), ab = b - a;
+    const double u = std::clamp((p - a).dot(ab) / std::max(ab.squaredNorm(), 1e-12), 0.0, 1.0);
+    best = std::min(best, (a + u * ab - p).norm());
+  }
+  return best;
+}
+
+struct CenterlineOptions {
+  TrackOptions track;
+  bool write = false;  ///< --write: into the mesh's sidecar
+};
+
+/// apex track centreline FILE: the centreline found on the mesh from the spawn (even when the sidecar has one, so
+/// the two can be compared), its width, banking and curvature, and on request written to the sidecar.
+int centerline(const CenterlineOptions& co) {
+  const LoadedTrack lt = co.track.load();
+  const Track& t = lt.track;
+  const GroundMesh& g = t.ground;
+  const GroundIndex index(g);
+  const auto c = extract_centerline(index, g.spawn_position, g.spawn_heading);
+  if (!c || c->points.size() < 3) {
+    std::fprintf(stderr, "apex track centreline: %s: no road under the spawn (%.2f, %.2f, %.2f) to follow\n",
+                 t.source.c_str(), g.spawn_position.x(), g.spawn_position.y(), g.spawn_position.z());
+    return 1;
+  }
+  const auto [wlo, whi] = std::minmax_element(c->width.begin(), c->width.end());
+  const auto [blo, bhi] = std::minmax_element(c->banking.begin(), c->banking.end());
+  double kmax = 0.0;
+  for (double k : c->curvature) kmax = std::max(kmax, std::fabs(k));
+  std::printf("centreline of %s (%s), followed from the spawn (%.2f, %.2f) m heading %.1f deg:\n", t.name.c_str(),
+              t.source.c_str(), g.spawn_position.x(), g.spawn_position.y(), units::rad_to_deg(g.spawn_heading));
+  std::printf("  %zu points, %.1f m, %s; width %.1f .. %.1f m, banking %.1f .. %.1f deg, tightest radius %.0f m\n",
+              c->points.size(), c->length(), c->closed ? "closed" : "open (the road did not lead back to the start)",
+              *wlo, *whi, units::rad_to_deg(*blo), units::rad_to_deg(*bhi), kmax > 0.0 ? 1.0 / kmax : 0.0);
+  if (!t.centerline_extracted && !t.centerline.empty()) {
+    std::vector<double> d;
+    for (const Vec3& p : c->points) d.push_back(distance_to_line(p.head<2>(), t.centerline, g.path_closed));
+    double sum = 0.0;
+    size_t within = 0;
+    for (double x : d) sum += x, within += x <= 1.0;
+    std::printf("  against the sidecar's centreline: largest distance %.2f m, mean %.2f m, %.1f %% of points within "
+                "1 m\n", *std::max_element(d.begin(), d.end()), sum / d.size(), 100.0 * within / d.size());
+  }
+  if (co.write) {
+    const std::string side = sidecar_path(co.track.file);
+    const bool gate =
+        write_centerline_to_sidecar(side, *c, "written by apex track centreline from the mesh, followed from the spawn");
+    std::printf("wrote %s: [centerline]%s\n", side.c_str(), gate ? " and [start_finish]" : "");
+  }
+  return 0;
+}
+
 }  // namespace
 
 Command add_track_command(CLI::App& app) {
   auto o = std::make_shared<InfoOptions>();
+  auto co = std::make_shared<CenterlineOptions>();
   CLI::App* track = app.add_subcommand("track", "mesh tracks");
   track->require_subcommand(1);
   CLI::App* cmd = track->add_subcommand("info", "what the loader makes of a track mesh");
   o->track.add_to(*cmd, true);
   cmd->add_flag("--surfaces", o->surfaces, "list every material, texture, node or mesh name and the surface it gave");
-  return [o] { return info(*o); };
+  CLI::App* cl = track->add_subcommand("centreline", "the centreline found on a mesh from its spawn: length, width, "
+                                                    "banking, curvature; --write puts it into the sidecar");
+  cl->alias("centerline");
+  co->track.add_to(*cl, true);
+  cl->add_flag("--write", co->write,
+               "append it (and a start/finish gate across its start, when there is none) to the mesh's sidecar "
+               "MESH.toml, creating it if needed; refused when the sidecar already has a centreline");
+  return [o, co, cl] { return cl->parsed() ? centerline(*co) : info(*o); };
 }
 
 }  // namespace apex

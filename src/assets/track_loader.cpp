@@ -136,6 +136,7 @@ LoadedTrack load_track(const std::string& mesh_path, const TrackLoadOptions& opt
     track.sectors = sidecar.sectors;
     track.centerline = sidecar.centerline;
     track.road_width = sidecar.road_width;
+    track.centerline_widths = sidecar.centerline_widths;
     track.areas = sidecar.areas;
     track.ground.path_closed = sidecar.centerline_closed;
     for (const Vec3& p : sidecar.centerline) track.ground.path.push_back(p.head<2>());

@@ -146,8 +146,8 @@ Scenario load_scenario(const std::string& path) {
       break;
     case ManeuverKind::kFlyingLap:
       if (auto a = man.optional_number("lateral_accel_g", Range::left_open(0.0, 2.0)))
-        m.lap.lat_accel = *a * units::kStandardGravity;
-      if (auto v = speed(man, "max_speed", false); v > 0) m.lap.v_max = v;
+        m.lap.limits.lateral = [g = *a * units::kStandardGravity](double) { return g; };
+      if (auto v = speed(man, "max_speed", false); v > 0) m.lap.limits.v_max = v;
       break;
     case ManeuverKind::kTopSpeed:
       break;

@@ -1,6 +1,10 @@
 #include "io/track_sidecar.h"
 
+#include <algorithm>
+#include <cstdio>
 #include <filesystem>
+#include <fstream>
+#include <sstream>
 
 #include "core/units.h"
 #include "io/toml_reader.h"
@@ -63,6 +67,12 @@ TrackSidecar load_track_sidecar(const std::string& path) {
     s.centerline_closed = t.boolean("closed");
     if (t.has("width_m")) s.road_width = t.number("width_m", Range::greater_than(0.0));
     for (const auto& p : t.number_rows("points_m", 3, Range::any(), 2)) s.centerline.push_back({p[0], p[1], p[2]});
+    if (t.has("widths_m")) {
+      s.centerline_widths = t.number_array("widths_m", Range::greater_than(0.0), 2);
+      if (s.centerline_widths.size() != s.centerline.size())
+        t.fail("widths_m", "has " + std::to_string(s.centerline_widths.size()) + " widths for " +
+                               std::to_string(s.centerline.size()) + " points (one per point)");
+    }
   }
   if (root.has("surfaces")) {
     const TomlTable t = root.sub("surfaces");
@@ -85,6 +95,89 @@ TrackSidecar load_track_sidecar(const std::string& path) {
   }
   root.finish();
   return s;
+}
+
+namespace {
+
+std::string xyz(const Vec3& p) {
+  char b[96];
+  std::snprintf(b, sizeof b, "[%.3f, %.3f, %.3f]", p.x(), p.y(), p.z());
+  return b;
+}
+
+}  // namespace
+
+std::string centerline_sidecar_text(const Centerline& c, bool with_gate, const std::string& comment) {
+  std::ostringstream o;
+  std::vector<double> w = c.width;
+  double median = 0.0;
+  if (!w.empty()) {
+    std::nth_element(w.begin(), w.begin() + w.size() / 2, w.end());
+    median = w[w.size() / 2];
+  }
+  char b[128];
+  if (with_gate && c.points.size() >= 2) {  // across the first point, the road's width wide, left end on the left
+    const Vec2 d = (c.points[1] - c.points[0]).head<2>().normalized();
+    const Vec3 n(-d.y(), d.x(), 0.0);
+    const double half = 0.5 * (c.width.empty() ? median : c.width[0]);
+    o << "\n[start_finish]  # across the centreline's first point\n";
+    o << "left_m = " << xyz(c.points[0] + half * n) << "   # [m] road edge on the left of the direction of travel\n";
+    o << "right_m = " << xyz(c.points[0] - half * n) << "  # [m] road edge on the right\n";
+  }
+  std::snprintf(b, sizeof b, "%.3f", c.length());
+  o << "\n[centerline]  # " << comment << "; " << c.points.size() << " points, " << b << " m\n";
+  o << "closed = " << (c.closed ? "true" : "false") << "\n";
+  if (median > 0.0) {
+    std::snprintf(b, sizeof b, "%.3f", median);
+    o << "width_m = " << b << "  # [m] median road width\n";
+    o << "widths_m = [  # [m] road width at each point\n";
+    for (size_t i = 0; i < c.width.size(); ++i) {
+      std::snprintf(b, sizeof b, "%.3f", c.width[i]);
+      o << (i % 10 == 0 ? "  " : " ") << b << "," << (i % 10 == 9 || i + 1 == c.width.size() ? "\n" : "");
+    }
+    o << "]\n";
+  }
+  o << "points_m = [  # [m] [x, y, z]\n";
+  for (const Vec3& p : c.points) o << "  " << xyz(p) << ",\n";
+  o << "]\n";
+  return o.str();
+}
+
+bool write_centerline_to_sidecar(const std::string& path, const Centerline& c, const std::string& comment) {
+  bool with_gate = true;
+  std::string existing;
+  std::error_code ec;
+  if (std::filesystem::exists(path, ec)) {
+    const TrackSidecar s = load_track_sidecar(path);  // a sidecar with errors is not written into
+    if (!s.centerline.empty())
+      throw InputError(Error{path, 0, "centerline",
+                             "the sidecar already has one, and a sidecar's centreline wins over the extracted one: "
+                             "delete its [centerline] table to write the extracted line"});
+    with_gate = !s.has_start_finish;
+    std::ifstream in(path, std::ios::binary);
+    existing.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+    if (!in.good() && !in.eof()) throw InputError(Error{path, 0, "", "cannot read it"});
+  }
+  std::string text = existing;
+  if (!text.empty() && text.back() != '\n') text += '\n';
+  text += centerline_sidecar_text(c, with_gate, comment);
+  // Written to a temporary file next to it and renamed over it: a full disk leaves the old sidecar whole.
+  const std::string tmp = path + ".tmp";
+  {
+    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+    out << text;
+    out.flush();
+    if (!out) {
+      std::filesystem::remove(tmp, ec);
+      throw InputError(Error{path, 0, "", "cannot write it (" + tmp + ")"});
+    }
+  }
+  std::filesystem::rename(tmp, path, ec);
+  if (ec) {
+    std::filesystem::remove(tmp, ec);
+    throw InputError(Error{path, 0, "", "cannot replace it: " + ec.message()});
+  }
+  return with_gate;
 }
 
 }  // namespace apex

@@ -5,6 +5,7 @@
 #include <utility>
 #include <vector>
 
+#include "track/centerline.h"
 #include "track/track.h"
 
 namespace apex {
@@ -24,6 +25,7 @@ struct TrackSidecar {
   bool centerline_closed = false;
   double road_width = 0.0;                 ///< [m]
   std::vector<Vec3> centerline;            ///< [m] world
+  std::vector<double> centerline_widths;   ///< [m] road width at each point (widths_m), or empty
   std::vector<std::pair<std::string, std::string>> surface_overrides;  ///< material/node name -> surface name
   std::vector<int> surface_override_lines;  ///< source line of each override (for error messages)
   std::vector<TestArea> areas;
@@ -34,5 +36,16 @@ std::string sidecar_path(const std::string& mesh_path);
 
 /// Reads a sidecar strictly. Throws InputError (file:line: key: message).
 TrackSidecar load_track_sidecar(const std::string& path);
+
+/// The sidecar tables for a centreline (track/centerline.h): [centerline] with its points, median width and width
+/// at each point, and, when `with_gate`, a [start_finish] gate across its first point. `comment` heads the
+/// centreline table.
+std::string centerline_sidecar_text(const Centerline& c, bool with_gate, const std::string& comment);
+
+/// Writes those tables into the sidecar at `path`: appended to it when it exists (everything already there is
+/// kept; a start/finish gate only when it has none), a new file otherwise. Throws InputError when it already has
+/// a [centerline] (the sidecar's wins, so the extracted one would be ignored), or cannot be read or written.
+/// Returns whether it wrote a start/finish gate.
+bool write_centerline_to_sidecar(const std::string& path, const Centerline& c, const std::string& comment);
 
 }  // namespace apex

@@ -1,40 +1,46 @@
-// A lap of a closed centreline by the driver model from the track's spawn, with a
-// speed profile from the path's curvature (lateral, braking and drive limits), measuring lap time, path deviation
-// and whether the tires stayed on road surfaces.
+// Laps of a closed centreline by the driver model: the per-step driving (LapDriver: pure pursuit on the path, a
+// speed profile from its curvature, lifting when the rear steps out), a lap by path progress (run_lap: lap time,
+// path deviation, whether the tires stayed on road surfaces) and laps timed at a gate (run_timed_laps).
 #pragma once
 #include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
+#include "sim/driver_model.h"
+#include "sim/lap_timer.h"
 #include "sim/simulation.h"
+#include "sim/speed_profile.h"
 
 namespace apex {
 
-/// Target speed along a path: v(s) = min(v_max, sqrt(a_lat / |curvature|)), then limited by braking before
-/// corners (backward pass) and by the drive limit after them (forward pass).
-class SpeedProfile {
- public:
-  SpeedProfile(const std::vector<Vec2>& path, bool closed, double lat_accel, double brake_decel, double drive_accel,
-               double v_max);
-  double at(double s) const;  ///< [m/s] at arc length s [m] (wrapped on a closed path)
-  double length() const { return length_; }
-  double min_speed() const;
-  const std::vector<double>& curvature() const { return kappa_; }  ///< [1/m] per vertex, the largest nearby
-
- private:
-  std::vector<double> s_, v_, kappa_;
-  double length_ = 0.0;
-  bool closed_ = false;
+struct LapSettings {
+  /// What the speed profile plans with: 0.55 g cornering, 0.5 g braking, 0.35 g drive and 70 m/s by default (a
+  /// brisk road pace any car file manages); car_accel_limits() for the car's own grip.
+  AccelLimits limits = AccelLimits::constant(0.55 * 9.80665, 0.5 * 9.80665, 0.35 * 9.80665, 70.0);
+  double lookahead_time = 0.5;  ///< [s] pure-pursuit lookahead (shorter than the driver model's default:
+                                ///< tighter tracking on a 12 m road at speed)
+  double time_limit = 600.0;    ///< [s] give up after this (per lap)
 };
 
-struct LapSettings {
-  double lat_accel = 0.55 * 9.80665;   ///< [m/s^2] cornering limit the profile plans with
-  double brake_decel = 0.5 * 9.80665;  ///< [m/s^2]
-  double drive_accel = 0.35 * 9.80665; ///< [m/s^2]
-  double v_max = 70.0;                 ///< [m/s]
-  double lookahead_time = 0.5;         ///< [s] pure-pursuit lookahead (shorter than the driver model's default:
-                                       ///< tighter tracking on a 12 m road at speed)
-  double time_limit = 600.0;           ///< [s] give up after this
+/// The driver of a lap: inputs for each step to follow the ground's closed path at the profile's speed.
+class LapDriver {
+ public:
+  LapDriver(const Simulation& sim, const LapSettings& settings);
+  DriverInputs inputs(const SimSnapshot& s, double dt);
+  /// After each step: progress along the path [m] since construction.
+  double advance(const SimSnapshot& s);
+  double travelled() const { return progress_.travelled(); }  ///< [m] as the last advance() returned
+  double path_length() const { return model_.path_length(); }
+  double start() const { return start_; }  ///< [m] path position at construction
+  double lateral_deviation(const SimSnapshot& s) const;
+  const SpeedProfile& profile() const { return profile_; }
+
+ private:
+  DriverModel model_;
+  SpeedProfile profile_;
+  PathProgress progress_;
+  double start_ = 0.0;
 };
 
 struct LapResult {
@@ -57,5 +63,18 @@ using LapObserver = std::function<bool(const SimSnapshot&)>;
 /// Drives one lap of the ground's closed path (ground.path) from the car's current position (at rest, or
 /// moving: a flying lap after an out-lap). lap_time counts from the call.
 LapResult run_lap(Simulation& sim, const LapSettings& settings = {}, const LapObserver& observe = {});
+
+struct TimedLaps {
+  bool completed = false;     ///< all the laps asked for
+  std::string message;        ///< why not
+  std::vector<LapTime> laps;  ///< each completed lap, in order
+  double max_deviation = 0.0; ///< [m] largest distance of the CG from the path over the run
+  long off_road_steps = 0;    ///< steps in which a tire touched a run-off or barrier surface
+};
+
+/// Drives until `laps` laps are timed at the gate (a standing start when the car stands on or just behind it,
+/// else an out-lap to the first crossing); `on_lap` is called as each completes.
+TimedLaps run_timed_laps(Simulation& sim, LapTimer& timer, int laps, const LapSettings& settings = {},
+                         const LapObserver& observe = {}, const std::function<void(const LapTime&)>& on_lap = {});
 
 }  // namespace apex

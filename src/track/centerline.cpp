@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 #include "core/units.h"
 
@@ -23,44 +24,83 @@ struct Section {
   double left = 0.0, right = 0.0;  ///< [m] from the centre to each edge
 };
 
-// The road's cross-section through p perpendicular to the unit direction d (edges to 0.1 m), centred between its
-// edges, unless `prev` (the last section) and `expected` (the road's usual width) say it is a junction: a section
-// wider than expected by more than a tenth where one edge jumped and the other stayed (a pit lane alongside, a
-// fork, a crossing, a paddock; a taper jumps a little every step). The centre then keeps its distance from the
-// edge that stayed. Both edges moving out alike (curbs on both sides) is a wider road: centred.
-Section section(const GroundIndex& index, const Vec3& p, const Vec2& d, double max_half, double expected,
-                const Section* prev) {
+// The road's edges through p perpendicular to the unit direction d, to 0.1 m: [m] from p to the left and right.
+struct Edges {
+  double left = 0.0, right = 0.0;
+};
+
+Edges measure(const GroundIndex& index, const Vec3& p, const Vec2& d, double max_half) {
   const double h = std::atan2(d.y(), d.x());
-  const double left = road_run_length(index, p, h + 0.5 * units::kPi, 0.1, max_half) + 0.05;
-  const double right = road_run_length(index, p, h - 0.5 * units::kPi, 0.1, max_half) + 0.05;
+  return {road_run_length(index, p, h + 0.5 * units::kPi, 0.1, max_half) + 0.05,
+          road_run_length(index, p, h - 0.5 * units::kPi, 0.1, max_half) + 0.05};
+}
+
+// The section whose centre lies `offset` [m] to the left of p (along n, d turned left), `width` wide, with its
+// centre on the ground and its banking from the heights a little inside each edge.
+Section make_section(const GroundIndex& index, const Vec3& p, const Vec2& d, const Edges& e, double offset,
+                     double width) {
   const Vec2 n(-d.y(), d.x());
   Section s;
-  double offset = 0.5 * (left - right);  // of the centre from p, along n
-  if (prev && expected > 0.0 && left + right > 1.1 * expected) {
-    const double dl = left - prev->left, dr = right - prev->right;  // p lies on the line: comparable offsets
-    if (std::min(std::abs(dl), std::abs(dr)) < 0.3 * std::max(std::abs(dl), std::abs(dr)))
-      offset = std::abs(dl) < std::abs(dr) ? left - prev->left : prev->right - right;
-  }
-  s.left = left - offset;
-  s.right = right + offset;
-  s.width = left + right;
-  if (std::abs(offset - 0.5 * (left - right)) > 1e-9) s.width = prev->left + prev->right;  // a junction's own width
-  s.left = std::min(s.left, s.width), s.right = std::min(s.right, s.width);
+  s.width = width;
+  s.left = std::min(e.left - offset, width);
+  s.right = std::min(e.right + offset, width);
   const Vec2 c = p.head<2>() + offset * n;
   s.centre = Vec3(c.x(), c.y(), p.z());
   road_at(index, s.centre, &s.centre);
-  // Banking from the heights a little inside each edge.
-  const double e = std::max(0.0, 0.5 * s.width - 0.5);
+  const double half = std::max(0.0, 0.5 * width - 0.5);
   Vec3 l = s.centre, r = s.centre;
-  l.head<2>() += e * n, r.head<2>() -= e * n;
-  if (e > 0.5 && road_at(index, l, &l) && road_at(index, r, &r)) s.banking = std::atan2(l.z() - r.z(), 2.0 * e);
+  l.head<2>() += half * n, r.head<2>() -= half * n;
+  if (half > 0.5 && road_at(index, l, &l) && road_at(index, r, &r)) s.banking = std::atan2(l.z() - r.z(), 2.0 * half);
   return s;
 }
+
+// The second pass's junction rule. A section more than a tenth wider than the road's usual width `expected` is a
+// junction (a pit lane alongside, a fork, a crossing, a paddock) when one edge moved away and the other stayed:
+// the centre then keeps its distance from the edge that stayed. Which edge stayed is judged over the last few
+// steps, not one (a pit-lane taper moves its edge ~0.3 m a step, no more than three times the edges' 0.1 m
+// resolution), and the choice holds until the road is its usual width again. Both edges moving out alike (curbs on
+// both sides, a wider grid) is a wider road: centred.
+class JunctionRule {
+ public:
+  /// [m] wider than the usual width by more than this is a junction or a widening. Small, so that the centre has
+  /// not yet drifted when the rule starts judging (a centre that drifts with a taper turns the direction with it,
+  /// and both edges then seem to move alike): four times the edges' 0.1 m resolution.
+  static constexpr double kWidthTolerance = 0.4;
+  explicit JunctionRule(double expected) : expected_(expected) {}
+  /// The centre's offset from p [m, along n] and the section's width for edges e measured at p, given the last
+  /// section; `lateral` [m] is p's distance left of the last centre (the direction turns as the line does).
+  std::pair<double, double> place(const Edges& e, const Section& prev, double lateral) {
+    const double width = e.left + e.right, centred = 0.5 * (e.left - e.right);
+    // How far each edge moved outward since the last section, on the ground (not relative to the moving centre).
+    const double dl = e.left + lateral - prev.left, dr = e.right - lateral - prev.right;
+    moved_left_ = 0.6 * moved_left_ + std::abs(dl);  // about the last three steps' movement of each edge
+    moved_right_ = 0.6 * moved_right_ + std::abs(dr);
+    if (width <= expected_ + kWidthTolerance) {
+      held_ = 0;
+      return {centred, width};
+    }
+    if (held_ == 0) {
+      const double lo = std::min(moved_left_, moved_right_), hi = std::max(moved_left_, moved_right_);
+      if (lo >= 0.5 * hi) return {centred, width};  // both moved: a wider road
+      held_ = moved_left_ < moved_right_ ? 1 : -1;
+    }
+    // The held edge keeps its distance from the centre.
+    const double offset = held_ > 0 ? e.left - prev.left : prev.right - e.right;
+    return {offset, prev.left + prev.right};
+  }
+
+ private:
+  double expected_;
+  double moved_left_ = 0.0, moved_right_ = 0.0;
+  int held_ = 0;  ///< +1: the left edge is followed, -1: the right one, 0: none (centred)
+};
 
 // Follows the road from p along d. expected <= 0: the first pass, whose running width adapts and whose junction
 // test is a jump to junction_ratio times it.
 Centerline follow(const GroundIndex& index, const Vec3& p, Vec2 d, const CenterlineSearch& search, double expected) {
-  Section s = section(index, p, d, search.max_half_width, expected, nullptr);
+  Edges e = measure(index, p, d, search.max_half_width);
+  Section s = make_section(index, p, d, e, 0.5 * (e.left - e.right), e.left + e.right);
+  JunctionRule junction(expected);
   Centerline c;
   c.points.push_back(s.centre);
   c.width.push_back(s.width);
@@ -85,7 +125,11 @@ Centerline follow(const GroundIndex& index, const Vec3& p, Vec2 d, const Centerl
       if (!found) break;  // the road ends
     }
     const Section before = s;
-    s = section(index, on, d, search.max_half_width, expected, &before);
+    e = measure(index, on, d, search.max_half_width);
+    const double lateral = (on - before.centre).head<2>().dot(Vec2(-d.y(), d.x()));
+    const auto [offset, width] = expected > 0.0 ? junction.place(e, before, lateral)
+                                                : std::pair{0.5 * (e.left - e.right), e.left + e.right};
+    s = make_section(index, on, d, e, offset, width);
     if (expected <= 0.0) {
       if (s.width > search.junction_ratio * running) {
         s.centre = on, s.width = running, s.left = before.left, s.right = before.right;

@@ -44,7 +44,7 @@ struct Track {
   std::vector<Vec3> centerline;      ///< [m] world, 3D (ground.path is its horizontal projection)
   double road_width = 0.0;           ///< [m] from the sidecar, or the extracted line's median; 0 if unknown
   bool centerline_extracted = false; ///< the centreline was found on the mesh (track/centerline.h), not read
-  std::vector<double> centerline_widths;  ///< [m] road width at each extracted point (empty from a sidecar)
+  std::vector<double> centerline_widths;  ///< [m] road width at each point (extracted, or the sidecar's widths_m)
   bool start_finish_extracted = false;    ///< the gate lies across the extracted line's start, not from a sidecar
   std::vector<TestArea> areas;
   bool spawn_from_sidecar = false;   ///< false: chosen by choose_spawn

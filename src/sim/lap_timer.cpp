@@ -1,0 +1,112 @@
+#include "sim/lap_timer.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace apex {
+
+LapTimer::LapTimer(const Gate& start_finish, std::vector<Gate> sectors) : finish_(line(start_finish)) {
+  for (const Gate& g : sectors) sectors_.push_back(line(g));
+}
+
+LapTimer::Line LapTimer::line(const Gate& g) {
+  Line l{g.left.head<2>(), g.right.head<2>(), Vec2(0, 0)};
+  const Vec2 d = l.b - l.a;  // left to right; travel is this turned a quarter counter-clockwise
+  l.fwd = d.norm() > 0.0 ? Vec2(-d.y(), d.x()).normalized() : Vec2(1, 0);
+  return l;
+}
+
+int LapTimer::crossing(const Line& l, const Vec2& p0, const Vec2& p1, double& u) {
+  const double d0 = (p0 - l.a).dot(l.fwd), d1 = (p1 - l.a).dot(l.fwd);
+  // A side is "behind" for d < 0 and "ahead" for d >= 0: a point exactly on the line has crossed it.
+  if ((d0 < 0.0) == (d1 < 0.0)) return 0;
+  u = d0 / (d0 - d1);
+  const Vec2 x = p0 + u * (p1 - p0), ab = l.b - l.a;
+  const double along = (x - l.a).dot(ab) / std::max(ab.squaredNorm(), 1e-12);
+  if (along < 0.0 || along > 1.0) return 0;  // passed beside the gate
+  return d1 >= 0.0 ? 1 : -1;
+}
+
+void LapTimer::start(double t, const Vec3& p, double grid_depth, double overlap) {
+  have_prev_ = true;
+  prev_ = p.head<2>();
+  prev_t_ = t;
+  const Vec2 ab = finish_.b - finish_.a;
+  const double behind = -(prev_ - finish_.a).dot(finish_.fwd);
+  const double along = (prev_ - finish_.a).dot(ab) / std::max(ab.squaredNorm(), 1e-12);
+  if (behind >= -overlap && behind <= grid_depth && along >= 0.0 && along <= 1.0) {
+    timing_ = true;
+    lap_start_ = sector_start_ = t;
+    skip_next_ = behind > 0.0;  // the line ahead of the grid is crossed at the start, not at the end of a lap
+  }
+}
+
+std::optional<LapTime> LapTimer::update(double t, const Vec3& p3) {
+  const Vec2 p = p3.head<2>();
+  if (!have_prev_) {
+    have_prev_ = true;
+    prev_ = p;
+    prev_t_ = t;
+    return std::nullopt;
+  }
+  std::optional<LapTime> done;
+  double u = 0.0;
+  if (timing_ && next_sector_ < sectors_.size()) {
+    if (crossing(sectors_[next_sector_], prev_, p, u) > 0) {
+      const double tc = prev_t_ + u * (t - prev_t_);
+      splits_.push_back(tc - sector_start_);
+      sector_start_ = tc;
+      ++next_sector_;
+    }
+  }
+  if (const int dir = crossing(finish_, prev_, p, u); dir != 0) {
+    const double tc = prev_t_ + u * (t - prev_t_);
+    if (dir < 0) {
+      ++backward_;  // reversed over the line: the next forward crossing only undoes it
+    } else if (backward_ > 0) {
+      --backward_;
+    } else if (skip_next_) {
+      skip_next_ = false;
+    } else if (!timing_) {
+      timing_ = true;
+      lap_start_ = sector_start_ = tc;
+    } else {
+      LapTime lap;
+      lap.number = static_cast<int>(laps_.size()) + 1;
+      lap.time = tc - lap_start_;
+      lap.end = tc;
+      lap.sectors = splits_;
+      lap.sectors.push_back(tc - sector_start_);
+      laps_.push_back(lap);
+      done = lap;
+      lap_start_ = sector_start_ = tc;
+      splits_.clear();
+      next_sector_ = 0;
+    }
+  }
+  prev_ = p;
+  prev_t_ = t;
+  return done;
+}
+
+std::optional<double> LapTimer::best() const {
+  if (laps_.empty()) return std::nullopt;
+  return std::min_element(laps_.begin(), laps_.end(), [](const LapTime& a, const LapTime& b) {
+           return a.time < b.time;
+         })->time;
+}
+
+std::optional<double> LapTimer::last() const {
+  if (laps_.empty()) return std::nullopt;
+  return laps_.back().time;
+}
+
+Gate gate_across_path(const std::vector<Vec2>& path, size_t i, double width, double z) {
+  const size_t n = path.size();
+  const Vec2 d = (path[(i + 1) % n] - path[(i + n - 1) % n]).normalized();
+  const Vec2 left(-d.y(), d.x());
+  const Vec2 a = path[i] + 0.5 * width * left, b = path[i] - 0.5 * width * left;
+  return Gate{"start/finish", Vec3(a.x(), a.y(), z), Vec3(b.x(), b.y(), z)};
+}
+
+}  // namespace apex

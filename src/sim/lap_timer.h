@@ -1,0 +1,61 @@
+// Lap and sector timing from gates: a lap ends when the car's reference point (the chassis CG, like a transponder)
+// crosses the start/finish gate's segment in the direction of travel, at the time interpolated within the step.
+// Plain geometry on the horizontal plane; knows nothing of the physics.
+#pragma once
+#include <optional>
+#include <vector>
+
+#include "track/track.h"
+
+namespace apex {
+
+struct LapTime {
+  int number = 0;                ///< 1, 2, ... (the out-lap before the first crossing is not a lap)
+  double time = 0.0;             ///< [s]
+  double end = 0.0;              ///< [s] simulation time at the crossing
+  std::vector<double> sectors;   ///< [s] split of each sector gate passed, in order, then the last sector
+};
+
+class LapTimer {
+ public:
+  /// Sector gates, in the order they are passed, end sectors 1..n; the start/finish gate ends the last one.
+  explicit LapTimer(const Gate& start_finish, std::vector<Gate> sectors = {});
+
+  /// Before the first update: a standing start at time t with the reference point at p. When p lies inside the
+  /// gate's span, at most `grid_depth` [m] behind it or `overlap` [m] past it (a car standing on the line), lap 1
+  /// is timed from t, and the crossing of the line just ahead of a grid slot does not end it (a race start);
+  /// otherwise timing starts at the first crossing (an out-lap).
+  void start(double t, const Vec3& p, double grid_depth = 50.0, double overlap = 5.0);
+  /// After each step: the reference point moved to p at time t. Returns the lap this step completed, if any.
+  std::optional<LapTime> update(double t, const Vec3& p);
+
+  bool timing() const { return timing_; }               ///< a lap is under way
+  double current(double t) const { return timing_ ? t - lap_start_ : 0.0; }  ///< [s] into the lap under way
+  const std::vector<LapTime>& laps() const { return laps_; }
+  std::optional<double> best() const;                    ///< [s] the fastest completed lap
+  std::optional<double> last() const;                    ///< [s]
+
+ private:
+  struct Line {
+    Vec2 a, b;   ///< the gate's left and right ends
+    Vec2 fwd;    ///< unit direction of travel across it (the left end on the left)
+  };
+  static Line line(const Gate& g);
+  /// The fraction u in [0, 1] along p0 -> p1 where it crosses the line forward (+1) or backward (-1), else 0.
+  static int crossing(const Line& l, const Vec2& p0, const Vec2& p1, double& u);
+
+  Line finish_;
+  std::vector<Line> sectors_;
+  bool have_prev_ = false, timing_ = false, skip_next_ = false;
+  Vec2 prev_{0, 0};
+  double prev_t_ = 0.0, lap_start_ = 0.0, sector_start_ = 0.0;
+  int backward_ = 0;       ///< net backward crossings of the finish line still to be undone
+  size_t next_sector_ = 0; ///< the sector gate expected next
+  std::vector<double> splits_;
+  std::vector<LapTime> laps_;
+};
+
+/// A gate across a path at its vertex i, `width` [m] wide, for a track whose sidecar has none.
+Gate gate_across_path(const std::vector<Vec2>& path, size_t i, double width, double z);
+
+}  // namespace apex

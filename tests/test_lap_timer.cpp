@@ -1,0 +1,150 @@
+// Lap and sector timing at gates (sim/lap_timer.h) on scripted motion with known crossing times, and the speed
+// profile's closed forms (sim/speed_profile.h). Pure geometry and arithmetic: no physics.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "core/math.h"
+#include "core/units.h"
+#include "sim/lap_timer.h"
+#include "sim/speed_profile.h"
+#include "support.h"
+#include "vehicle/tire.h"
+
+namespace apex {
+namespace {
+
+constexpr double kR = 50.0;      // [m] circle the point runs on, counter-clockwise
+constexpr double kOmega = 0.2;   // [rad/s] 31.4 s a lap
+constexpr double kDt = 0.01;     // [s] step
+
+Vec3 on_circle(double angle) { return Vec3(kR * std::cos(angle), kR * std::sin(angle), 0.0); }
+
+// A gate across the circle at `angle`, 10 m wide; travelling counter-clockwise, the inner end is on the left.
+Gate gate_at(double angle, std::string name = "start/finish") {
+  return Gate{std::move(name), Vec3((kR - 5.0) * std::cos(angle), (kR - 5.0) * std::sin(angle), 0.0),
+              Vec3((kR + 5.0) * std::cos(angle), (kR + 5.0) * std::sin(angle), 0.0)};
+}
+
+// The timer's crossing times are interpolated within the step (on the chord between two positions): the lap time
+// of a uniform circular motion is 2 pi / omega to the chord's error (much less than a step), and each lap ends
+// within one step of the exact crossing time.
+TEST(LapTimer, LapTimesEqualTheGateCrossingTimesWithinAStep) {
+  LapTimer timer(gate_at(0.0));
+  const double a0 = -1.5;  // starts a quarter lap before the gate, outside its span: an out-lap to the first crossing
+  timer.start(0.0, on_circle(a0));
+  EXPECT_FALSE(timer.timing());
+  std::vector<LapTime> laps;
+  for (double t = kDt; t < 3.2 * 2.0 * units::kPi / kOmega; t += kDt)
+    if (auto lap = timer.update(t, on_circle(a0 + kOmega * t))) laps.push_back(*lap);
+  ASSERT_EQ(laps.size(), 2u);  // crossings at 7.5 s, 38.9 s and 70.3 s; the run ends at 100.5 s
+  for (size_t k = 0; k < laps.size(); ++k) {
+    const double exact_end = (1.5 + 2.0 * units::kPi * (k + 1)) / kOmega;
+    EXPECT_EQ(laps[k].number, static_cast<int>(k) + 1);
+    EXPECT_NEAR(laps[k].end, exact_end, kDt);
+    EXPECT_NEAR(laps[k].time, 2.0 * units::kPi / kOmega, 1e-4);
+  }
+  EXPECT_NEAR(*timer.best(), 2.0 * units::kPi / kOmega, 1e-4);
+  EXPECT_NEAR(timer.current(laps[1].end + 1.0), 1.0, 1e-9);
+}
+
+// A standing start on the grid 10 m behind the line: lap 1 is timed from the start, and crossing the line just
+// ahead does not end it.
+TEST(LapTimer, StandingStartBehindTheLineTimesLapOneFromTheStart) {
+  LapTimer timer(gate_at(0.0));
+  const double a0 = -10.0 / kR;
+  timer.start(0.0, on_circle(a0));
+  EXPECT_TRUE(timer.timing());
+  std::optional<LapTime> first;
+  for (double t = kDt; !first && t < 100.0; t += kDt) first = timer.update(t, on_circle(a0 + kOmega * t));
+  ASSERT_TRUE(first.has_value());
+  EXPECT_NEAR(first->time, (2.0 * units::kPi + 10.0 / kR) / kOmega, kDt);  // a full lap plus the 10 m to the line
+}
+
+// Reversing back over the line and then driving on does not complete a lap; driving past beside the gate's span
+// is not a crossing.
+TEST(LapTimer, ReversingOverTheLineAndPassingBesideItAreNotLaps) {
+  LapTimer timer(gate_at(0.0));
+  timer.start(0.0, on_circle(-0.1));
+  double t = 0.0;
+  const auto at = [&](double angle) { t += kDt; return timer.update(t, on_circle(angle)); };
+  EXPECT_FALSE(at(0.1));   // first crossing: timing starts
+  EXPECT_TRUE(timer.timing());
+  EXPECT_FALSE(at(-0.1));  // back over it
+  EXPECT_FALSE(at(0.1));   // and forward again: undoes the reversal, no lap
+  EXPECT_TRUE(timer.laps().empty());
+  // Beside the gate: 20 m outside the circle, through the gate's line but outside its 10 m span.
+  t += kDt;
+  EXPECT_FALSE(timer.update(t, Vec3(kR + 20.0, -1.0, 0.0)));
+  t += kDt;
+  EXPECT_FALSE(timer.update(t, Vec3(kR + 20.0, 1.0, 0.0)));
+  EXPECT_TRUE(timer.laps().empty());
+}
+
+// Sector gates at a third and two thirds of the lap split it into three equal sectors that add up to the lap.
+TEST(LapTimer, SectorSplitsAddUpToTheLap) {
+  LapTimer timer(gate_at(0.0), std::vector<Gate>{gate_at(2.0 * units::kPi / 3.0, "S1"), gate_at(4.0 * units::kPi / 3.0, "S2")});
+  timer.start(0.0, on_circle(-1.5));  // an out-lap to the first crossing
+  std::optional<LapTime> lap;
+  for (double t = kDt; !lap && t < 100.0; t += kDt) lap = timer.update(t, on_circle(-1.5 + kOmega * t));
+  ASSERT_TRUE(lap.has_value());
+  ASSERT_EQ(lap->sectors.size(), 3u);
+  double sum = 0.0;
+  for (double s : lap->sectors) {
+    EXPECT_NEAR(s, 2.0 * units::kPi / 3.0 / kOmega, 1e-3);
+    sum += s;
+  }
+  EXPECT_NEAR(sum, lap->time, 1e-9);
+}
+
+std::vector<Vec2> circle_path(double r, int n) {
+  std::vector<Vec2> p;
+  for (int i = 0; i < n; ++i) p.emplace_back(r * std::cos(2.0 * units::kPi * i / n), r * std::sin(2.0 * units::kPi * i / n));
+  return p;
+}
+
+// On a circle the planned speed is the cornering limit v = sqrt(a R) everywhere (the polygon's curvature is the
+// circle's to 0.1 % at 360 vertices).
+TEST(SpeedProfile, CircleAtTheLateralLimit) {
+  const double a = 7.0, r = 80.0;
+  const SpeedProfile p(circle_path(r, 360), true, AccelLimits::constant(a, 5.0, 3.0, 100.0));
+  EXPECT_NEAR(p.min_speed(), std::sqrt(a * r), 0.005 * std::sqrt(a * r));
+  EXPECT_NEAR(p.max_speed(), std::sqrt(a * r), 0.005 * std::sqrt(a * r));
+}
+
+// A straight into a hairpin: the braking pass leaves v^2 = v_c^2 + 2 a_b d at distance d before the corner, and
+// the top speed caps the straight. (The curvature's 10 m stencil reaches the arc's full curvature 10 m into it, and
+// the largest curvature within 10 m brings that back to the corner's start.)
+TEST(SpeedProfile, BrakingBeforeACornerFollowsTheConstantDecelerationClosedForm) {
+  std::vector<Vec2> path;
+  for (int i = 0; i <= 500; ++i) path.emplace_back(i * 1.0, 0.0);  // 500 m straight
+  for (int i = 1; i < 180; ++i)                                    // a 10 m radius half circle
+    path.emplace_back(500.0 + 10.0 * std::sin(units::kPi * i / 180.0), 10.0 - 10.0 * std::cos(units::kPi * i / 180.0));
+  const double a_lat = 8.0, a_brake = 6.0;
+  const SpeedProfile p(path, false, AccelLimits::constant(a_lat, a_brake, 100.0, 60.0));
+  const double vc = std::sqrt(a_lat * 10.0);
+  for (double d : {20.0, 50.0, 100.0, 200.0}) {
+    const double expected = std::min(60.0, std::sqrt(vc * vc + 2.0 * a_brake * d));
+    EXPECT_NEAR(p.at(500.0 - d), expected, 0.02 * expected) << d << " m before the corner";
+  }
+  EXPECT_NEAR(p.at(50.0), 60.0, 1e-9);
+}
+
+// The C5's own limits: top speed where its full-throttle force in the best gear meets drag and rolling resistance,
+// which the published figure (172-175 mph, reached in 5th: docs/corvette_c5.md) brackets within 2 %; cornering at
+// the margin times the four tires' peak lateral force at the static loads (no downforce on the C5).
+TEST(SpeedProfile, TheC5sOwnLimits) {
+  const CarParams car = test::c5();
+  const AccelLimits lim = car_accel_limits(car, 0.7);
+  EXPECT_NEAR(lim.v_max, 173.5 * 0.44704, 0.02 * 173.5 * 0.44704);
+  const auto front = make_tire_model(car.front_tire), rear = make_tire_model(car.rear_tire);
+  const double W = car.chassis.total_mass * 9.80665, f = car.chassis.front_weight_fraction;
+  const double fy = 2.0 * front->peak_fy(0.5 * f * W) + 2.0 * rear->peak_fy(0.5 * (1.0 - f) * W);
+  EXPECT_NEAR(lim.lateral(30.0), 0.7 * fy / car.chassis.total_mass, 1e-9);
+  EXPECT_GT(lim.braking(30.0), 0.7 * 9.80665 * 0.9);  // street tires: a peak mu near 1
+  EXPECT_GT(lim.drive(5.0), 0.0);
+  EXPECT_NEAR(lim.drive(lim.v_max), 0.0, 0.05);  // [m/s^2] the root, to the 0.1 m/s search step
+}
+
+}  // namespace
+}  // namespace apex
