@@ -97,13 +97,13 @@ if(APEX_BUILD_APP)
   add_test(NAME Audio.SoundVerbWritesAWav COMMAND sh -c "$<TARGET_FILE:apex> sound --launch-s 1.5 --stop-s 0.5 --out sound_test.wav && test $(stat -c %s sound_test.wav) -eq $((44 + 2 * 48000 * 4))")
   set_tests_properties(Audio.SoundVerbWritesAWav PROPERTIES LABELS audio TIMEOUT 60)
 
-  # HUD: gauges and the rear-view mirror visible in a frame apex drive renders offscreen.
+  # HUD: gauges, the rear-view mirror and the lap panel visible in a frame apex drive renders offscreen.
   add_executable(test_hud test_hud.cpp)
-  target_link_libraries(test_hud PRIVATE GTest::gtest_main PkgConfig::STB)
+  target_link_libraries(test_hud PRIVATE apex_ui GTest::gtest_main PkgConfig::STB)
   target_compile_definitions(test_hud PRIVATE APEX_BINARY="$<TARGET_FILE:apex>")
   add_dependencies(test_hud apex)
-  add_test(NAME Hud.GaugesAndMirrorInTheRenderedFrame COMMAND test_hud)
-  set_tests_properties(Hud.GaugesAndMirrorInTheRenderedFrame PROPERTIES LABELS render TIMEOUT 180)
+  add_test(NAME Hud.GaugesMirrorAndLapsInTheRenderedFrame COMMAND test_hud)
+  set_tests_properties(Hud.GaugesMirrorAndLapsInTheRenderedFrame PROPERTIES LABELS render TIMEOUT 180)
   # apex drive in a real X window (Xvfb) driven by key events (xdotool); skipped without them. Serial: it runs in
   # real time, and other tests on the same cores would slow its frames.
   add_test(NAME Drive.RealWindowKeyboardPullsAway COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/drive_xvfb.sh $<TARGET_FILE:apex>)

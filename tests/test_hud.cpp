@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "track_fixtures.h"
+#include "ui/hud.h"
 
 namespace apex {
 namespace {
@@ -89,6 +90,34 @@ TEST(Hud, RearViewMirrorShowsAtTheTopCentre) {
   EXPECT_GT(sky_blue / n, 30.0) << "without the mirror the place shows the blue sky";
   // With it, the view behind: the road and grass in its lower part and a lighter horizon sky in the upper part.
   EXPECT_GT(diff / (3 * n), 25.0) << "the mirror replaces the sky there with the view behind";
+}
+
+// The lap panel at the top left (the default track has a start/finish gate; the car stands on the grid, so lap 1
+// is under way from the start): a dark box with white and grey text, where without the HUD the sky shows.
+TEST(Hud, LapTimesShowAtTheTopLeftWhenTheTrackHasAGate) {
+  const Rgb with = load(render(test::temp_dir("laps_on"), ""));
+  const Rgb without = load(render(test::temp_dir("laps_off"), "--no-hud"));
+  ASSERT_EQ(with.w, 480);
+  // The panel: 6 px in, three rows of 0.045 h (14 px at 270 px) text: about 110 x 50 px (hud.cpp).
+  int dark = 0, text = 0, sky = 0, n = 0;
+  for (int y = 8; y < 50; ++y)
+    for (int x = 8; x < 100; ++x, ++n) {
+      const unsigned char* p = with.at(x, y);
+      dark += p[0] < 60 && p[1] < 60 && p[2] < 70;
+      text += p[0] > 150 && p[1] > 150 && p[2] > 150;
+      const unsigned char* q = without.at(x, y);
+      sky += q[2] > q[0] + 20;
+    }
+  EXPECT_GT(dark, 0.4 * n) << "the panel's dark box";
+  EXPECT_GT(text, 0.03 * n) << "its text";
+  EXPECT_GT(sky, 0.9 * n) << "without the HUD the place shows the sky";
+}
+
+TEST(Hud, LapTimeFormat) {
+  EXPECT_EQ(format_lap_time(108.6274), "1:48.627");  // minutes, seconds, milliseconds, rounded
+  EXPECT_EQ(format_lap_time(59.9996), "1:00.000");
+  EXPECT_EQ(format_lap_time(0.0), "0:00.000");
+  EXPECT_EQ(format_lap_time(-1.0), "-:--.---");  // no lap yet
 }
 
 }  // namespace

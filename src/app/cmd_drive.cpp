@@ -12,6 +12,7 @@
 #include <ctime>
 #include <filesystem>
 #include <memory>
+#include <optional>
 
 #include "app/commands.h"
 #include "app/paths.h"
@@ -29,6 +30,7 @@
 #include "io/wheel_loader.h"
 #include "sim/force_feedback.h"
 #include "sim/keyboard_driver.h"
+#include "sim/lap_timer.h"
 #include "platform/window.h"
 #include "render/renderer.h"
 #include "render/snapshot_pose.h"
@@ -138,6 +140,13 @@ int drive(const DriveOptions& o) {
 
   Simulation sim(car, track.track.ground, o.sim.settings());
   if (o.speed_kmh != 0) sim.set_initial_speed(units::kmh_to_m_per_s(o.speed_kmh), 3);
+  // Lap timing at the track's start/finish gate (the sidecar's or across the extracted centreline): on the HUD and
+  // one `lap N: TIME s` line per lap on stdout.
+  std::optional<LapTimer> lap_timer;
+  if (track.track.has_start_finish) {
+    lap_timer.emplace(track.track.start_finish, track.track.sectors);
+    lap_timer->start(sim.snapshot().time, sim.snapshot().chassis.position);
+  }
   CameraRig rig;
   rig.set_mode(camera_mode(o.camera));
 
@@ -223,6 +232,7 @@ int drive(const DriveOptions& o) {
       if (is(kActReset, k) && rig.mode() != CameraRig::Mode::kFree) {
         sim.reset_car(sim.last_valid_pose());
         prev = cur = sim.snapshot();
+        if (lap_timer) lap_timer->relocate(cur.time, cur.chassis.position);
         acc = 0;
         renderer.reset_history();
       }
@@ -277,10 +287,16 @@ int drive(const DriveOptions& o) {
         step_us = 0.98 * step_us + 0.02 * std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - s0).count();
         cur = sim.snapshot();
         acc -= dt;
+        if (lap_timer)
+          if (const auto lap = lap_timer->update(cur.time, cur.chassis.position)) {
+            std::printf("lap %d: %.3f s\n", lap->number, lap->time);
+            std::fflush(stdout);
+          }
         if (status != kStepOk) {  // the car left the world: put it back where it last was sound
           std::fprintf(stderr, "apex drive: %s; car reset\n", describe_status(status, cur).c_str());
           sim.reset_car(sim.last_valid_pose());
           prev = cur = sim.snapshot();
+          if (lap_timer) lap_timer->relocate(cur.time, cur.chassis.position);
           acc = 0;
           renderer.reset_history();
         }
@@ -339,10 +355,18 @@ int drive(const DriveOptions& o) {
     hi.ffb_clipping = ffb_state.clipping_fraction();
     hi.physics_hz = 1.0 / dt;
     hi.step_us = step_us;
+    if (lap_timer) {
+      hi.lap_timing = true;
+      hi.lap = lap_timer->lap_number();
+      hi.lap_time = lap_timer->current(cur.time);
+      hi.last_lap = lap_timer->last().value_or(-1.0);
+      hi.best_lap = lap_timer->best().value_or(-1.0);
+    }
     if (hud && renderer.settings().mirror)
       draw_mirror(renderer.mirror_texture(), renderer.settings().mirror_width, static_cast<float>(window.width()),
                   static_cast<float>(window.height()));
     if (hud) draw_gauges(cur, car, hi, static_cast<float>(window.width()), static_cast<float>(window.height()));
+    if (hud) draw_lap_times(hi, static_cast<float>(window.width()), static_cast<float>(window.height()));
     if (telemetry) draw_telemetry_overlay(cur, car, hi);
     if (paused) {
       ImGuiIO& io = ImGui::GetIO();
@@ -352,6 +376,7 @@ int drive(const DriveOptions& o) {
       if (ImGui::Button("Reset car", ImVec2(200, 0))) {
         sim.reset_car(sim.last_valid_pose());
         prev = cur = sim.snapshot();
+        if (lap_timer) lap_timer->relocate(cur.time, cur.chassis.position);
         acc = 0;
         rig.snap({cur.chassis.position.cast<float>(), cur.chassis.orientation.cast<float>(), {0, 0, 0}});
         renderer.reset_history();

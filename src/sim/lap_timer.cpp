@@ -89,6 +89,16 @@ std::optional<LapTime> LapTimer::update(double t, const Vec3& p3) {
   return done;
 }
 
+void LapTimer::relocate(double t, const Vec3& p) {
+  have_prev_ = true;
+  prev_ = p.head<2>();
+  prev_t_ = t;
+  timing_ = skip_next_ = false;
+  backward_ = 0;
+  next_sector_ = 0;
+  splits_.clear();
+}
+
 std::optional<double> LapTimer::best() const {
   if (laps_.empty()) return std::nullopt;
   return std::min_element(laps_.begin(), laps_.end(), [](const LapTime& a, const LapTime& b) {

@@ -28,6 +28,11 @@ class LapTimer {
   void start(double t, const Vec3& p, double grid_depth = 50.0, double overlap = 5.0);
   /// After each step: the reference point moved to p at time t. Returns the lap this step completed, if any.
   std::optional<LapTime> update(double t, const Vec3& p);
+  /// The car was put somewhere else (a reset): the lap under way is abandoned, no crossing is counted for the
+  /// jump, and timing starts again at the next crossing. Completed laps are kept.
+  void relocate(double t, const Vec3& p);
+  /// The lap under way (laps().size() + 1) when timing, else 0.
+  int lap_number() const { return timing_ ? static_cast<int>(laps_.size()) + 1 : 0; }
 
   bool timing() const { return timing_; }               ///< a lap is under way
   double current(double t) const { return timing_ ? t - lap_start_ : 0.0; }  ///< [s] into the lap under way

@@ -70,6 +70,31 @@ void draw_gauges(const SimSnapshot& s, const CarParams& car, const HudInfo& info
               IM_COL32(255, 255, 255, 255), sp);
 }
 
+std::string format_lap_time(double t) {
+  if (!(t >= 0.0)) return "-:--.---";
+  const long ms = std::lround(t * 1000.0);
+  char b[32];
+  std::snprintf(b, sizeof b, "%ld:%02ld.%03ld", ms / 60000, (ms / 1000) % 60, ms % 1000);
+  return b;
+}
+
+void draw_lap_times(const HudInfo& info, float w, float h) {
+  if (!info.lap_timing) return;
+  ImDrawList* dl = ImGui::GetForegroundDrawList();
+  ImFont* font = ImGui::GetFont();
+  const float size = std::clamp(0.045f * h, 14.0f, 40.0f), pad = 0.4f * size;
+  const std::string rows[3] = {
+      (info.lap > 0 ? "LAP " + std::to_string(info.lap) + "  " + format_lap_time(info.lap_time) : "OUT LAP"),
+      "LAST " + format_lap_time(info.last_lap), "BEST " + format_lap_time(info.best_lap)};
+  float tw = 0.0f;
+  for (const std::string& r : rows) tw = std::max(tw, font->CalcTextSizeA(size, 1e9f, 0.0f, r.c_str()).x);
+  const ImVec2 p0(std::max(6.0f, 0.01f * w), std::max(6.0f, 0.02f * h));
+  dl->AddRectFilled(p0, ImVec2(p0.x + tw + 2 * pad, p0.y + 3 * size + 2 * pad), IM_COL32(10, 10, 14, 190), 6.0f);
+  const ImU32 colour[3] = {IM_COL32(255, 255, 255, 255), IM_COL32(210, 210, 210, 255), IM_COL32(170, 90, 255, 255)};
+  for (int i = 0; i < 3; ++i)
+    dl->AddText(font, size, ImVec2(p0.x + pad, p0.y + pad + i * size), colour[i], rows[i].c_str());
+}
+
 void draw_mirror(unsigned texture, float width_fraction, float w, float h) {
   if (!texture) return;
   ImDrawList* dl = ImGui::GetBackgroundDrawList();  // under the windows (overlay, pause menu)

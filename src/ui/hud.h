@@ -2,6 +2,8 @@
 // km/h or mph; the rear-view mirror; and the F1 telemetry overlay: per-wheel load bars, slips, friction-circle use, a g-g diagram,
 // force-feedback torque and clipping, physics rate and step cost.
 #pragma once
+#include <string>
+
 #include "sim/simulation.h"
 
 namespace apex {
@@ -12,7 +14,18 @@ struct HudInfo {
   double ffb_clipping = 0.0;     ///< [-] fraction of outputs the limiter bent
   double physics_hz = 0.0;       ///< [Hz]
   double step_us = 0.0;          ///< [us] mean cost of one physics step
+  // Lap timing, when the track has a start/finish gate:
+  bool lap_timing = false;       ///< a gate exists (the panel shows)
+  int lap = 0;                   ///< the lap under way, 0 before the first crossing (out-lap)
+  double lap_time = 0.0;         ///< [s] into the lap under way
+  double last_lap = -1.0;        ///< [s] the last completed lap; < 0: none yet
+  double best_lap = -1.0;        ///< [s]
 };
+
+/// "m:ss.mmm" for a lap time [s] (or "-:--.---" for a negative one: none).
+std::string format_lap_time(double seconds);
+/// The lap panel at the top left of a w x h display: the lap under way and its running time, the last and best.
+void draw_lap_times(const HudInfo& info, float w, float h);
 
 /// Speedometer and tachometer in the lower right corner of a w x h display.
 void draw_gauges(const SimSnapshot& s, const CarParams& car, const HudInfo& info, float w, float h);
