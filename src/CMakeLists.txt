@@ -64,8 +64,12 @@ add_library(apex_io STATIC
 target_include_directories(apex_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(apex_io PUBLIC apex_sim tomlplusplus::tomlplusplus PRIVATE PkgConfig::HDF5)
 
-# Mesh import (assimp), image files (OpenImageIO: SGI .rgb and the other formats stb lacks) and tracks from mesh
-# files; no GL.
+# Mesh import (assimp), image files (stb; OpenImageIO for SGI .rgb and the other formats stb lacks, through a
+# module loaded on first use: linking OpenImageIO's ~260 libraries costs every command ~0.4 s at start) and tracks
+# from mesh files; no GL.
+add_library(apex_image_oiio MODULE assets/image_oiio.cpp)
+target_link_libraries(apex_image_oiio PRIVATE PkgConfig::OIIO)
+target_include_directories(apex_image_oiio PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 add_library(apex_assets STATIC
   assets/mesh_import.cpp
   assets/image_file.cpp
@@ -73,7 +77,10 @@ add_library(apex_assets STATIC
   assets/track_loader.cpp
 )
 target_include_directories(apex_assets PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(apex_assets PUBLIC apex_io PRIVATE assimp::assimp PkgConfig::OIIO)
+target_link_libraries(apex_assets PUBLIC apex_io PRIVATE assimp::assimp PkgConfig::STB ${CMAKE_DL_LIBS})
+add_dependencies(apex_assets apex_image_oiio)
+# Every binary with the assets finds the module in the build's folder when it is not next to the binary.
+target_link_options(apex_assets INTERFACE "LINKER:-rpath,$<TARGET_FILE_DIR:apex_image_oiio>")
 # mesh_import.cpp's Assimp::aiAssertViolation (throws where the library's aborts) must be in the binary's dynamic
 # symbol table to take the library's place.
 target_link_options(apex_assets INTERFACE "LINKER:--export-dynamic-symbol=_ZN6Assimp17aiAssertViolationEPKcS1_i")

@@ -44,6 +44,12 @@ apex_test(test_surfaces scenario test_surfaces.cpp)
 # Module fences: ODE only in physics/, assimp only in assets/, no SDL/GL/OpenAL in the simulation core.
 add_test(NAME Architecture.ModuleFences COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_fences.sh ${PROJECT_SOURCE_DIR}/src)
 set_tests_properties(Architecture.ModuleFences PROPERTIES LABELS unit)
+# apex loads OpenImageIO (its ~260 shared libraries take ~0.4 s to load) only as the image module, on the first
+# texture stb cannot read: the binary itself must not need it, or every command starts 0.4 s later.
+add_test(NAME Architecture.ApexDoesNotLinkOpenImageIO
+         COMMAND sh -c "! readelf -d \"$1\" | grep -i openimageio && test -f \"$2\"" sh $<TARGET_FILE:apex>
+                 $<TARGET_FILE:apex_image_oiio>)
+set_tests_properties(Architecture.ApexDoesNotLinkOpenImageIO PROPERTIES LABELS unit)
 apex_test(test_lap scenario test_lap.cpp)
 apex_test(test_lap_timer unit test_lap_timer.cpp)
 # `apex run --driver lap`: one line per timed lap, `lap N: TIME s` with three decimals (issue 14's format).

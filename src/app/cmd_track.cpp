@@ -114,8 +114,9 @@ int info(const InfoOptions& io) {
     std::printf("  area %-10s at (%.1f, %.1f, %.1f) m heading %.0f deg\n", a.name.c_str(), a.position.x(),
                 a.position.y(), a.position.z(), units::rad_to_deg(a.heading));
   }
-  std::printf("  load %.2f s (import, clean-up, spawn) + %.2f s collision build; peak memory %.0f MB\n",
-              lt.load_seconds, build_s, peak_rss_mb());
+  std::printf("  load %.2f s (import %.2f, clean-up %.2f, spawn %.2f, centreline %.2f) + %.2f s collision build; "
+              "peak memory %.0f MB\n", lt.load_seconds, lt.phases.import, lt.phases.ground, lt.phases.spawn,
+              lt.phases.centerline, build_s, peak_rss_mb());
   return 0;
 }
 

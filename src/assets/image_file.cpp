@@ -1,64 +1,86 @@
 #include "assets/image_file.h"
 
-#include <OpenImageIO/imageio.h>
+#include <dlfcn.h>
+#include <stb_image.h>
 
 #include <algorithm>
+#include <filesystem>
+#include <mutex>
+#include <system_error>
 
+#include "assets/image_oiio.h"
 #include "core/error.h"
 
 namespace apex {
 namespace {
 
-std::unique_ptr<OIIO::ImageInput> open(const std::string& path, std::string& why) {
-  auto in = OIIO::ImageInput::open(path);
-  if (!in) {
-    why = OIIO::geterror();
-    if (why.empty()) why = "not an image any reader recognises";
-    return nullptr;
-  }
-  const OIIO::ImageSpec& s = in->spec();
-  if (s.width <= 0 || s.height <= 0 || s.nchannels <= 0) {
-    why = "the image has no pixels";
-    return nullptr;
-  }
-  if (s.width > kMaxImageSide || s.height > kMaxImageSide) {
-    why = std::to_string(s.width) + "x" + std::to_string(s.height) + " texels, more than the " +
-          std::to_string(kMaxImageSide) + " a side apex accepts";
-    return nullptr;
-  }
-  return in;
+// --- stb: PNG, JPEG, TGA, BMP, PSD, GIF, HDR, PIC, PNM, recognised by their content (not their extension) ---
+
+bool stb_header(const std::string& path, int& w, int& h, int& channels) {
+  return stbi_info(path.c_str(), &w, &h, &channels) != 0;
 }
 
-}  // namespace
-
-bool image_readable(const std::string& path, std::string* why) {
-  std::string w;
-  const bool ok = open(path, w) != nullptr;
-  if (why) *why = w;
-  return ok;
+const char* stb_format(const std::string& path) {
+  FILE* f = std::fopen(path.c_str(), "rb");
+  unsigned char m[4] = {0, 0, 0, 0};
+  const size_t n = f ? std::fread(m, 1, 4, f) : 0;
+  if (f) std::fclose(f);
+  if (n >= 4 && m[0] == 0x89 && m[1] == 'P' && m[2] == 'N' && m[3] == 'G') return "png";
+  if (n >= 2 && m[0] == 0xFF && m[1] == 0xD8) return "jpeg";
+  if (n >= 2 && m[0] == 'B' && m[1] == 'M') return "bmp";
+  if (n >= 3 && m[0] == 'G' && m[1] == 'I' && m[2] == 'F') return "gif";
+  return "stb";  // TGA has no magic number; PSD, HDR, PIC, PNM are rare for textures
 }
 
-Image read_image(const std::string& path) {
-  std::string why;
-  auto in = open(path, why);
-  if (!in) throw InputError(Error{path, 0, "", "cannot read image: " + why});
-  const OIIO::ImageSpec& s = in->spec();
-  const int nc = std::min(s.nchannels, 4);
-  const size_t w = static_cast<size_t>(s.width), h = static_cast<size_t>(s.height);
-  std::vector<uint8_t> px(w * h * nc);
-  if (!in->read_image(0, 0, 0, nc, OIIO::TypeDesc::UINT8, px.data())) {
-    const std::string e = in->geterror();
-    throw InputError(Error{path, 0, "", "cannot read image: " + (e.empty() ? std::string("read failed") : e)});
-  }
+// --- OpenImageIO, through its module (image_oiio.h), for everything else: SGI, TIFF, DDS, EXR, ... ---
+
+struct OiioModule {
+  ApexOiioRead read = nullptr;
+  ApexOiioFree free = nullptr;
+  std::string error;  ///< why it is not available
+};
+
+const OiioModule& oiio() {
+  static OiioModule m;
+  static std::once_flag once;
+  std::call_once(once, [] {
+    constexpr const char* kName = "libapex_image_oiio.so";
+    // Next to the binary first (a copied or installed tree uses its own), then the build's folder (the
+    // binary's run path).
+    std::error_code ec;
+    const std::filesystem::path exe = std::filesystem::read_symlink("/proc/self/exe", ec);
+    void* h = nullptr;
+    if (!ec) h = dlopen((exe.parent_path() / kName).c_str(), RTLD_NOW | RTLD_LOCAL);
+    if (!h) h = dlopen(kName, RTLD_NOW | RTLD_LOCAL);
+    if (!h) {
+      const char* e = dlerror();
+      m.error = std::string("the OpenImageIO reader ") + kName + " does not load (" + (e ? e : "not found") + ")";
+      return;
+    }
+    m.read = reinterpret_cast<ApexOiioRead>(dlsym(h, "apex_oiio_read"));
+    m.free = reinterpret_cast<ApexOiioFree>(dlsym(h, "apex_oiio_free"));
+    if (!m.read || !m.free) m.error = std::string(kName) + " lacks apex_oiio_read";
+  });
+  return m;
+}
+
+std::string too_large(int w, int h) {
+  return std::to_string(w) + "x" + std::to_string(h) + " texels, more than the " + std::to_string(kMaxImageSide) +
+         " a side apex accepts";
+}
+
+/// Rows top to bottom, `nc` channels -> RGBA bottom to top.
+Image to_rgba(const unsigned char* px, int width, int height, int nc, const std::string& format) {
   Image out;
-  out.width = s.width;
-  out.height = s.height;
-  out.format = in->format_name();
-  // Grey (1), grey + alpha (2), RGB (3), RGBA (4); alpha is the spec's alpha channel or the fourth.
+  out.width = width;
+  out.height = height;
+  out.format = format;
+  // Grey (1), grey + alpha (2), RGB (3), RGBA (4).
   out.has_alpha = nc == 2 || nc == 4;
+  const size_t w = static_cast<size_t>(width), h = static_cast<size_t>(height);
   out.rgba.resize(w * h * 4);
   for (size_t row = 0; row < h; ++row) {
-    const uint8_t* src = px.data() + (h - 1 - row) * w * nc;  // the file's rows run top to bottom
+    const unsigned char* src = px + (h - 1 - row) * w * nc;
     uint8_t* dst = out.rgba.data() + row * w * 4;
     for (size_t x = 0; x < w; ++x, src += nc, dst += 4) {
       dst[0] = src[0];
@@ -68,6 +90,48 @@ Image read_image(const std::string& path) {
       if (dst[3] < 128) out.cutout = true;
     }
   }
+  return out;
+}
+
+}  // namespace
+
+bool image_readable(const std::string& path, std::string* why) {
+  std::string w;
+  int width = 0, height = 0, nc = 0;
+  bool ok = false;
+  if (stb_header(path, width, height, nc)) {
+    ok = width > 0 && height > 0 && width <= kMaxImageSide && height <= kMaxImageSide;
+    if (!ok) w = too_large(width, height);
+  } else if (const OiioModule& m = oiio(); m.read) {
+    ApexOiioImage img;
+    ok = m.read(path.c_str(), 1, kMaxImageSide, &img) == 1;
+    if (!ok) w = img.error;
+  } else {
+    w = std::string("not a format stb reads, and ") + m.error;
+  }
+  if (why) *why = w;
+  return ok;
+}
+
+Image read_image(const std::string& path) {
+  const auto fail = [&](const std::string& why) { return InputError(Error{path, 0, "", "cannot read image: " + why}); };
+  int width = 0, height = 0, nc = 0;
+  if (stb_header(path, width, height, nc)) {
+    if (width <= 0 || height <= 0) throw fail("the image has no pixels");
+    if (width > kMaxImageSide || height > kMaxImageSide) throw fail(too_large(width, height));
+    nc = std::clamp(nc, 1, 4);
+    unsigned char* px = stbi_load(path.c_str(), &width, &height, &nc, nc);
+    if (!px) throw fail(stbi_failure_reason() ? stbi_failure_reason() : "read failed");
+    Image out = to_rgba(px, width, height, nc, stb_format(path));
+    stbi_image_free(px);
+    return out;
+  }
+  const OiioModule& m = oiio();
+  if (!m.read) throw fail(std::string("not a format stb reads, and ") + m.error);
+  ApexOiioImage img;
+  if (m.read(path.c_str(), 0, kMaxImageSide, &img) != 1) throw fail(img.error);
+  Image out = to_rgba(img.pixels, img.width, img.height, img.channels, img.format);
+  m.free(&img);
   return out;
 }
 

@@ -1,5 +1,7 @@
-// Image files of every format OpenImageIO reads (PNG, JPEG, TGA, BMP, TIFF, DDS, SGI .rgb/.rgba/.bw of TORCS and
-// Speed Dreams tracks, ...) as 8-bit RGBA, for textures. No GL here: the renderer uploads what this returns.
+// Image files as 8-bit RGBA, for textures: what stb reads (PNG, JPEG, TGA, BMP, ...; by content, whatever the
+// extension), and every other format OpenImageIO reads (SGI .rgb/.rgba/.bw of TORCS and Speed Dreams tracks, TIFF,
+// DDS, EXR, ...) through its module, loaded on first use (image_oiio.h). No GL here: the renderer uploads what this
+// returns.
 #pragma once
 #include <cstdint>
 #include <string>
@@ -12,7 +14,8 @@ struct Image {
   std::vector<uint8_t> rgba;  ///< width * height * 4 bytes, rows bottom to top (OpenGL's v = 0 first)
   bool has_alpha = false;     ///< the file has an alpha channel
   bool cutout = false;        ///< some texels have alpha below one half: drawn alpha-tested (trees, fences)
-  std::string format;         ///< the reader's name for the format: "sgi", "png", "jpeg", ...
+  std::string format;         ///< the format: "png", "jpeg", "bmp", "gif", "stb" (TGA and the rest stb reads), or
+                              ///< OpenImageIO's name ("sgi", "tiff", "dds", ...)
 };
 
 /// Largest side [texels] accepted; larger images are an error, not an allocation the file chooses.

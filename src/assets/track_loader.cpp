@@ -112,6 +112,14 @@ LoadedTrack load_track(const std::string& mesh_path, const TrackLoadOptions& opt
   imp.render_data = options.render_data;
   imp.texture_dirs = sidecar.texture_paths;
   out.mesh = import_mesh(mesh_path, imp);
+  const auto since = [](std::chrono::steady_clock::time_point& t) {
+    const auto now = std::chrono::steady_clock::now();
+    const double s = std::chrono::duration<double>(now - t).count();
+    t = now;
+    return s;
+  };
+  auto mark = t0;
+  out.phases.import = since(mark);
   track.up_axis = out.mesh.up_axis;
   track.scale = out.mesh.scale;
 
@@ -142,6 +150,7 @@ LoadedTrack load_track(const std::string& mesh_path, const TrackLoadOptions& opt
     for (const Vec3& p : sidecar.centerline) track.ground.path.push_back(p.head<2>());
   }
   const GroundIndex index(track.ground);
+  out.phases.ground = since(mark);
   if (has_sidecar && sidecar.has_spawn) {
     track.spawn_from_sidecar = true;
     track.ground.spawn_position = sidecar.spawn_position;
@@ -161,6 +170,7 @@ LoadedTrack load_track(const std::string& mesh_path, const TrackLoadOptions& opt
     track.ground.spawn_position = pose.position;
     track.ground.spawn_heading = pose.heading;
   }
+  out.phases.spawn = since(mark);
   if (track.centerline.empty()) {  // no sidecar centreline: follow the road from the spawn
     if (auto c = extract_centerline(index, track.ground.spawn_position, track.ground.spawn_heading);
         c && c->points.size() >= 3) {
@@ -183,6 +193,7 @@ LoadedTrack load_track(const std::string& mesh_path, const TrackLoadOptions& opt
       }
     }
   }
+  out.phases.centerline = since(mark);
   out.load_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return out;
 }

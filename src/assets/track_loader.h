@@ -19,7 +19,11 @@ struct TrackLoadOptions {
 struct LoadedTrack {
   Track track;
   MeshData mesh;              ///< the imported mesh (what the renderer draws); arrays empty without render_data
-  double load_seconds = 0.0;  ///< [s] import + clean-up + spawn (not the physics engine's build)
+  double load_seconds = 0.0;  ///< [s] import + clean-up + spawn + centreline (not the physics engine's build)
+  /// [s] the parts of load_seconds
+  struct Phases {
+    double import = 0.0, ground = 0.0, spawn = 0.0, centerline = 0.0;
+  } phases;
 };
 
 /// Throws InputError for every problem with the files, naming the file (and line and key for TOML).
