@@ -20,6 +20,7 @@ add_library(apex_sim STATIC
   track/centerline.cpp
   physics/ode_library.cpp
   physics/ode_world.cpp
+  physics/ode_ground.cpp
   physics/quarter_car_rig.cpp
   physics/bare_ode_car.cpp
   physics/ode_car_build.cpp
@@ -42,7 +43,8 @@ add_library(apex_sim STATIC
   sim/stability.cpp
 )
 target_include_directories(apex_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(apex_sim PUBLIC Eigen3::Eigen PRIVATE PkgConfig::ODE)
+find_package(Threads REQUIRED)
+target_link_libraries(apex_sim PUBLIC Eigen3::Eigen Threads::Threads PRIVATE PkgConfig::ODE)
 
 # Parameter files, input scripts and telemetry: adds toml++.
 add_library(apex_io STATIC
@@ -107,7 +109,6 @@ add_executable(apex
   app/telemetry_file.cpp
   app/cmd_plot.cpp
 )
-find_package(Threads REQUIRED)
 target_link_libraries(apex PRIVATE apex_assets apex_io CLI11::CLI11 Threads::Threads)
 
 

@@ -9,8 +9,10 @@ apex="$1"
 dir=$(mktemp -d)
 trap 'rm -rf "$dir"' EXIT
 
-# interrupted SIGNAL CODE OUT [ARGS]: an endless run writing OUT, sent SIGNAL after two seconds; fails unless it
-# exits with CODE and reports the rows it kept (SIGKILL: CODE 137 and no report).
+# interrupted SIGNAL CODE OUT [ARGS]: an endless run writing OUT, sent SIGNAL once OUT holds 100 kB (some hundred
+# rows; waited for rather than a fixed time, so a loaded machine does not interrupt it before it has written
+# anything), at most 30 s; fails unless it exits with CODE and reports the rows it kept (SIGKILL: CODE 137 and no
+# report).
 interrupted() {
   sig="$1"
   code="$2"
@@ -18,7 +20,10 @@ interrupted() {
   shift 3
   "$apex" run --duration 100000 --out "$out" "$@" >"$dir/stdout.txt" 2>"$dir/stderr.txt" &
   pid=$!
-  sleep 2
+  for _ in $(seq 150); do
+    [ "$(stat -c %s "$out" 2>/dev/null || echo 0)" -ge 100000 ] && break
+    sleep 0.2
+  done
   kill -"$sig" "$pid"
   wait "$pid"
   rc=$?

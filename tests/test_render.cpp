@@ -439,6 +439,61 @@ TEST_F(Render, Ac3dTrackDrawsItsSgiTexturesNotWhite) {
   EXPECT_LT(std::max({R, G, B}), 230.0) << "drawn white";
 }
 
+// A big track: 720,000 triangles in 300 nodes with a material each (a 1.2 km square of 600 x 600 quads, 20 x 15
+// patches). The renderer draws it as a few draws per material within square chunks (render/gpu_mesh.h) and skips
+// the chunks out of view: seen whole from above, every triangle is drawn in at most 4 draws per material; looking
+// out from one corner, away from it, under a tenth. (Shadows, reflections and the mirror off: one pass.)
+TEST_F(Render, BigTrackIsDrawnInChunksCulledToTheView) {
+  MeshData m;
+  constexpr int kQuads = 600, kNodesX = 20, kNodesY = 15;
+  constexpr float kSize = 1200.0f, kCell = kSize / kQuads;
+  for (int j = 0; j <= kQuads; ++j)
+    for (int i = 0; i <= kQuads; ++i) m.positions.insert(m.positions.end(), {i * kCell - 600.0f, j * kCell - 600.0f, 0.0f});
+  for (int ny = 0; ny < kNodesY; ++ny)
+    for (int nx = 0; nx < kNodesX; ++nx) {
+      MeshPart part;
+      part.node_name = "patch" + std::to_string(ny * kNodesX + nx);
+      part.material = static_cast<int>(m.materials.size());
+      part.first_index = static_cast<uint32_t>(m.indices.size());
+      for (int j = ny * kQuads / kNodesY; j < (ny + 1) * kQuads / kNodesY; ++j)
+        for (int i = nx * kQuads / kNodesX; i < (nx + 1) * kQuads / kNodesX; ++i) {
+          const uint32_t a = j * (kQuads + 1) + i, b = a + 1, c = a + kQuads + 1, d = c + 1;
+          m.indices.insert(m.indices.end(), {a, b, d, a, d, c});
+        }
+      part.index_count = static_cast<uint32_t>(m.indices.size()) - part.first_index;
+      m.parts.push_back(part);
+      MeshMaterial mat;
+      mat.name = part.node_name;
+      mat.base_color = {0.2f + 0.002f * part.material, 0.4f, 0.3f, 1.0f};
+      m.materials.push_back(mat);
+    }
+  const size_t total = m.indices.size() / 3;
+  ASSERT_EQ(total, 720000u);
+  const MeshData body = import_mesh(test::source_path("models/apex_car/apex_car.gltf"));
+  const MeshData wheel = import_mesh(test::source_path("models/apex_car/wheel.gltf"));
+  RenderSettings rs;
+  rs.anisotropy = 1;
+  rs.shadows = rs.reflections = rs.mirror = rs.bloom = rs.motion_blur = false;
+  Renderer r(rs, test::source_path("shaders"), m, body, wheel, car_model_placement(*car_));
+  FrameView v;
+  v.car = car_pose(Eigen::Vector3f(0, 0, -100));
+  v.time_of_day = 12.0f;
+  v.camera.eye = Eigen::Vector3f(0, 0, 1500);  // straight down over the middle: all of it in view
+  v.camera.target = Eigen::Vector3f(0, 0.01f, 0);
+  r.render(v, kW, kH);
+  window_->swap();
+  std::printf("whole: %d draws, %zu triangles\n", r.stats().track_draws, r.stats().track_triangles);
+  EXPECT_EQ(r.stats().track_triangles, total);
+  EXPECT_LE(r.stats().track_draws, 4 * 300);  // a patch is split over at most four chunks (at a chunk corner)
+  EXPECT_GE(r.stats().track_draws, 300);
+  v.camera.eye = Eigen::Vector3f(-590, -590, 2);  // at one corner, looking out, away from the track
+  v.camera.target = Eigen::Vector3f(-600, -600, 1.8f);
+  r.render(v, kW, kH);
+  window_->swap();
+  std::printf("corner: %d draws, %zu triangles\n", r.stats().track_draws, r.stats().track_triangles);
+  EXPECT_LT(r.stats().track_triangles, total / 10);
+}
+
 TEST(Camera, ChaseFollowsAtItsDistanceAndKeepsClearOfASpinningCar) {
   CameraRig rig;
   CameraSubject s{{0, 0, 0.5f}, Eigen::Quaternionf::Identity(), {30, 0, 0}};

@@ -259,5 +259,50 @@ TEST(TrackLoad, UnmatchedNamesFallBackToTheDefaultAndAreListedOnce) {
   for (uint16_t s : t.track.ground.triangle_surface) EXPECT_EQ(t.track.ground.surfaces[s].name, "asphalt");
 }
 
+// A big ground is stored in spatial tiles (tile_ground) and collided a tile at a time, the tiles away from the spawn
+// built on a worker thread while the car drives (physics/ode_ground.h). Contract: the tiles are a partition of
+// the triangles with bounds that hold them; a car driven across tile borders runs bit-identically whether the far
+// tiles were built in the background or all before the first step (no dependence on the worker's timing), and
+// within a millimetre of the same car on the untiled ground (one trimesh).
+TEST(GroundTiles, PartitionTheTrianglesAndCollideTheSameAsOneMesh) {
+  GroundMesh g = make_flat_grid(600.0, 300, 0.0);  // 180,000 triangles
+  g.spawn_position = Vec3(-200.0, 0.0, 0.0);
+  GroundMesh untiled = g;
+  tile_ground(g);
+  ASSERT_GE(g.tiles.size(), 9u);
+  std::vector<int> seen(g.triangle_count(), 0);
+  for (const GroundTile& t : g.tiles)
+    for (uint32_t k = t.first; k < t.first + t.count; ++k) {
+      ++seen[k];
+      for (int c = 0; c < 3; ++c)
+        for (int a = 0; a < 3; ++a) {
+          const double v = g.vertices[3 * g.indices[3 * k + c] + a];
+          EXPECT_GE(v, t.min[a] - 1e-9);
+          EXPECT_LE(v, t.max[a] + 1e-9);
+        }
+    }
+  EXPECT_TRUE(std::all_of(seen.begin(), seen.end(), [](int n) { return n == 1; }));
+  const auto drive = [](const GroundMesh& ground, bool background) {
+    SimSettings s = test::at_rate(250);
+    s.ground_in_background = background;
+    Simulation sim(test::c5(), ground, s);
+    DriverInputs in;
+    in.gear = 1;
+    for (int i = 0; i < 250 * 14; ++i) {  // full throttle with a little steer: ~250 m, over tile borders
+      in.throttle = 1.0;
+      in.steer_angle = 0.02;
+      sim.step(in);
+      in.gear = kGearKeep;
+    }
+    return std::make_pair(sim.state_hash(), sim.snapshot().chassis.position);
+  };
+  const auto [hash_bg, pos_bg] = drive(g, true);
+  const auto [hash_fg, pos_fg] = drive(g, false);
+  const auto [hash_one, pos_one] = drive(untiled, true);
+  EXPECT_GT((pos_bg - g.spawn_position).head<2>().norm(), 150.0);  // it crossed at least one tile border
+  EXPECT_EQ(hash_bg, hash_fg);
+  EXPECT_LT((pos_bg - pos_one).norm(), 1e-3);
+}
+
 }  // namespace
 }  // namespace apex

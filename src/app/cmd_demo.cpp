@@ -40,8 +40,8 @@ int run(const DemoOptions& d) {
               sk.peak_lateral_accel / units::kStandardGravity, sk.max_path_error);
   TrackOptions to = d.track;
   if (to.file.empty()) to.file = default_track_path();
-  const LoadedTrack t = to.load();
-  Simulation sim(car, t.track.ground, s);
+  LoadedTrack t = to.load();
+  Simulation sim(car, std::make_shared<const GroundMesh>(std::move(t.track.ground)), s, std::move(t.index));
   const LapResult lap = run_lap(sim);
   if (!lap.completed) {
     std::printf("lap of %s failed: %s\n", t.track.name.c_str(), lap.message.c_str());

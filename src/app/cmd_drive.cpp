@@ -124,7 +124,7 @@ int drive(const DriveOptions& o) {
   const CarParams car = load_car(o.sim.car.empty() ? default_car_path() : o.sim.car);
   TrackOptions topt = o.track;
   if (topt.file.empty()) topt.file = default_track_path();
-  const LoadedTrack track = topt.load(true);
+  LoadedTrack track = topt.load(true);
   const std::string model_dir = data_path("models/apex_car");
   const MeshData body = import_mesh(model_dir + "/apex_car.gltf");
   const MeshData wheel = import_mesh(model_dir + "/wheel.gltf");
@@ -138,7 +138,10 @@ int drive(const DriveOptions& o) {
   if (!o.mirror) rs.mirror = false;
   if (!o.screenshot_dir.empty()) std::filesystem::create_directories(o.screenshot_dir);
 
-  Simulation sim(car, track.track.ground, o.sim.settings());
+  // The ground's arrays once, shared by the simulation and its physics (its name stays for the title).
+  const std::string track_name = track.track.ground.name;
+  Simulation sim(car, std::make_shared<const GroundMesh>(std::move(track.track.ground)), o.sim.settings(),
+                 std::move(track.index));
   if (o.speed_kmh != 0) sim.set_initial_speed(units::kmh_to_m_per_s(o.speed_kmh), 3);
   // Lap timing at the track's start/finish gate (the sidecar's or across the extracted centreline): on the HUD and
   // one `lap N: TIME s` line per lap on stdout.
@@ -152,7 +155,7 @@ int drive(const DriveOptions& o) {
 
   WindowOptions wo;
   wo.width = o.width, wo.height = o.height, wo.offscreen = o.offscreen, wo.vsync = rs.vsync;
-  wo.fullscreen = o.fullscreen, wo.title = "apex: " + car.name + " at " + track.track.ground.name;
+  wo.fullscreen = o.fullscreen, wo.title = "apex: " + car.name + " at " + track_name;
   Window window(wo);
   const std::string gl_renderer = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
   if (software_renderer(gl_renderer) && !o.slow && o.settings.empty()) {

@@ -125,14 +125,15 @@ LapSettings lap_settings(const std::string& target, const CarParams& car) {
 
 /// The ground to drive and, from a track, its gates.
 struct RunGround {
-  GroundMesh ground;
+  std::shared_ptr<const GroundMesh> ground;  ///< one copy, shared with the simulation
+  std::unique_ptr<GroundIndex> index;        ///< the loader's height index of it, for the simulation
   std::string where;
-  Track track;  ///< empty for a built-in ground
+  Track track;  ///< gates and centreline (its ground moved into `ground`); empty for a built-in ground
 };
 
 RunGround run_ground(const RunOptions& o) {
   RunGround r;
-  GroundMesh& ground = r.ground;
+  GroundMesh ground;
   if (o.track.file.empty()) {
     // A built-in ground: --spawn applies to it; the mesh options need a mesh.
     if (!o.track.area.empty()) throw InputError(Error{"", 0, "--area", "needs --track (a track's sidecar names its areas)"});
@@ -143,17 +144,20 @@ RunGround run_ground(const RunOptions& o) {
     o.track.apply_spawn(ground, {});
     r.where = o.ground;
   } else {
-    r.track = o.track.load().track;
-    ground = r.track.ground;
+    LoadedTrack lt = o.track.load();
+    r.track = std::move(lt.track);
+    r.index = std::move(lt.index);
+    ground = std::move(r.track.ground);
     r.where = ground.name;
   }
+  r.ground = std::make_shared<const GroundMesh>(std::move(ground));
   return r;
 }
 
 /// `apex run --driver lap`: the driver model laps the track's centreline, timed at its start/finish gate (or, where
 /// it has none, a gate across the centreline at the point nearest the spawn), one line per lap.
-int run_laps(const RunOptions& o, const CarParams& car, const RunGround& rg) {
-  const GroundMesh& g = rg.ground;
+int run_laps(const RunOptions& o, const CarParams& car, RunGround& rg) {
+  const GroundMesh& g = *rg.ground;
   if (g.path.size() < 3 || !g.path_closed)
     throw InputError(Error{"", 0, "--driver", "lap needs a closed centreline, and " + rg.where + " has none" +
                                                   (o.track.file.empty() ? " (try --ground skidpad or --track)" : "")});
@@ -172,7 +176,7 @@ int run_laps(const RunOptions& o, const CarParams& car, const RunGround& rg) {
     gate_from = "across the centreline at the spawn";
   }
   const LapSettings set = lap_settings(o.target_speed, car);
-  Simulation sim(car, g, o.sim.settings());
+  Simulation sim(car, rg.ground, o.sim.settings(), std::move(rg.index));
   std::unique_ptr<TelemetryWriter> csv;
   if (!o.out.empty()) csv = open_telemetry(o.out, o.telemetry);
   std::printf("car %s on %s, %.0f Hz x %d substeps, %s: %d lap%s, start/finish gate %s, target speed %s "
@@ -225,9 +229,8 @@ int run_laps(const RunOptions& o, const CarParams& car, const RunGround& rg) {
 int run(const RunOptions& o) {
   if (!o.scenario.empty()) return run_scenario_file(o);
   const CarParams car = load_car(o.sim.car);
-  const RunGround rg = run_ground(o);
+  RunGround rg = run_ground(o);
   if (!o.driver.empty()) return run_laps(o, car, rg);
-  const GroundMesh& ground = rg.ground;
   const std::string& where = rg.where;
   InputSchedule schedule;
   DriverInputs constant;
@@ -247,7 +250,7 @@ int run(const RunOptions& o) {
     throw InputError(Error{"", 0, "--gear", "gear " + o.gear + ", but " + o.sim.car + " has " +
                                                 std::to_string(forward_gears) + " forward gears"});
   schedule.check_gears(forward_gears);
-  Simulation sim(car, ground, o.sim.settings());
+  Simulation sim(car, rg.ground, o.sim.settings(), std::move(rg.index));
   if (o.speed_kmh != 0.0) sim.set_initial_speed(units::kmh_to_m_per_s(o.speed_kmh), start_gear);
   std::unique_ptr<TelemetryWriter> csv;
   if (!o.out.empty()) csv = open_telemetry(o.out, o.telemetry);

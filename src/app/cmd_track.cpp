@@ -4,18 +4,24 @@
 // the sidecar on request.
 #include <CLI/CLI.hpp>
 #include <sys/resource.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <fstream>
 #include <memory>
+#include <sstream>
 
 #include "app/commands.h"
+#include "app/paths.h"
 #include "app/track_options.h"
+#include "io/car_loader.h"
 #include "core/units.h"
 #include "io/track_sidecar.h"
 #include "physics/world.h"
+#include "sim/simulation.h"
 #include "track/centerline.h"
 #include "track/ground_query.h"
 
@@ -32,6 +38,24 @@ const char* kind_name(SurfaceKind k) {
   return k == SurfaceKind::kRoad ? "road" : k == SurfaceKind::kRunoff ? "run-off" : "barrier";
 }
 
+// Seconds since this process started (the kernel's start time against its uptime, to 10 ms): what a user waits
+// from typing the command, shared libraries' loading included.
+double seconds_since_process_start() {
+  std::ifstream stat("/proc/self/stat"), up("/proc/uptime");
+  std::string line;
+  std::getline(stat, line);
+  const size_t close = line.rfind(')');  // the command name may hold spaces; fields after it are numbers
+  if (close == std::string::npos) return 0.0;
+  std::istringstream fields(line.substr(close + 2));
+  std::string f;
+  unsigned long long start_ticks = 0;
+  for (int i = 3; i <= 22 && fields >> f; ++i)
+    if (i == 22) start_ticks = std::stoull(f);
+  double uptime = 0.0;
+  up >> uptime;
+  return uptime - static_cast<double>(start_ticks) / static_cast<double>(sysconf(_SC_CLK_TCK));
+}
+
 double polyline_length(const std::vector<Vec3>& p, bool closed) {
   double l = 0.0;
   for (size_t i = 1; i < p.size(); ++i) l += (p[i] - p[i - 1]).norm();
@@ -41,17 +65,27 @@ double polyline_length(const std::vector<Vec3>& p, bool closed) {
 
 struct InfoOptions {
   TrackOptions track;
-  bool surfaces = false;  ///< --surfaces: every name and the surface it gave
+  bool surfaces = false;        ///< --surfaces: every name and the surface it gave
+  bool collision_only = false;  ///< --collision-only: load as apex run does (no render data), time the first step
 };
 
 int info(const InfoOptions& io) {
   const TrackOptions& o = io.track;
-  const LoadedTrack lt = o.load(true);  // with render data: the textures are checked as apex drive would
-  const Track& t = lt.track;
-  const GroundMesh& g = t.ground;
+  // With render data (the textures are checked as apex drive would), or as apex run loads.
+  LoadedTrack lt = o.load(!io.collision_only);
   const auto t0 = std::chrono::steady_clock::now();
-  PhysicsWorld world(g, SolverSettings{});
+  // The car on it, one step: the ground's pieces near the spawn are collision-ready, the rest are built on a
+  // worker thread meanwhile (physics/ode_ground.h); then wait for them all.
+  const auto ground = std::make_shared<const GroundMesh>(std::move(lt.track.ground));
+  Simulation sim(load_car(default_car_path()), ground, SimSettings{}, std::move(lt.index));
+  sim.step(DriverInputs{});
+  const double first_step_s = seconds_since_process_start();
+  const double first_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const auto near = sim.physics().ground_pieces();
+  sim.physics().finish_ground();
   const double build_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const Track& t = lt.track;
+  const GroundMesh& g = *ground;
 
   std::printf("track %s (%s)\n", t.name.c_str(), t.source.c_str());
   std::printf("  up axis %s, scale %g m/unit\n", t.up_axis.c_str(), t.scale);
@@ -83,11 +117,13 @@ int info(const InfoOptions& io) {
                   u.source.c_str(), u.triangles);
     }
   }
-  size_t textured = 0;
-  for (const MeshMaterial& m : lt.mesh.materials) textured += !m.base_color_texture.empty();
-  std::printf("  materials: %zu, %zu with a base-colour texture found and readable, %zu texture%s missing\n",
-              lt.mesh.materials.size(), textured, lt.mesh.missing_textures.size(),
-              lt.mesh.missing_textures.size() == 1 ? "" : "s");
+  if (!io.collision_only) {
+    size_t textured = 0;
+    for (const MeshMaterial& m : lt.mesh.materials) textured += !m.base_color_texture.empty();
+    std::printf("  materials: %zu, %zu with a base-colour texture found and readable, %zu texture%s missing\n",
+                lt.mesh.materials.size(), textured, lt.mesh.missing_textures.size(),
+                lt.mesh.missing_textures.size() == 1 ? "" : "s");
+  }
   const GroundIndex index(g);
   const Vec3& sp = g.spawn_position;
   std::printf("  spawn (%s): (%.2f, %.2f, %.2f) m heading %.1f deg, %.0f m of road ahead\n",
@@ -114,9 +150,12 @@ int info(const InfoOptions& io) {
     std::printf("  area %-10s at (%.1f, %.1f, %.1f) m heading %.0f deg\n", a.name.c_str(), a.position.x(),
                 a.position.y(), a.position.z(), units::rad_to_deg(a.heading));
   }
-  std::printf("  load %.2f s (import %.2f, clean-up %.2f, spawn %.2f, centreline %.2f) + %.2f s collision build; "
-              "peak memory %.0f MB\n", lt.load_seconds, lt.phases.import, lt.phases.ground, lt.phases.spawn,
-              lt.phases.centerline, build_s, peak_rss_mb());
+  std::printf("  load %.2f s (import %.2f, clean-up %.2f, spawn %.2f, centreline %.2f)%s\n", lt.load_seconds,
+              lt.phases.import, lt.phases.ground, lt.phases.spawn, lt.phases.centerline,
+              io.collision_only ? "" : " with render data");
+  std::printf("  first step %.2f s from the command's start (car and %zu of %zu ground pieces collision-ready in "
+              "%.2f s); whole ground collision-ready %.2f s after the load; peak memory %.0f MB\n",
+              first_step_s, near.first, near.second, first_s, build_s, peak_rss_mb());
   return 0;
 }
 
@@ -187,6 +226,8 @@ Command add_track_command(CLI::App& app) {
   CLI::App* cmd = track->add_subcommand("info", "what the loader makes of a track mesh");
   o->track.add_to(*cmd, true);
   cmd->add_flag("--surfaces", o->surfaces, "list every material, texture, node or mesh name and the surface it gave");
+  cmd->add_flag("--collision-only", o->collision_only,
+                "load as apex run does (no textures, normals or uvs for the renderer): the time to the first step");
   CLI::App* cl = track->add_subcommand("centreline", "the centreline found on a mesh from its spawn: length, width, "
                                                     "banking, curvature; --write puts it into the sidecar");
   cl->alias("centerline");

@@ -149,7 +149,8 @@ LoadedTrack load_track(const std::string& mesh_path, const TrackLoadOptions& opt
     track.ground.path_closed = sidecar.centerline_closed;
     for (const Vec3& p : sidecar.centerline) track.ground.path.push_back(p.head<2>());
   }
-  const GroundIndex index(track.ground);
+  out.index = std::make_unique<GroundIndex>(track.ground);
+  const GroundIndex& index = *out.index;
   out.phases.ground = since(mark);
   if (has_sidecar && sidecar.has_spawn) {
     track.spawn_from_sidecar = true;

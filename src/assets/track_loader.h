@@ -4,6 +4,9 @@
 #include <string>
 
 #include "assets/mesh_data.h"
+#include <memory>
+
+#include "track/ground_query.h"
 #include "track/track.h"
 
 namespace apex {
@@ -18,6 +21,9 @@ struct TrackLoadOptions {
 
 struct LoadedTrack {
   Track track;
+  /// The height index of track.ground built for the spawn and centreline, kept for the simulation (a big track's
+  /// index takes a while): when the ground is moved, rebind it (GroundIndex::rebind).
+  std::unique_ptr<GroundIndex> index;
   MeshData mesh;              ///< the imported mesh (what the renderer draws); arrays empty without render_data
   double load_seconds = 0.0;  ///< [s] import + clean-up + spawn + centreline (not the physics engine's build)
   /// [s] the parts of load_seconds

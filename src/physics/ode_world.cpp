@@ -7,6 +7,7 @@
 #include "core/assert.h"
 #include "core/units.h"
 #include "physics/ode_car_build.h"
+#include "physics/ode_ground.h"
 #include "physics/ode_library.h"
 #include "physics/world.h"
 
@@ -15,8 +16,10 @@ namespace {
 
 constexpr int kMaxWheelContacts = 8;
 constexpr int kMaxChassisContacts = 16;
-constexpr intptr_t kGroundTag = -1;
 constexpr intptr_t kChassisTag = kNumWheels;
+// [m] ground tiles within this of the spawn are built before the first step; the rest while the car drives (a
+// car reaching one early builds it then)
+constexpr double kNearGround = 50.0;
 
 using physics::v3;
 
@@ -26,11 +29,9 @@ struct PhysicsWorld::Impl {
   dWorldID world = nullptr;
   dSpaceID space = nullptr;
   dJointGroupID contacts = nullptr;
-  dTriMeshDataID tri_data = nullptr;
-  dGeomID ground = nullptr;
-  std::vector<double> verts;           // ODE keeps pointers into these: they live as long as the geom
-  std::vector<dTriIndex> tris;
-  std::vector<uint16_t> tri_surface;
+  const GroundMesh* ground_mesh = nullptr;
+  std::unique_ptr<physics::OdeGround> ground;  // over the GroundMesh's arrays
+  std::vector<dContactGeom> hits;              // collide()'s contacts, reused every step
   SolverSettings solver;
 
   dBodyID chassis = nullptr;
@@ -44,10 +45,10 @@ struct PhysicsWorld::Impl {
   PhysicsTiming timing;
 
   ~Impl() {
+    ground.reset();                     // stops its worker
     if (contacts) dJointGroupDestroy(contacts);
     if (world) dWorldDestroy(world);    // destroys bodies and joints
     if (space) dSpaceDestroy(space);    // destroys the geoms in it (cleanup mode on)
-    if (tri_data) dGeomTriMeshDataDestroy(tri_data);
   }
 
   int wheel_of(dGeomID g) const {
@@ -56,7 +57,8 @@ struct PhysicsWorld::Impl {
   }
 };
 
-PhysicsWorld::PhysicsWorld(const GroundMesh& ground, const SolverSettings& solver) : impl_(new Impl) {
+PhysicsWorld::PhysicsWorld(const GroundMesh& ground, const SolverSettings& solver, bool background_ground)
+    : impl_(new Impl) {
   physics::ensure_ode_initialised();
   dRandSetSeed(1);  // QuickStep reorders constraints with ODE's global generator: same seed, same run
   Impl& m = *impl_;
@@ -69,9 +71,14 @@ PhysicsWorld::PhysicsWorld(const GroundMesh& ground, const SolverSettings& solve
   set_solver(solver);
 
   if (ground.triangle_count() == 0) throw std::invalid_argument("ground has no triangles");
-  m.tri_surface = ground.triangle_surface;
-  m.ground = physics::make_trimesh(m.space, m.tri_data, m.verts, m.tris, ground);
-  dGeomSetData(m.ground, reinterpret_cast<void*>(kGroundTag));
+  m.ground_mesh = &ground;
+  m.ground = std::make_unique<physics::OdeGround>(ground, ground.spawn_position, kNearGround, background_ground);
+}
+
+void PhysicsWorld::finish_ground() { impl_->ground->finish(); }
+
+std::pair<size_t, size_t> PhysicsWorld::ground_pieces() const {
+  return {impl_->ground->built(), impl_->ground->tiles()};
 }
 
 PhysicsWorld::~PhysicsWorld() = default;
@@ -151,9 +158,10 @@ void PhysicsWorld::collide(const std::array<TireContact, kNumWheels>& tires, dou
   // Wheels: normal-only contacts (mu = 0: ODE adds no friction rows); the tire model supplies the tangential
   // forces. The contact softness is the tire's radial spring, split over the contact points in parallel.
   for (int i = 0; i < kNumWheels; ++i) {
-    dContactGeom cg[kMaxWheelContacts];
-    dGeomID g = dBodyGetFirstGeom(m.wheel[i]);
-    const int n = dCollide(g, m.ground, kMaxWheelContacts, cg, sizeof(dContactGeom));
+    m.hits.clear();
+    m.ground->collide(dBodyGetFirstGeom(m.wheel[i]), kMaxWheelContacts, m.hits);
+    const dContactGeom* cg = m.hits.data();
+    const int n = static_cast<int>(m.hits.size());
     ContactPatch& p = m.patch[i];
     const double fz_prev = p.normal_force;
     p = ContactPatch{};
@@ -173,8 +181,9 @@ void PhysicsWorld::collide(const std::array<TireContact, kNumWheels>& tires, dou
     p.depth = c0.depth;
     p.point = v3(c0.pos);
     p.normal = v3(c0.normal);
+    const std::vector<uint16_t>& tri_surface = m.ground_mesh->triangle_surface;
     const int tri = c0.side2;
-    p.surface = (tri >= 0 && tri < static_cast<int>(m.tri_surface.size())) ? m.tri_surface[tri] : 0;
+    p.surface = (tri >= 0 && tri < static_cast<int>(tri_surface.size())) ? tri_surface[tri] : 0;
     const double k = tires[i].stiffness, c = tires[i].damping;
     dContact ct;
     std::memset(&ct, 0, sizeof ct);
@@ -188,10 +197,9 @@ void PhysicsWorld::collide(const std::array<TireContact, kNumWheels>& tires, dou
     dJointSetFeedback(cj, &m.contact_fb[i][0]);
   }
   // Chassis (body touching the ground when bottoming or rolled): ordinary ODE Coulomb friction.
-  dContactGeom cg[kMaxChassisContacts];
-  dGeomID box = dBodyGetFirstGeom(m.chassis);
-  const int n = dCollide(box, m.ground, kMaxChassisContacts, cg, sizeof(dContactGeom));
-  for (int j = 0; j < n; ++j) physics::add_friction_contact(m.world, m.contacts, cg[j], m.chassis, 0.8, 0.2, 1e-6);
+  m.hits.clear();
+  m.ground->collide(dBodyGetFirstGeom(m.chassis), kMaxChassisContacts, m.hits);
+  for (const dContactGeom& c : m.hits) physics::add_friction_contact(m.world, m.contacts, c, m.chassis, 0.8, 0.2, 1e-6);
 }
 
 void PhysicsWorld::step(double dt) {

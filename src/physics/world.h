@@ -3,6 +3,7 @@
 #pragma once
 #include <array>
 #include <memory>
+#include <utility>
 #include <vector>
 
 #include "core/frame.h"
@@ -76,7 +77,10 @@ struct PhysicsTiming {
 
 class PhysicsWorld {
  public:
-  PhysicsWorld(const GroundMesh& ground, const SolverSettings& solver);
+  /// Collides with `ground`'s own arrays: the mesh must outlive the world. The ground's tiles near its spawn are
+  /// collision-ready on return; with `background_ground` the rest are built on a worker thread while the car
+  /// drives (a wheel reaching one first builds it then), else here.
+  PhysicsWorld(const GroundMesh& ground, const SolverSettings& solver, bool background_ground = true);
   ~PhysicsWorld();
   PhysicsWorld(const PhysicsWorld&) = delete;
   PhysicsWorld& operator=(const PhysicsWorld&) = delete;
@@ -120,6 +124,10 @@ class PhysicsWorld {
   double mechanical_energy() const;
   const PhysicsTiming& timing() const;
   void reset_timing();
+  /// Makes the whole ground collision-ready (waits for the worker).
+  void finish_ground();
+  /// Ground pieces collision-ready and in all.
+  std::pair<size_t, size_t> ground_pieces() const;
 
  private:
   struct Impl;

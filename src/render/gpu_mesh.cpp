@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cmath>
 
 namespace apex {
 
@@ -13,6 +14,23 @@ MaterialKind material_kind(const std::string& name) {
   if (n.find("taillight") != std::string::npos) return MaterialKind::kTailLamp;
   if (n.find("headlight") != std::string::npos) return MaterialKind::kLamp;
   return MaterialKind::kOpaque;
+}
+
+bool box_in_view(const Eigen::Matrix4f& vp, const Eigen::Vector3f& lo, const Eigen::Vector3f& hi) {
+  // Clip space before the divide: a point is inside when -w <= x, y, z <= w. The box is out when all eight
+  // corners are beyond the same one of the six planes.
+  int out[6] = {0, 0, 0, 0, 0, 0};
+  for (int c = 0; c < 8; ++c) {
+    const Eigen::Vector4f p = vp * Eigen::Vector4f(c & 1 ? hi.x() : lo.x(), c & 2 ? hi.y() : lo.y(),
+                                                   c & 4 ? hi.z() : lo.z(), 1.0f);
+    for (int a = 0; a < 3; ++a) {
+      out[2 * a] += p[a] < -p.w();
+      out[2 * a + 1] += p[a] > p.w();
+    }
+  }
+  for (int k : out)
+    if (k == 8) return false;
+  return true;
 }
 
 GpuMesh::GpuMesh(const MeshData& m, TextureCache& textures) {
@@ -37,22 +55,51 @@ GpuMesh::GpuMesh(const MeshData& m, TextureCache& textures) {
     glEnableVertexAttribArray(a);
     glVertexAttribPointer(a, comps[a], GL_FLOAT, GL_FALSE, 0, nullptr);
   }
-  // One draw per material: the parts (often hundreds of nodes) are regrouped by material. Software GL runs the
-  // vertex shader over each draw's whole index range, so per-node draws cost the full vertex count each.
+  // Draws: per square chunk of about kTrianglesPerChunk triangles (by centroid, on the horizontal plane), one per
+  // material; the parts (often hundreds of nodes) are regrouped. Software GL runs the vertex shader over each
+  // draw's whole index range, so per-node draws would cost the full vertex count each.
   const int nmat = std::max<int>(1, static_cast<int>(m.materials.size()));
-  std::vector<std::vector<uint32_t>> by_mat(nmat);
-  if (m.parts.empty()) by_mat[0] = m.indices;
-  for (const MeshPart& p : m.parts) {
-    const int k = std::clamp(p.material, 0, nmat - 1);
-    by_mat[k].insert(by_mat[k].end(), m.indices.begin() + p.first_index,
-                     m.indices.begin() + p.first_index + p.index_count);
+  const size_t nt = m.indices.size() / 3;
+  std::vector<int> tri_material(nt, 0);
+  for (const MeshPart& p : m.parts)
+    std::fill(tri_material.begin() + p.first_index / 3, tri_material.begin() + (p.first_index + p.index_count) / 3,
+              std::clamp(p.material, 0, nmat - 1));
+  const auto vtx = [&](uint32_t v) {
+    return Eigen::Vector3f(m.positions[3 * v], m.positions[3 * v + 1], m.positions[3 * v + 2]);
+  };
+  Eigen::Vector2f lo(1e30f, 1e30f), hi(-1e30f, -1e30f);
+  std::vector<Eigen::Vector2f> centroid(nt);
+  for (size_t t = 0; t < nt; ++t) {
+    centroid[t] = ((vtx(m.indices[3 * t]) + vtx(m.indices[3 * t + 1]) + vtx(m.indices[3 * t + 2])) / 3.0f).head<2>();
+    lo = lo.cwiseMin(centroid[t]), hi = hi.cwiseMax(centroid[t]);
   }
-  std::vector<uint32_t> indices;
-  indices.reserve(m.indices.size());
-  for (int k = 0; k < nmat; ++k) {
-    if (by_mat[k].empty()) continue;
-    parts_.push_back({k, static_cast<uint32_t>(indices.size()), static_cast<uint32_t>(by_mat[k].size())});
-    indices.insert(indices.end(), by_mat[k].begin(), by_mat[k].end());
+  int nx = 1, ny = 1;
+  if (nt > 2 * kTrianglesPerChunk) {
+    const float w = std::max(hi.x() - lo.x(), 1e-3f), h = std::max(hi.y() - lo.y(), 1e-3f);
+    const float side = std::sqrt(w * h * kTrianglesPerChunk / static_cast<float>(nt));
+    nx = std::clamp(static_cast<int>(std::ceil(w / side)), 1, 256);
+    ny = std::clamp(static_cast<int>(std::ceil(h / side)), 1, 256);
+  }
+  const float cw = std::max(hi.x() - lo.x(), 1e-3f) / nx, ch = std::max(hi.y() - lo.y(), 1e-3f) / ny;
+  // Counting sort of the triangles by (chunk, material), stable.
+  const size_t keys = static_cast<size_t>(nx) * ny * nmat;
+  std::vector<uint32_t> key(nt), start(keys + 1, 0);
+  for (size_t t = 0; t < nt; ++t) {
+    const int ix = std::clamp(static_cast<int>((centroid[t].x() - lo.x()) / cw), 0, nx - 1);
+    const int iy = std::clamp(static_cast<int>((centroid[t].y() - lo.y()) / ch), 0, ny - 1);
+    key[t] = static_cast<uint32_t>((static_cast<size_t>(iy) * nx + ix) * nmat + tri_material[t]);
+    ++start[key[t] + 1];
+  }
+  for (size_t k = 1; k < start.size(); ++k) start[k] += start[k - 1];
+  std::vector<uint32_t> indices(3 * nt), next(start.begin(), start.end() - 1);
+  for (size_t t = 0; t < nt; ++t) std::copy_n(m.indices.begin() + 3 * t, 3, indices.begin() + 3 * next[key[t]]++);
+  for (size_t k = 0; k < keys; ++k) {
+    if (start[k + 1] == start[k]) continue;
+    GpuPart part{static_cast<int>(k % nmat), 3 * start[k], 3 * (start[k + 1] - start[k])};
+    part.lo = Eigen::Vector3f::Constant(1e30f), part.hi = Eigen::Vector3f::Constant(-1e30f);
+    for (uint32_t i = part.first_index; i < part.first_index + part.index_count; ++i)
+      part.lo = part.lo.cwiseMin(vtx(indices[i])), part.hi = part.hi.cwiseMax(vtx(indices[i]));
+    parts_.push_back(part);
   }
   glGenBuffers(1, &ebo_);
   glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, ebo_);

@@ -1,4 +1,6 @@
-// A MeshData uploaded to the GPU: one VAO (position, normal, uv, tangent) and its parts with resolved materials.
+// A MeshData uploaded to the GPU: one VAO (position, normal, uv, tangent) and its draws with resolved materials:
+// the triangles grouped by material within square chunks of the mesh (one chunk for a small mesh), so that a
+// mesh of hundreds of nodes is a few draws per material and the chunks out of view are skipped.
 #pragma once
 #include <Eigen/Core>
 #include <string>
@@ -22,10 +24,20 @@ struct GpuMaterial {
   MaterialKind kind = MaterialKind::kOpaque;
 };
 
+/// One draw: the triangles of one material in one spatial chunk of the mesh, with their bounds for culling.
 struct GpuPart {
   int material = 0;
   uint32_t first_index = 0, index_count = 0;
+  Eigen::Vector3f lo{0, 0, 0}, hi{0, 0, 0};  ///< [m] bounds in the mesh's frame
 };
+
+/// Triangles per spatial chunk of a big mesh (GpuMesh): few draws, yet a view of one corner of a big track skips
+/// most of it.
+constexpr size_t kTrianglesPerChunk = 32768;
+
+/// Whether a box in world coordinates may be seen through `view_proj` (false only when all its corners are
+/// outside one clip plane).
+bool box_in_view(const Eigen::Matrix4f& view_proj, const Eigen::Vector3f& lo, const Eigen::Vector3f& hi);
 
 class GpuMesh {
  public:

@@ -134,7 +134,7 @@ void Renderer::draw_sky(const DrawCtx& ctx) {
 }
 
 void Renderer::draw_mesh(const GpuMesh& mesh, const Eigen::Matrix4f& model, const Eigen::Matrix4f& prev_model,
-                         bool car) {
+                         bool car, const Eigen::Matrix4f* cull) {
   const Shader& s = *active_;
   s.set("u_model", model);
   if (&s == &mesh_) {
@@ -143,6 +143,9 @@ void Renderer::draw_mesh(const GpuMesh& mesh, const Eigen::Matrix4f& model, cons
   }
   glBindVertexArray(mesh.vao());
   for (const GpuPart& p : mesh.parts()) {
+    // The track is in world coordinates: its chunks out of this pass's view are skipped.
+    if (cull && !box_in_view(*cull, p.lo, p.hi)) continue;
+    if (cull) ++stats_.track_draws, stats_.track_triangles += p.index_count / 3;
     const GpuMaterial& m = mesh.materials()[p.material];
     s.set("u_alpha_test", m.cutout ? 1 : 0);
     if (m.cutout || &s == &mesh_) {
@@ -187,7 +190,7 @@ void Renderer::draw_shadow(const FrameView& v) {
   active_ = &shadow_;
   shadow_.set("u_view_proj", light_view_proj_);
   shadow_.set("u_albedo", 0);
-  draw_mesh(*track_, Eigen::Matrix4f::Identity(), Eigen::Matrix4f::Identity(), false);
+  draw_mesh(*track_, Eigen::Matrix4f::Identity(), Eigen::Matrix4f::Identity(), false, &light_view_proj_);
   const auto cm = car_matrices(v.car);
   draw_mesh(*body_, cm[0], cm[0], true);
   for (int i = 0; i < 4; ++i) draw_mesh(*wheel_, cm[1 + i], cm[1 + i], true);
@@ -225,7 +228,7 @@ void Renderer::draw_scene(const DrawCtx& ctx, bool with_car) {
   glBindTexture(GL_TEXTURE_CUBE_MAP, ctx.env_pass ? 0 : env_.cube);
   glEnable(GL_DEPTH_TEST);
   glDisable(GL_CULL_FACE);  // the track's verges and the wheel faces are seen from both sides
-  draw_mesh(*track_, Eigen::Matrix4f::Identity(), Eigen::Matrix4f::Identity(), false);
+  draw_mesh(*track_, Eigen::Matrix4f::Identity(), Eigen::Matrix4f::Identity(), false, &ctx.view_proj);
   if (with_car) {
     const auto cm = car_matrices(car);
     glEnable(GL_CULL_FACE);
@@ -303,6 +306,8 @@ void Renderer::draw_mirror(const FrameView& v, int w, int h) {
 
 void Renderer::render(const FrameView& v, int w, int h) {
   const auto t0 = std::chrono::steady_clock::now();
+  stats_.track_draws = 0;
+  stats_.track_triangles = 0;
   sky_ = sky_state(v.time_of_day, sky_params_);
   ensure_targets(w, h);
   const auto cm = car_matrices(v.car);

@@ -51,6 +51,8 @@ struct FrameView {
 struct RenderStats {
   double cpu_ms = 0;  ///< [ms] CPU time of the last render() call (GL work is asynchronous)
   int env_updates = 0;
+  int track_draws = 0;         ///< the track's draws in the last frame, all passes (chunks out of view skipped)
+  size_t track_triangles = 0;  ///< the triangles those draws covered
 };
 
 class Renderer {
@@ -88,7 +90,9 @@ class Renderer {
   void draw_environment(const FrameView& v);
   void draw_scene(const DrawCtx& ctx, bool with_car);
   void draw_sky(const DrawCtx& ctx);
-  void draw_mesh(const GpuMesh& mesh, const Eigen::Matrix4f& model, const Eigen::Matrix4f& prev_model, bool car);
+  /// `cull`: the pass's view-projection, to skip the mesh's chunks out of view (world-frame meshes: the track).
+  void draw_mesh(const GpuMesh& mesh, const Eigen::Matrix4f& model, const Eigen::Matrix4f& prev_model, bool car,
+                 const Eigen::Matrix4f* cull = nullptr);
   void post(int w, int h);
   void composite(GLuint scene, bool bloom, bool motion_blur);
   void draw_mirror(const FrameView& v, int w, int h);

@@ -33,18 +33,23 @@ Vec3 wheel_design_position(const CarParams& c, int i, double static_radius) {
 }  // namespace
 
 Simulation::Simulation(const CarParams& car, const GroundMesh& ground, const SimSettings& settings)
-    : car_(car), ground_(ground), settings_(settings) {
-  world_ = std::make_unique<PhysicsWorld>(ground_, settings_.solver);
+    : Simulation(car, std::make_shared<const GroundMesh>(ground), settings) {}
+
+Simulation::Simulation(const CarParams& car, std::shared_ptr<const GroundMesh> ground, const SimSettings& settings,
+                       std::unique_ptr<GroundIndex> index)
+    : car_(car), ground_(std::move(ground)), settings_(settings), index_(std::move(index)) {
+  world_ = std::make_unique<PhysicsWorld>(*ground_, settings_.solver, settings_.ground_in_background);
   ground_min_z_ = 1e300;
-  for (size_t i = 2; i < ground_.vertices.size(); i += 3) ground_min_z_ = std::min(ground_min_z_, ground_.vertices[i]);
+  for (size_t i = 2; i < ground_->vertices.size(); i += 3) ground_min_z_ = std::min(ground_min_z_, ground_->vertices[i]);
 
   for (int i = 0; i < kNumWheels; ++i) {
     tire_model_[i] = make_tire_model(car_.tire(i));
     sprung_corner_mass_[i] = static_wheel_load(car_, i) / g0 - car_.tire(i).mass;
     sag_[i] = sprung_corner_mass_[i] * g0 / car_.axle(i).spring_rate;
   }
-  index_ = std::make_unique<GroundIndex>(ground_);
-  last_valid_ = SpawnPose{ground_.spawn_position, ground_.spawn_heading, ground_.spawn_at_height};
+  if (index_) index_->rebind(*ground_);
+  else index_ = std::make_unique<GroundIndex>(*ground_);
+  last_valid_ = SpawnPose{ground_->spawn_position, ground_->spawn_heading, ground_->spawn_at_height};
   ChassisBuild cb;
   std::array<WheelBuild, kNumWheels> wb;
   spawn_builds(last_valid_, cb, wb);
@@ -203,7 +208,7 @@ void Simulation::substep(const DriverInputs& in, double h) {
     tx[i] = wk[i].spin_axis.cross(n).normalized();
     ty[i] = n.cross(tx[i]);
     const TireParams& tp = car_.tire(i);
-    const Surface& surf = ground_.surfaces[std::min<size_t>(cp.surface, ground_.surfaces.size() - 1)];
+    const Surface& surf = ground_->surfaces[std::min<size_t>(cp.surface, ground_->surfaces.size() - 1)];
     PatchKinematics& k = pk[i];
     k.fz = cp.contacts > 0 ? cp.normal_force : 0.0;
     k.vx = wk[i].body.velocity.dot(tx[i]);
@@ -291,7 +296,7 @@ void Simulation::substep(const DriverInputs& in, double h) {
     ws.drive_torque = drive_.drive_torque[i];
     ws.surface = cp.surface;
     ws.contact = cp.contacts > 0;
-    ws.on_road = ws.contact && ground_.surfaces[std::min<size_t>(cp.surface, ground_.surfaces.size() - 1)].kind ==
+    ws.on_road = ws.contact && ground_->surfaces[std::min<size_t>(cp.surface, ground_->surfaces.size() - 1)].kind ==
                                    SurfaceKind::kRoad;
   }
 

@@ -23,6 +23,9 @@ struct SimSettings {
   double rate_hz = 250.0;   ///< [Hz] fixed step rate (dt = 1 / rate_hz)
   int substeps = 1;         ///< ODE steps per step
   SolverSettings solver;
+  /// The ground's collision pieces away from the spawn are built on a worker thread while the car drives
+  /// (PhysicsWorld); false builds them all before the first step. Either way the run is the same, bit for bit.
+  bool ground_in_background = true;
 };
 
 struct WheelSnapshot {
@@ -89,9 +92,14 @@ class Simulation {
  public:
   /// Builds the car at rest at the ground's spawn (GroundMesh::spawn_position and spawn_heading), on the ground
   /// there and aligned with its normal.
+  /// With a copy of `ground`.
   Simulation(const CarParams& car, const GroundMesh& ground, const SimSettings& settings);
+  /// Sharing `ground` (no copy: a big track's arrays exist once, and the physics engine collides with them), with
+  /// its height index when one was built already (LoadedTrack::index; rebound here to the shared mesh).
+  Simulation(const CarParams& car, std::shared_ptr<const GroundMesh> ground, const SimSettings& settings,
+             std::unique_ptr<GroundIndex> index = nullptr);
   ~Simulation();
-  Simulation(const Simulation&) = delete;  // the ground index points into ground_
+  Simulation(const Simulation&) = delete;  // the ground index points into *ground_
   Simulation& operator=(const Simulation&) = delete;
 
   /// Starts the car rolling at v [m/s] along its heading with wheels spinning to match. With a gear other than
@@ -104,7 +112,8 @@ class Simulation {
   /// where an interactive reset puts a car that left the mesh.
   const SpawnPose& last_valid_pose() const { return last_valid_; }
   const GroundIndex& ground_index() const { return *index_; }
-  const GroundMesh& ground() const { return ground_; }
+  const GroundMesh& ground() const { return *ground_; }
+  const std::shared_ptr<const GroundMesh>& shared_ground() const { return ground_; }
   /// Advances one fixed step. Returns the status flags of this step (also in snapshot().status).
   uint32_t step(const DriverInputs& in);
 
@@ -132,7 +141,7 @@ class Simulation {
   void update_snapshot(const DriverInputs& in, double dt);
 
   CarParams car_;
-  GroundMesh ground_;
+  std::shared_ptr<const GroundMesh> ground_;
   SimSettings settings_;
   std::unique_ptr<PhysicsWorld> world_;
   std::array<std::unique_ptr<TireModel>, kNumWheels> tire_model_;

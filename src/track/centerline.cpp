@@ -106,6 +106,7 @@ Centerline follow(const GroundIndex& index, const Vec3& p, Vec2 d, const Centerl
   c.width.push_back(s.width);
   c.banking.push_back(s.banking);
   double running = expected > 0.0 ? expected : s.width, travelled = 0.0;
+  int open_steps = 0;
   const Vec2 d0 = d;
   while (travelled < search.max_length) {
     const Vec3 last = c.points.back();
@@ -126,6 +127,10 @@ Centerline follow(const GroundIndex& index, const Vec3& p, Vec2 d, const Centerl
     }
     const Section before = s;
     e = measure(index, on, d, search.max_half_width);
+    // No edge either side for 50 m: an open paved area (a car park, an airfield, a test pad), not a road to
+    // follow; the line ends here.
+    open_steps = e.left >= search.max_half_width && e.right >= search.max_half_width ? open_steps + 1 : 0;
+    if (open_steps * search.step > 50.0) break;
     const double lateral = (on - before.centre).head<2>().dot(Vec2(-d.y(), d.x()));
     const auto [offset, width] = expected > 0.0 ? junction.place(e, before, lateral)
                                                 : std::pair{0.5 * (e.left - e.right), e.left + e.right};

@@ -1,11 +1,67 @@
 #include "track/ground.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "core/error.h"
 #include "core/units.h"
 
 namespace apex {
+
+void tile_ground(GroundMesh& g, size_t per_tile) {
+  g.tiles.clear();
+  const size_t n = g.triangle_count();
+  if (n == 0) return;
+  const auto vertex = [&](uint32_t v) { return Vec3(g.vertices[3 * v], g.vertices[3 * v + 1], g.vertices[3 * v + 2]); };
+  std::vector<Vec2> centroid(n);
+  Vec2 lo(1e300, 1e300), hi(-1e300, -1e300);
+  for (size_t t = 0; t < n; ++t) {
+    const Vec3 c = (vertex(g.indices[3 * t]) + vertex(g.indices[3 * t + 1]) + vertex(g.indices[3 * t + 2])) / 3.0;
+    centroid[t] = c.head<2>();
+    lo = lo.cwiseMin(centroid[t]), hi = hi.cwiseMax(centroid[t]);
+  }
+  int nx = 1, ny = 1;
+  if (n > 2 * per_tile) {
+    // Square cells, as many as there are tiles to make (empty cells make none).
+    const double w = std::max(hi.x() - lo.x(), 1e-3), h = std::max(hi.y() - lo.y(), 1e-3);
+    const double side = std::sqrt(w * h * static_cast<double>(per_tile) / static_cast<double>(n));
+    nx = std::clamp(static_cast<int>(std::ceil(w / side)), 1, 1024);
+    ny = std::clamp(static_cast<int>(std::ceil(h / side)), 1, 1024);
+  }
+  const double cw = std::max(hi.x() - lo.x(), 1e-3) / nx, ch = std::max(hi.y() - lo.y(), 1e-3) / ny;
+  std::vector<uint32_t> cell(n), start(static_cast<size_t>(nx) * ny + 1, 0);
+  for (size_t t = 0; t < n; ++t) {
+    const int ix = std::clamp(static_cast<int>((centroid[t].x() - lo.x()) / cw), 0, nx - 1);
+    const int iy = std::clamp(static_cast<int>((centroid[t].y() - lo.y()) / ch), 0, ny - 1);
+    cell[t] = static_cast<uint32_t>(iy * nx + ix);
+    ++start[cell[t] + 1];
+  }
+  for (size_t c = 1; c < start.size(); ++c) start[c] += start[c - 1];
+  // Counting sort: stable, so the triangles keep their order within a tile.
+  std::vector<uint32_t> indices(g.indices.size());
+  std::vector<uint16_t> surface(g.triangle_surface.size());
+  std::vector<uint32_t> next(start.begin(), start.end() - 1);
+  for (size_t t = 0; t < n; ++t) {
+    const uint32_t to = next[cell[t]]++;
+    std::copy_n(g.indices.begin() + 3 * t, 3, indices.begin() + 3 * to);
+    if (!surface.empty()) surface[to] = g.triangle_surface[t];
+  }
+  g.indices = std::move(indices);
+  g.triangle_surface = std::move(surface);
+  for (size_t c = 0; c + 1 < start.size(); ++c) {
+    if (start[c + 1] == start[c]) continue;
+    GroundTile tile;
+    tile.first = start[c];
+    tile.count = start[c + 1] - start[c];
+    tile.min = Vec3::Constant(1e300), tile.max = Vec3::Constant(-1e300);
+    for (uint32_t t = tile.first; t < tile.first + tile.count; ++t)
+      for (int k = 0; k < 3; ++k) {
+        const Vec3 v = vertex(g.indices[3 * t + k]);
+        tile.min = tile.min.cwiseMin(v), tile.max = tile.max.cwiseMax(v);
+      }
+    g.tiles.push_back(tile);
+  }
+}
 
 std::vector<std::string> ground_names() { return {"flat", "slope5", "slope15", "skidpad", "dragstrip"}; }
 

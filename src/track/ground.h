@@ -27,6 +27,13 @@ struct Surface {
   std::array<float, 3> color_srgb{0.5f, 0.5f, 0.5f};
 };
 
+/// A piece of the ground: triangles [first, first + count) and their bounds. Collision is built a piece at a time,
+/// the pieces near the car first (physics/ode_ground).
+struct GroundTile {
+  uint32_t first = 0, count = 0;
+  Vec3 min{0, 0, 0}, max{0, 0, 0};  ///< [m] world
+};
+
 struct GroundMesh {
   std::string name;
   std::vector<double> vertices;          ///< [m] x, y, z triples, world frame (z up)
@@ -41,8 +48,15 @@ struct GroundMesh {
   Vec3 spawn_position{0, 0, 0};          ///< [m] world
   double spawn_heading = 0.0;            ///< [rad] direction the car faces, counter-clockwise from +x
   bool spawn_at_height = false;          ///< spawn_position.z is asked for (--spawn): start there, dropping
+  /// The triangles stored tile by tile on a square grid over the ground (tile_ground); empty: one piece.
+  std::vector<GroundTile> tiles;
   size_t triangle_count() const { return indices.size() / 3; }
 };
+
+/// Sorts the triangles into square tiles of about `per_tile` triangles on average (by centroid; a tile's bounds
+/// hold its triangles whole) and fills `tiles`; a ground of at most 2 * per_tile triangles stays one piece.
+/// Triangle order within a tile is kept, and triangle_surface moves with its triangle.
+void tile_ground(GroundMesh& g, size_t per_tile = 16384);
 
 /// Names accepted by make_ground.
 std::vector<std::string> ground_names();

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 #include "core/error.h"
 #include "core/units.h"
@@ -26,7 +27,12 @@ bool is_road(const GroundMesh& g, int surface) {
 
 }  // namespace
 
-GroundIndex::GroundIndex(const GroundMesh& ground) : g_(&ground) {
+void GroundIndex::rebind(const GroundMesh& moved) {
+  if (moved.indices.data() != indexed_) throw std::logic_error("GroundIndex::rebind: not the indexed mesh's arrays");
+  g_ = &moved;
+}
+
+GroundIndex::GroundIndex(const GroundMesh& ground) : g_(&ground), indexed_(ground.indices.data()) {
   const size_t n = ground.triangle_count();
   std::vector<uint32_t> up;
   up.reserve(n);
@@ -169,12 +175,14 @@ SpawnPose choose_spawn(const GroundIndex& index, const std::string& what, const 
     return road_run_length(index, p, h, step, search.max_length) +
            road_run_length(index, p, h + units::kPi, step, search.max_length);
   };
-  for (int k = 0; k < n; ++k) {
+  // A line as long as the measure goes both ways cannot be beaten: stop there (a big paved area, an airfield).
+  const double longest = 2.0 * search.max_length - 1e-6;
+  for (int k = 0; k < n && best_len < longest; ++k) {
     const double at = (k + 0.5) / n * area;
     const size_t i = static_cast<size_t>(std::lower_bound(cumulative.begin(), cumulative.end(), at) - cumulative.begin());
     const uint32_t t = road[std::min(i, road.size() - 1)];
     const Vec3 c = (vertex(g, g.indices[3 * t]) + vertex(g, g.indices[3 * t + 1]) + vertex(g, g.indices[3 * t + 2])) / 3.0;
-    for (int d = 0; d < 36; ++d) {
+    for (int d = 0; d < 36 && best_len < longest; ++d) {
       const double h = d * units::kPi / 36.0, len = through(c, h, 2.0);
       if (len > best_len + 1e-9) best_len = len, best_h = h, best_p = c;
     }

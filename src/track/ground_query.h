@@ -26,9 +26,13 @@ class GroundIndex {
   /// The highest upward-facing triangle at (x, y) whose height is at most z_from [m] (default: the topmost).
   std::optional<GroundHit> below(double x, double y, double z_from = 1e300) const;
   const GroundMesh& ground() const { return *g_; }
+  /// Points the index at `moved`, the same mesh moved elsewhere (its arrays are the ones indexed: moving a
+  /// GroundMesh keeps them). Throws std::logic_error for any other mesh.
+  void rebind(const GroundMesh& moved);
 
  private:
   const GroundMesh* g_;
+  const uint32_t* indexed_ = nullptr;  // g_->indices.data() when built: what rebind() checks
   double x0_ = 0, y0_ = 0, cell_ = 1;  // grid origin and cell size [m]
   int nx_ = 1, ny_ = 1;
   std::vector<uint32_t> start_;        // per cell: first entry in tris_ (CSR), nx*ny + 1 entries

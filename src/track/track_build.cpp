@@ -114,6 +114,7 @@ GroundMesh build_ground(RawTriangles raw, const std::string& what, GroundCleanRe
   g.surfaces = std::move(raw.surfaces);
   r.output_triangles = g.triangle_count();
   r.output_vertices = g.vertices.size() / 3;
+  tile_ground(g);
   if (report) *report = r;
   if (g.indices.empty()) {
     std::string why = "no usable triangles";

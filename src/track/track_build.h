@@ -34,7 +34,8 @@ struct GroundCleanReport {
 /// Weld tolerance [m]: positions equal after rounding to this grid are one vertex.
 constexpr double kWeldTolerance = 1e-4;
 
-/// Builds the collision ground. Throws InputError (naming `what`, the source file) when nothing is left.
+/// Builds the collision ground, its triangles in spatial tiles (tile_ground). Throws InputError (naming `what`,
+/// the source file) when nothing is left.
 ///
 /// Orientation rule. ODE's triangles collide only from their front side (counter-clockwise). A ground triangle
 /// is driven on from above, so one that faces down is flipped: that fixes meshes exported with inverted normals,

@@ -1,0 +1,108 @@
+#include "physics/ode_ground.h"
+
+#include <algorithm>
+
+namespace apex::physics {
+
+OdeGround::OdeGround(const GroundMesh& ground, const Vec3& near, double near_radius, bool background)
+    : ground_(ground) {
+  static_assert(sizeof(dTriIndex) == sizeof(uint32_t), "ODE's triangle indices are the GroundMesh's");
+  std::vector<GroundTile> ranges = ground.tiles;
+  if (ranges.empty()) {  // an untiled ground is one piece
+    GroundTile all;
+    all.count = static_cast<uint32_t>(ground.triangle_count());
+    ranges.push_back(all);
+  }
+  std::vector<double> distance;
+  for (const GroundTile& r : ranges) {
+    auto t = std::make_unique<Tile>();
+    t->range = r;
+    tiles_.push_back(std::move(t));
+    // Horizontal distance from `near` to the tile's bounds (0 inside); an untiled ground is at distance 0.
+    const Vec2 p = near.head<2>();
+    const Vec2 d = (r.min.head<2>() - p).cwiseMax(p - r.max.head<2>()).cwiseMax(Vec2::Zero());
+    distance.push_back(ground.tiles.empty() ? 0.0 : d.norm());
+  }
+  order_.resize(tiles_.size());
+  for (size_t i = 0; i < order_.size(); ++i) order_[i] = i;
+  std::stable_sort(order_.begin(), order_.end(), [&](size_t a, size_t b) { return distance[a] < distance[b]; });
+  for (size_t i : order_)
+    if (!background || distance[i] <= near_radius) ready(i);
+  if (background && built() < tiles_.size()) worker_ = std::thread([this] { work(); });
+}
+
+OdeGround::~OdeGround() {
+  stop_ = true;
+  if (worker_.joinable()) worker_.join();
+  for (auto& t : tiles_) {
+    if (t->geom) dGeomDestroy(t->geom);
+    if (t->data) dGeomTriMeshDataDestroy(t->data);
+  }
+}
+
+void OdeGround::build(Tile& t) {
+  // Straight over the mesh's arrays: the tile's triangles are contiguous in the index array, and every tile
+  // shares the one vertex array.
+  t.data = dGeomTriMeshDataCreate();
+  dGeomTriMeshDataBuildDouble(t.data, ground_.vertices.data(), 3 * sizeof(double),
+                              static_cast<int>(ground_.vertices.size() / 3), ground_.indices.data() + 3 * t.range.first,
+                              static_cast<int>(3 * t.range.count), 3 * sizeof(dTriIndex));
+  {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    t.state = 2;
+  }
+  done_.notify_all();
+}
+
+OdeGround::Tile& OdeGround::ready(size_t i) {
+  Tile& t = *tiles_[i];
+  int pending = 0;
+  if (t.state.compare_exchange_strong(pending, 1)) {
+    build(t);
+  } else if (t.state != 2) {  // the worker is on it
+    std::unique_lock<std::mutex> lock(mutex_);
+    done_.wait(lock, [&] { return t.state == 2; });
+  }
+  if (!t.geom) t.geom = dCreateTriMesh(nullptr, t.data, nullptr, nullptr, nullptr);
+  return t;
+}
+
+void OdeGround::work() {
+  for (size_t i : order_) {
+    if (stop_) return;
+    Tile& t = *tiles_[i];
+    int pending = 0;
+    if (t.state.compare_exchange_strong(pending, 1)) build(t);
+  }
+}
+
+void OdeGround::finish() {
+  for (size_t i = 0; i < tiles_.size(); ++i) ready(i);
+}
+
+size_t OdeGround::built() const {
+  size_t n = 0;
+  for (const auto& t : tiles_) n += t->state == 2;
+  return n;
+}
+
+void OdeGround::collide(dGeomID geom, int per_tile, std::vector<dContactGeom>& out) {
+  dReal box[6];
+  dGeomGetAABB(geom, box);
+  dContactGeom cg[16];
+  per_tile = std::min(per_tile, 16);
+  for (size_t i = 0; i < tiles_.size(); ++i) {
+    const GroundTile& r = tiles_[i]->range;
+    if (!ground_.tiles.empty() && (box[0] > r.max.x() || box[1] < r.min.x() || box[2] > r.max.y() ||
+                                   box[3] < r.min.y() || box[4] > r.max.z() || box[5] < r.min.z()))
+      continue;
+    Tile& t = ready(i);
+    const int n = dCollide(geom, t.geom, per_tile, cg, sizeof(dContactGeom));
+    for (int k = 0; k < n; ++k) {
+      cg[k].side2 += static_cast<int>(r.first);
+      out.push_back(cg[k]);
+    }
+  }
+}
+
+}  // namespace apex::physics
