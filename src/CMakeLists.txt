@@ -80,9 +80,7 @@ add_library(apex_assets STATIC
 )
 target_include_directories(apex_assets PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(apex_assets PUBLIC apex_io PRIVATE assimp::assimp PkgConfig::STB ${CMAKE_DL_LIBS})
-add_dependencies(apex_assets apex_image_oiio)
-# Every binary with the assets finds the module in the build's folder when it is not next to the binary.
-target_link_options(apex_assets INTERFACE "LINKER:-rpath,$<TARGET_FILE_DIR:apex_image_oiio>")
+add_dependencies(apex_assets apex_image_oiio)  # found next to the binary or in the build tree's src/ (image_file.cpp)
 # mesh_import.cpp's Assimp::aiAssertViolation (throws where the library's aborts) must be in the binary's dynamic
 # symbol table to take the library's place.
 target_link_options(apex_assets INTERFACE "LINKER:--export-dynamic-symbol=_ZN6Assimp17aiAssertViolationEPKcS1_i")

@@ -31,6 +31,12 @@ set_tests_properties(Telemetry.InterruptedRunLeavesCompleteCsv PROPERTIES LABELS
 add_test(NAME Soak.TwoMinutesAt1kHz COMMAND $<TARGET_FILE:apex> bench soak --duration-s 120)
 set_tests_properties(Soak.TwoMinutesAt1kHz PROPERTIES LABELS scenario TIMEOUT 300
                      PASS_REGULAR_EXPRESSION "NaN steps: 0 \\(must be 0\\): ok.*memory growth after the first window: [0-9.]+ MB \\(must be <= 8\\): ok")
+if(APEX_SANITIZE)
+  # AddressSanitizer keeps freed memory in quarantine (256 MB by default), which reads as growth to the soak's
+  # memory verdict: this test runs without it (the rest of the sanitizer checks stay on).
+  set_tests_properties(Soak.TwoMinutesAt1kHz PROPERTIES ENVIRONMENT
+                       "ASAN_OPTIONS=detect_leaks=1:abort_on_error=0:strict_string_checks=1:quarantine_size_mb=0")
+endif()
 # Bad command-line values, gears the car lacks, a full device and a file size limit (issue 13).
 add_test(NAME Hardening.CommandLineAndFullDisk COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/hardening_cli_test.sh $<TARGET_FILE:apex> ${PROJECT_SOURCE_DIR})
 set_tests_properties(Hardening.CommandLineAndFullDisk PROPERTIES LABELS scenario TIMEOUT 120)

@@ -91,5 +91,15 @@ if "$apex" drive --help >/dev/null 2>&1; then
   DISPLAY=:87 WAYLAND_DISPLAY= timeout 60 "$apex" drive --frames 3 >"$dir/out.txt" 2>"$dir/err.txt"; rc=$?
   [ "$rc" -eq 2 ] || fail "drive with DISPLAY=:87 (no server): exit $rc, expected 2"
   grep -q "no X server answers at DISPLAY=:87" "$dir/err.txt" || fail "drive with no X server: $(cat "$dir/err.txt")"
+  # A GL below 3.3 (Mesa told to offer 3.0): a clear message and exit 2. A driver that ignores Mesa's override
+  # gives its real context, and the case cannot be made here.
+  MESA_GL_VERSION_OVERRIDE=3.0 timeout 120 "$apex" drive --offscreen --frames 1 --width 64 --height 64 \
+    >"$dir/out.txt" 2>"$dir/err.txt"; rc=$?
+  if grep -q "context failed" "$dir/err.txt"; then
+    [ "$rc" -eq 2 ] || fail "drive on GL 3.0: exit $rc, expected 2"
+    grep -q "OpenGL 3.3 core context failed" "$dir/err.txt" || fail "drive on GL 3.0: $(cat "$dir/err.txt")"
+  elif [ "$rc" -ne 0 ]; then
+    fail "drive on GL 3.0: exit $rc without the context message: $(cat "$dir/err.txt")"
+  fi
 fi
 echo "hardening: command line and full-disk cases pass"

@@ -4,6 +4,8 @@
 
 #include <cmath>
 #include <cstdlib>
+#include <filesystem>
+#include <fstream>
 #include <functional>
 #include <map>
 #include <memory>
@@ -547,6 +549,30 @@ TEST(RenderSettingsFile, UnknownKeyNamesFileAndLine) {
   EXPECT_EQ(slow.shadow_map_size, RenderSettings::slow_machine().shadow_map_size);
   const RenderSettings def = load_render_settings(test::source_path("params/render/default.toml"));
   EXPECT_TRUE(def.bloom && def.shadows && def.reflections && def.motion_blur);
+}
+
+// A shader file that is there but broken (a typo in the GLSL): RenderError naming the file, with the driver's
+// compile log (the line of the error), not a crash or a black window.
+TEST(Shaders, BrokenShaderFileIsAClearErrorWithTheCompileLog) {
+  WindowOptions wo;
+  wo.width = 64, wo.height = 64, wo.offscreen = true, wo.vsync = false;
+  Window w(wo);
+  const std::string dir = test::temp_dir("broken_shader");
+  for (const char* f : {"mesh.vert", "mesh.frag"})
+    std::filesystem::copy_file(test::source_path("shaders/") + f, dir + "/" + f,
+                               std::filesystem::copy_options::overwrite_existing);
+  {
+    std::ofstream out(dir + "/mesh.frag", std::ios::app);
+    out << "\nvoid broken() { this is not glsl; }\n";
+  }
+  try {
+    Shader s(dir, "mesh.vert", "mesh.frag");
+    FAIL() << "expected RenderError";
+  } catch (const RenderError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find(dir + "/mesh.frag: shader compile failed"), std::string::npos) << m;
+    EXPECT_GT(m.size(), (dir + "/mesh.frag: shader compile failed:\n").size() + 5) << "no compile log: " << m;
+  }
 }
 
 TEST(Shaders, MissingShaderFileIsAClearError) {

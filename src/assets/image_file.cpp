@@ -45,16 +45,27 @@ const OiioModule& oiio() {
   static std::once_flag once;
   std::call_once(once, [] {
     constexpr const char* kName = "libapex_image_oiio.so";
-    // Next to the binary first (a copied or installed tree uses its own), then the build's folder (the
-    // binary's run path).
+    // In the tree the binary belongs to: next to it, in the build tree's src/ beside its tests/ or bench/, or an
+    // install's PREFIX/lib/apex beside PREFIX/bin. Then by name (LD_LIBRARY_PATH). Paths, not the run path: under
+    // AddressSanitizer dlopen is called from its interceptor, whose library has no run path.
     std::error_code ec;
-    const std::filesystem::path exe = std::filesystem::read_symlink("/proc/self/exe", ec);
+    const std::filesystem::path exe = std::filesystem::read_symlink("/proc/self/exe", ec).parent_path();
     void* h = nullptr;
-    if (!ec) h = dlopen((exe.parent_path() / kName).c_str(), RTLD_NOW | RTLD_LOCAL);
+    std::string tried;
+    if (!ec)
+      for (const std::filesystem::path& dir : {exe, exe.parent_path() / "src", exe.parent_path() / "lib" / "apex"}) {
+        const std::filesystem::path p = dir / kName;
+        if (!std::filesystem::exists(p, ec)) continue;
+        h = dlopen(p.c_str(), RTLD_NOW | RTLD_LOCAL);
+        if (h) break;
+        const char* e = dlerror();
+        tried += std::string(tried.empty() ? "" : "; ") + p.string() + ": " + (e ? e : "does not load");
+      }
     if (!h) h = dlopen(kName, RTLD_NOW | RTLD_LOCAL);
     if (!h) {
       const char* e = dlerror();
-      m.error = std::string("the OpenImageIO reader ") + kName + " does not load (" + (e ? e : "not found") + ")";
+      m.error = std::string("the OpenImageIO reader ") + kName + " does not load (" +
+                (tried.empty() ? std::string(e ? e : "not found") + "; looked next to " + exe.string() : tried) + ")";
       return;
     }
     m.read = reinterpret_cast<ApexOiioRead>(dlsym(h, "apex_oiio_read"));

@@ -56,12 +56,14 @@ void OdeGround::build(Tile& t) {
 
 OdeGround::Tile& OdeGround::ready(size_t i) {
   Tile& t = *tiles_[i];
-  int pending = 0;
-  if (t.state.compare_exchange_strong(pending, 1)) {
-    build(t);
-  } else if (t.state != 2) {  // the worker is on it
-    std::unique_lock<std::mutex> lock(mutex_);
-    done_.wait(lock, [&] { return t.state == 2; });
+  while (t.state != 2) {
+    int pending = 0;
+    if (t.state.compare_exchange_strong(pending, 1)) {
+      build(t);  // here: an error reaches the caller
+    } else {     // the worker is on it; it hands the tile back (state 0) if its build failed
+      std::unique_lock<std::mutex> lock(mutex_);
+      done_.wait(lock, [&] { return t.state != 1; });
+    }
   }
   if (!t.geom) t.geom = dCreateTriMesh(nullptr, t.data, nullptr, nullptr, nullptr);
   return t;
@@ -72,7 +74,19 @@ void OdeGround::work() {
     if (stop_) return;
     Tile& t = *tiles_[i];
     int pending = 0;
-    if (t.state.compare_exchange_strong(pending, 1)) build(t);
+    if (!t.state.compare_exchange_strong(pending, 1)) continue;
+    try {
+      build(t);
+    } catch (...) {  // ODE's handlers throw (physics/ode_library.cpp): leave the tile to the main thread, which
+                     // reports the error when a car needs it
+      if (t.data) dGeomTriMeshDataDestroy(t.data), t.data = nullptr;
+      {
+        const std::lock_guard<std::mutex> lock(mutex_);
+        t.state = 0;
+      }
+      done_.notify_all();
+      return;
+    }
   }
 }
 

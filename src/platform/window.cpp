@@ -7,7 +7,30 @@
 #include <algorithm>
 #include <cstdlib>
 
+#if defined(__SANITIZE_ADDRESS__)
+#include <dlfcn.h>
+#include <link.h>
+#define APEX_PIN_LIBRARIES 1
+#endif
+
 namespace apex {
+namespace {
+
+#ifdef APEX_PIN_LIBRARIES
+// AddressSanitizer builds only: pins every library loaded so far (the GL driver, libdbus and the rest that SDL and
+// libglvnd load for a context), so that their unloading at exit does not hide from LeakSanitizer the memory they
+// still reference; it would report that memory as leaked, with no frame it could name. Nothing of apex is hidden.
+void pin_loaded_libraries() {
+  dl_iterate_phdr(
+      [](dl_phdr_info* info, size_t, void*) {
+        if (info->dlpi_name && *info->dlpi_name) dlopen(info->dlpi_name, RTLD_NOW | RTLD_NOLOAD | RTLD_NODELETE);
+        return 0;
+      },
+      nullptr);
+}
+#endif
+
+}  // namespace
 
 bool display_available() {
   const char* x = std::getenv("DISPLAY");
@@ -50,6 +73,9 @@ Window::Window(const WindowOptions& o) : offscreen_(o.offscreen), fullscreen_(o.
     throw PlatformError("SDL_CreateWindow failed: " + why);
   }
   context_ = SDL_GL_CreateContext(window_);
+#ifdef APEX_PIN_LIBRARIES
+  pin_loaded_libraries();  // the driver is loaded now, whether or not it gave a context
+#endif
   if (!context_) {
     const std::string why = SDL_GetError();
     SDL_DestroyWindow(window_);
