@@ -25,6 +25,8 @@ add_library(apex_sim STATIC
   physics/bare_ode_car.cpp
   physics/ode_car_build.cpp
   sim/simulation.cpp
+  sim/sim_car.cpp
+  sim/world.cpp
   sim/watchdog.cpp
   sim/driver_model.cpp
   sim/demo.cpp

@@ -15,7 +15,7 @@ struct SimOptions {
   std::string car;
   double hz = 250.0;
   int substeps = 1;
-  std::string solver = "quick:50";
+  std::string solver = "world";
 
   void add_to(CLI::App& cmd);
   /// Parsed settings; throws InputError for a bad --solver.

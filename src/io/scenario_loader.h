@@ -20,7 +20,7 @@ struct Scenario {
   std::string track;          ///< mesh track path ("" = none)
   std::string area;           ///< track sidecar test area ("" = the track's spawn)
   SimSettings settings;
-  std::string solver_text = "quick:50";  ///< as written (for printing)
+  std::string solver_text = "world";  ///< as written (for printing)
   ManeuverSpec maneuver;
   std::string inputs_file;    ///< kInputs: the [[keyframe]] file (resolved)
   InputSchedule inputs;       ///< kInputs: its schedule (maneuver.inputs reads it; check_gears once the car is known)

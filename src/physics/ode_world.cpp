@@ -1,4 +1,5 @@
-// PhysicsWorld on ODE: world, space, trimesh ground, the car's five bodies and four Hinge-2 joints, contacts.
+// PhysicsWorld on ODE: world, trimesh ground, each car's five bodies and four Hinge-2 joints in its own nested
+// space, contacts (wheel-ground for the tire model, everything else Coulomb friction).
 #include <ode/ode.h>
 
 #include <cstring>
@@ -25,37 +26,62 @@ using physics::v3;
 
 }  // namespace
 
-struct PhysicsWorld::Impl {
+struct PhysicsCar::Impl {
+  CarId id = 0;
   dWorldID world = nullptr;
-  dSpaceID space = nullptr;
-  dJointGroupID contacts = nullptr;
-  const GroundMesh* ground_mesh = nullptr;
-  std::unique_ptr<physics::OdeGround> ground;  // over the GroundMesh's arrays
-  std::vector<dContactGeom> hits;              // collide()'s contacts, reused every step
-  SolverSettings solver;
-
+  dSpaceID space = nullptr;                     // this car's geoms (box + four spheres), nested in the cars' space
   dBodyID chassis = nullptr;
   std::array<dBodyID, kNumWheels> wheel{};
   std::array<dJointID, kNumWheels> joint{};
   std::array<dJointFeedback, kNumWheels> joint_fb{};
-  std::array<double, kNumWheels> radius{};
   std::array<ContactPatch, kNumWheels> patch{};
-  std::array<std::array<dJointFeedback, kMaxWheelContacts>, kNumWheels> contact_fb{};
+  std::array<dJointFeedback, kNumWheels> contact_fb{};
   std::array<int, kNumWheels> n_fb{};
+  std::array<TireContact, kNumWheels> tire{};
+  int car_contacts = 0;
+
+  physics::OdeCar ode() const { return {chassis, wheel, joint}; }
+};
+
+namespace {
+
+// Geom data: the car's id and which of its bodies (0-3 wheels, kChassisTag the box), packed in the pointer.
+void* geom_tag(CarId car, intptr_t part) { return reinterpret_cast<void*>(static_cast<intptr_t>(car) * 8 + part); }
+CarId tag_car(dGeomID g) { return static_cast<CarId>(reinterpret_cast<intptr_t>(dGeomGetData(g)) / 8); }
+
+// Car against car: painted body panels and tires against them. Coulomb friction mu 0.5 (rubber or steel on
+// painted steel, 0.4-0.7), a little restitution (crash-test bodies rebound at 0.1-0.2 of the closing speed), and a
+// soft contact (ERP 0.2, CFM 1e-5 m/N per contact: stiff as a panel, but no explosive penetration recovery).
+constexpr double kCarCarMu = 0.5, kCarCarBounce = 0.1, kCarCarErp = 0.2, kCarCarCfm = 1e-5;
+constexpr int kMaxCarCarContacts = 8;
+
+}  // namespace
+
+struct PhysicsWorld::Impl {
+  dWorldID world = nullptr;
+  dSpaceID cars_space = nullptr;                // one nested space per car
+  dJointGroupID contacts = nullptr;
+  const GroundMesh* ground_mesh = nullptr;
+  std::unique_ptr<physics::OdeGround> ground;  // over the GroundMesh's arrays
+  std::vector<dContactGeom> hits;              // collide()'s contacts, reused every step
+  std::vector<std::unique_ptr<PhysicsCar>> cars;
+  SolverSettings solver;
   PhysicsTiming timing;
 
   ~Impl() {
     ground.reset();                     // stops its worker
+    cars.clear();
     if (contacts) dJointGroupDestroy(contacts);
     if (world) dWorldDestroy(world);    // destroys bodies and joints
-    if (space) dSpaceDestroy(space);    // destroys the geoms in it (cleanup mode on)
+    if (cars_space) dSpaceDestroy(cars_space);  // destroys the car spaces and their geoms (cleanup mode on)
   }
 
-  int wheel_of(dGeomID g) const {
-    const auto tag = reinterpret_cast<intptr_t>(dGeomGetData(g));
-    return (tag >= 0 && tag < kNumWheels) ? static_cast<int>(tag) : -1;
-  }
+  void collide_with_ground(PhysicsCar::Impl& c, double dt);
+  static void near_cars(void* data, dGeomID a, dGeomID b);
 };
+
+PhysicsCar::PhysicsCar(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
+PhysicsCar::~PhysicsCar() = default;
 
 PhysicsWorld::PhysicsWorld(const GroundMesh& ground, const SolverSettings& solver, bool background_ground)
     : impl_(new Impl) {
@@ -63,7 +89,7 @@ PhysicsWorld::PhysicsWorld(const GroundMesh& ground, const SolverSettings& solve
   dRandSetSeed(1);  // QuickStep reorders constraints with ODE's global generator: same seed, same run
   Impl& m = *impl_;
   m.world = dWorldCreate();
-  m.space = dSimpleSpaceCreate(nullptr);
+  m.cars_space = dSimpleSpaceCreate(nullptr);
   m.contacts = dJointGroupCreate(0);
   dWorldSetGravity(m.world, 0, 0, -units::kStandardGravity);
   dWorldSetContactSurfaceLayer(m.world, 0.0005);
@@ -90,58 +116,66 @@ void PhysicsWorld::set_solver(const SolverSettings& s) {
   dWorldSetCFM(impl_->world, s.cfm);
 }
 
-
-void PhysicsWorld::build_car(const ChassisBuild& c, const std::array<WheelBuild, kNumWheels>& wheels) {
+CarId PhysicsWorld::add_car(const ChassisBuild& c, const std::array<WheelBuild, kNumWheels>& wheels) {
   Impl& m = *impl_;
-  APEX_ASSERT(m.chassis == nullptr);
-  const physics::OdeCar car = physics::build_ode_car(m.world, m.space, c, wheels);
-  m.chassis = car.chassis;
-  m.wheel = car.wheel;
-  m.joint = car.joint;
-  dGeomSetData(dBodyGetFirstGeom(m.chassis), reinterpret_cast<void*>(kChassisTag));
+  auto car = std::make_unique<PhysicsCar::Impl>();
+  car->id = static_cast<CarId>(m.cars.size());
+  car->world = m.world;
+  car->space = dSimpleSpaceCreate(m.cars_space);
+  const physics::OdeCar ode = physics::build_ode_car(m.world, car->space, c, wheels);
+  car->chassis = ode.chassis;
+  car->wheel = ode.wheel;
+  car->joint = ode.joint;
+  dGeomSetData(dBodyGetFirstGeom(car->chassis), geom_tag(car->id, kChassisTag));
   for (int i = 0; i < kNumWheels; ++i) {
-    dGeomSetData(dBodyGetFirstGeom(m.wheel[i]), reinterpret_cast<void*>(static_cast<intptr_t>(i)));
-    m.radius[i] = wheels[i].radius;
-    dJointSetFeedback(m.joint[i], &m.joint_fb[i]);
+    dGeomSetData(dBodyGetFirstGeom(car->wheel[i]), geom_tag(car->id, i));
+    dJointSetFeedback(car->joint[i], &car->joint_fb[i]);
   }
+  m.cars.push_back(std::unique_ptr<PhysicsCar>(new PhysicsCar(std::move(car))));
+  return m.cars.back()->id();
 }
 
-void PhysicsWorld::place_car(const ChassisBuild& c, const std::array<WheelBuild, kNumWheels>& wheels) {
-  Impl& m = *impl_;
-  APEX_ASSERT(m.chassis != nullptr);
-  physics::place_ode_car(physics::OdeCar{m.chassis, m.wheel, m.joint}, c, wheels);
-  for (ContactPatch& p : m.patch) p = ContactPatch{};
+int PhysicsWorld::car_count() const { return static_cast<int>(impl_->cars.size()); }
+PhysicsCar& PhysicsWorld::car(CarId id) { return *impl_->cars.at(static_cast<size_t>(id)); }
+const PhysicsCar& PhysicsWorld::car(CarId id) const { return *impl_->cars.at(static_cast<size_t>(id)); }
+
+CarId PhysicsCar::id() const { return impl_->id; }
+
+void PhysicsCar::place(const ChassisBuild& c, const std::array<WheelBuild, kNumWheels>& wheels) {
+  physics::place_ode_car(impl_->ode(), c, wheels);
+  for (ContactPatch& p : impl_->patch) p = ContactPatch{};
 }
 
-void PhysicsWorld::set_rolling_speed(double v, const std::array<double, kNumWheels>& radius) {
-  const Impl& m = *impl_;
-  physics::set_rolling_speed({m.chassis, m.wheel, m.joint}, v, radius);
+void PhysicsCar::set_rolling_speed(double v, const std::array<double, kNumWheels>& radius) {
+  physics::set_rolling_speed(impl_->ode(), v, radius);
 }
 
-void PhysicsWorld::set_suspension(int i, double erp, double cfm) {
+void PhysicsCar::set_tire_contact(const std::array<TireContact, kNumWheels>& tires) { impl_->tire = tires; }
+
+void PhysicsCar::set_suspension(int i, double erp, double cfm) {
   dJointSetHinge2Param(impl_->joint[i], dParamSuspensionERP, erp);
   dJointSetHinge2Param(impl_->joint[i], dParamSuspensionCFM, cfm);
 }
 
-void PhysicsWorld::set_steer_target(int i, double angle, double max_torque, double dt) {
+void PhysicsCar::set_steer_target(int i, double angle, double max_torque, double dt) {
   physics::drive_steer_angle(impl_->joint[i], angle, max_torque, dt);
 }
 
-void PhysicsWorld::set_spin_rate(int i, double rate, double max_torque) {
+void PhysicsCar::set_spin_rate(int i, double rate, double max_torque) {
   physics::drive_spin_rate(impl_->joint[i], rate, max_torque);
 }
 
-void PhysicsWorld::add_wheel_force(int i, const Vec3& f, const Vec3& p) {
+void PhysicsCar::add_wheel_force(int i, const Vec3& f, const Vec3& p) {
   dBodyAddForceAtPos(impl_->wheel[i], f.x(), f.y(), f.z(), p.x(), p.y(), p.z());
 }
 
-void PhysicsWorld::add_wheel_torque(int i, const Vec3& t) { dBodyAddTorque(impl_->wheel[i], t.x(), t.y(), t.z()); }
+void PhysicsCar::add_wheel_torque(int i, const Vec3& t) { dBodyAddTorque(impl_->wheel[i], t.x(), t.y(), t.z()); }
 
-void PhysicsWorld::add_chassis_force(const Vec3& f, const Vec3& p) {
+void PhysicsCar::add_chassis_force(const Vec3& f, const Vec3& p) {
   dBodyAddForceAtPos(impl_->chassis, f.x(), f.y(), f.z(), p.x(), p.y(), p.z());
 }
 
-void PhysicsWorld::add_strut_force(int i, double force) {
+void PhysicsCar::add_strut_force(int i, double force) {
   Impl& m = *impl_;
   dVector3 a, anchor;
   dJointGetHinge2Axis1(m.joint[i], a);
@@ -151,23 +185,19 @@ void PhysicsWorld::add_strut_force(int i, double force) {
   dBodyAddForceAtPos(m.chassis, f.x(), f.y(), f.z(), anchor[0], anchor[1], anchor[2]);
 }
 
-void PhysicsWorld::collide(const std::array<TireContact, kNumWheels>& tires, double dt) {
-  Impl& m = *impl_;
-  physics::ScopedTimer timer(m.timing.collide);
-  dJointGroupEmpty(m.contacts);
+void PhysicsWorld::Impl::collide_with_ground(PhysicsCar::Impl& car, double dt) {
   // Wheels: normal-only contacts (mu = 0: ODE adds no friction rows); the tire model supplies the tangential
-  // forces. The contact softness is the tire's radial spring, split over the contact points in parallel.
+  // forces. The contact softness is the tire's radial spring.
   for (int i = 0; i < kNumWheels; ++i) {
-    m.hits.clear();
-    m.ground->collide(dBodyGetFirstGeom(m.wheel[i]), kMaxWheelContacts, m.hits);
-    const dContactGeom* cg = m.hits.data();
-    const int n = static_cast<int>(m.hits.size());
-    ContactPatch& p = m.patch[i];
+    hits.clear();
+    ground->collide(dBodyGetFirstGeom(car.wheel[i]), kMaxWheelContacts, hits);
+    const dContactGeom* cg = hits.data();
+    const int n = static_cast<int>(hits.size());
+    ContactPatch& p = car.patch[i];
     const double fz_prev = p.normal_force;
     p = ContactPatch{};
     p.normal_force = n > 0 ? fz_prev : 0.0;
-    p.contacts = n;
-    m.n_fb[i] = n;
+    car.n_fb[i] = 0;
     if (n == 0) continue;
     // One contact per tire: the deepest. Near a triangle edge the sphere touches both triangles and ODE returns
     // two nearly identical points; two redundant rows made the load jump by +-40 % for a step each time a wheel
@@ -177,14 +207,14 @@ void PhysicsWorld::collide(const std::array<TireContact, kNumWheels>& tires, dou
       if (cg[j].depth > cg[deepest].depth) deepest = j;
     const dContactGeom& c0 = cg[deepest];
     p.contacts = 1;
-    m.n_fb[i] = 1;
+    car.n_fb[i] = 1;
     p.depth = c0.depth;
     p.point = v3(c0.pos);
     p.normal = v3(c0.normal);
-    const std::vector<uint16_t>& tri_surface = m.ground_mesh->triangle_surface;
+    const std::vector<uint16_t>& tri_surface = ground_mesh->triangle_surface;
     const int tri = c0.side2;
     p.surface = (tri >= 0 && tri < static_cast<int>(tri_surface.size())) ? tri_surface[tri] : 0;
-    const double k = tires[i].stiffness, c = tires[i].damping;
+    const double k = car.tire[i].stiffness, c = car.tire[i].damping;
     dContact ct;
     std::memset(&ct, 0, sizeof ct);
     ct.geom = c0;
@@ -192,14 +222,55 @@ void PhysicsWorld::collide(const std::array<TireContact, kNumWheels>& tires, dou
     ct.surface.mu = 0.0;
     ct.surface.soft_erp = dt * k / (dt * k + c);
     ct.surface.soft_cfm = 1.0 / (dt * k + c);
-    dJointID cj = dJointCreateContact(m.world, m.contacts, &ct);
-    dJointAttach(cj, m.wheel[i], nullptr);
-    dJointSetFeedback(cj, &m.contact_fb[i][0]);
+    dJointID cj = dJointCreateContact(world, contacts, &ct);
+    dJointAttach(cj, car.wheel[i], nullptr);
+    dJointSetFeedback(cj, &car.contact_fb[i]);
   }
   // Chassis (body touching the ground when bottoming or rolled): ordinary ODE Coulomb friction.
-  m.hits.clear();
-  m.ground->collide(dBodyGetFirstGeom(m.chassis), kMaxChassisContacts, m.hits);
-  for (const dContactGeom& c : m.hits) physics::add_friction_contact(m.world, m.contacts, c, m.chassis, 0.8, 0.2, 1e-6);
+  hits.clear();
+  ground->collide(dBodyGetFirstGeom(car.chassis), kMaxChassisContacts, hits);
+  for (const dContactGeom& c : hits) physics::add_friction_contact(world, contacts, c, car.chassis, 0.8, 0.2, 1e-6);
+}
+
+// dSpaceCollide's callback on the cars' space: a and b are two cars' spaces whose boxes overlap; their geoms are
+// then paired by dSpaceCollide2 (back here with two geoms).
+void PhysicsWorld::Impl::near_cars(void* data, dGeomID a, dGeomID b) {
+  Impl& m = *static_cast<Impl*>(data);
+  if (dGeomIsSpace(a) || dGeomIsSpace(b)) {
+    dSpaceCollide2(a, b, data, &Impl::near_cars);
+    return;
+  }
+  const dBodyID ba = dGeomGetBody(a), bb = dGeomGetBody(b);
+  if (ba == bb || tag_car(a) == tag_car(b)) return;  // a car's own geoms never touch each other
+  dContactGeom g[kMaxCarCarContacts];
+  const int n = dCollide(a, b, kMaxCarCarContacts, g, sizeof(dContactGeom));
+  for (int i = 0; i < n; ++i) {
+    dContact ct;
+    std::memset(&ct, 0, sizeof ct);
+    ct.geom = g[i];
+    ct.surface.mode = dContactApprox1 | dContactSoftERP | dContactSoftCFM | dContactBounce;
+    ct.surface.mu = kCarCarMu;
+    ct.surface.bounce = kCarCarBounce;
+    ct.surface.bounce_vel = 0.5;  // [m/s] below this closing speed no rebound (resting contact stays put)
+    ct.surface.soft_erp = kCarCarErp;
+    ct.surface.soft_cfm = kCarCarCfm;
+    dJointAttach(dJointCreateContact(m.world, m.contacts, &ct), ba, bb);
+  }
+  if (n > 0) {
+    m.cars[static_cast<size_t>(tag_car(a))]->impl_->car_contacts += n;
+    m.cars[static_cast<size_t>(tag_car(b))]->impl_->car_contacts += n;
+  }
+}
+
+void PhysicsWorld::collide(double dt) {
+  Impl& m = *impl_;
+  physics::ScopedTimer timer(m.timing.collide);
+  dJointGroupEmpty(m.contacts);
+  for (const auto& car : m.cars) {
+    car->impl_->car_contacts = 0;
+    m.collide_with_ground(*car->impl_, dt);
+  }
+  if (m.cars.size() > 1) dSpaceCollide(m.cars_space, impl_.get(), &Impl::near_cars);
 }
 
 void PhysicsWorld::step(double dt) {
@@ -209,16 +280,16 @@ void PhysicsWorld::step(double dt) {
     if (m.solver.solver == Solver::kWorldStep) dWorldStep(m.world, dt);
     else dWorldQuickStep(m.world, dt);
   }
-  for (int i = 0; i < kNumWheels; ++i) {
-    double fz = 0.0;
-    for (int j = 0; j < m.n_fb[i]; ++j) fz += v3(m.contact_fb[i][j].f1).dot(m.patch[i].normal);
-    m.patch[i].normal_force = std::max(fz, 0.0);
+  for (const auto& car : m.cars) {
+    PhysicsCar::Impl& c = *car->impl_;
+    for (int i = 0; i < kNumWheels; ++i)
+      c.patch[i].normal_force = c.n_fb[i] > 0 ? std::max(v3(c.contact_fb[i].f1).dot(c.patch[i].normal), 0.0) : 0.0;
   }
 }
 
-const ContactPatch& PhysicsWorld::patch(int i) const { return impl_->patch[i]; }
+const ContactPatch& PhysicsCar::patch(int i) const { return impl_->patch[i]; }
 
-WheelKinematics PhysicsWorld::wheel(int i) const {
+WheelKinematics PhysicsCar::wheel(int i) const {
   const Impl& m = *impl_;
   WheelKinematics w;
   w.body = physics::body_kinematics(m.wheel[i]);
@@ -238,24 +309,19 @@ WheelKinematics PhysicsWorld::wheel(int i) const {
   return w;
 }
 
-BodyKinematics PhysicsWorld::chassis() const { return physics::body_kinematics(impl_->chassis); }
+BodyKinematics PhysicsCar::chassis() const { return physics::body_kinematics(impl_->chassis); }
 
-double PhysicsWorld::steer_axis_torque(int i) const {
+double PhysicsCar::steer_axis_torque(int i) const {
   const Impl& m = *impl_;
   dVector3 a1;
   dJointGetHinge2Axis1(m.joint[i], a1);
   return v3(m.joint_fb[i].t2).dot(v3(a1));
 }
 
-double PhysicsWorld::joint_error(int i) const { return physics::hinge2_error(impl_->joint[i]); }
-
-double PhysicsWorld::mechanical_energy() const {
-  return physics::car_energy({impl_->chassis, impl_->wheel, impl_->joint});
-}
-
-std::vector<double> PhysicsWorld::state_vector() const {
-  return physics::car_state({impl_->chassis, impl_->wheel, impl_->joint});
-}
+double PhysicsCar::joint_error(int i) const { return physics::hinge2_error(impl_->joint[i]); }
+double PhysicsCar::mechanical_energy() const { return physics::car_energy(impl_->ode()); }
+std::vector<double> PhysicsCar::state_vector() const { return physics::car_state(impl_->ode()); }
+int PhysicsCar::car_contacts() const { return impl_->car_contacts; }
 
 const PhysicsTiming& PhysicsWorld::timing() const { return impl_->timing; }
 void PhysicsWorld::reset_timing() { impl_->timing = PhysicsTiming{}; }

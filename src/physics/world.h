@@ -1,4 +1,4 @@
-// The physics module's public face: a car (chassis + four wheels on Hinge-2 joints) on a trimesh ground, in ODE.
+// The physics module's public face: cars (chassis + four wheels on Hinge-2 joints each) on a trimesh ground, in ODE.
 // No ODE type appears here; everything ODE lives in physics/*.cpp (ARCHITECTURE convention 9).
 #pragma once
 #include <array>
@@ -14,9 +14,13 @@ namespace apex {
 
 enum class Solver { kQuickStep, kWorldStep };
 
+/// The default is dWorldStep (a direct solve per island of touching bodies), by measurement (bench/README.md,
+/// "Solver choice"): cheaper than QuickStep(50) for an apex car, stable from 30 Hz in the stability battery, and a
+/// car's trajectory does not depend on cars it never touches (QuickStep reorders its constraints with ODE's one
+/// global random generator, so every other car's island shifts it).
 struct SolverSettings {
-  Solver solver = Solver::kQuickStep;
-  int iterations = 50;           ///< QuickStep iterations
+  Solver solver = Solver::kWorldStep;
+  int iterations = 50;           ///< QuickStep iterations (with Solver::kQuickStep)
   double erp = 0.2;              ///< [-] global joint error reduction (hinge-2 alignment)
   double cfm = 1e-9;             ///< global constraint force mixing
 };
@@ -75,26 +79,27 @@ struct PhysicsTiming {
   double solve = 0.0;    ///< [s] dWorldStep / dWorldQuickStep
 };
 
-class PhysicsWorld {
- public:
-  /// Collides with `ground`'s own arrays: the mesh must outlive the world. The ground's tiles near its spawn are
-  /// collision-ready on return; with `background_ground` the rest are built on a worker thread while the car
-  /// drives (a wheel reaching one first builds it then), else here.
-  PhysicsWorld(const GroundMesh& ground, const SolverSettings& solver, bool background_ground = true);
-  ~PhysicsWorld();
-  PhysicsWorld(const PhysicsWorld&) = delete;
-  PhysicsWorld& operator=(const PhysicsWorld&) = delete;
+/// A car's handle in its world: the index it was added under (0, 1, ...), stable for the world's life.
+using CarId = int;
 
-  void build_car(const ChassisBuild& chassis, const std::array<WheelBuild, kNumWheels>& wheels);
-  /// Moves the built car to a new build configuration (same car, another place): bodies at rest, steering
-  /// centred. For resets.
-  void place_car(const ChassisBuild& chassis, const std::array<WheelBuild, kNumWheels>& wheels);
-  void set_solver(const SolverSettings& s);
-  /// Sets chassis and wheel velocities for a car rolling straight at v [m/s] along its heading, wheels spinning to
+/// One car's five bodies and four Hinge-2 joints in a PhysicsWorld: its per-step commands and queries. Owned by
+/// the world (PhysicsWorld::car); commands are given before the world's collide/step.
+class PhysicsCar {
+ public:
+  ~PhysicsCar();
+  PhysicsCar(const PhysicsCar&) = delete;
+  PhysicsCar& operator=(const PhysicsCar&) = delete;
+
+  CarId id() const;
+  /// Moves the car to a new build configuration (same car, another place): bodies at rest, steering centred.
+  void place(const ChassisBuild& chassis, const std::array<WheelBuild, kNumWheels>& wheels);
+  /// Chassis and wheel velocities for a car rolling straight at v [m/s] along its heading, wheels spinning to
   /// match (used by --speed-kmh).
   void set_rolling_speed(double v, const std::array<double, kNumWheels>& radius);
 
-  // --- per-step commands, before collide/step ---
+  // --- per-step commands, before the world's collide/step ---
+  /// The tires' radial springs, as the softness of the wheel-ground contacts the next collide makes.
+  void set_tire_contact(const std::array<TireContact, kNumWheels>& tires);
   void set_suspension(int wheel, double erp, double cfm);
   void set_steer_target(int wheel, double angle, double max_torque, double dt);
   void set_spin_rate(int wheel, double rate, double max_torque);
@@ -104,11 +109,7 @@ class PhysicsWorld {
   /// Force along the strut between wheel and chassis (positive pushes the wheel down, the chassis up).
   void add_strut_force(int wheel, double force);
 
-  /// Collision: creates the contacts for this step and fills the patches (normal force is last step's).
-  void collide(const std::array<TireContact, kNumWheels>& tires, double dt);
-  /// One rigid-body step of dt with the configured solver; afterwards the patches' normal forces are updated.
-  void step(double dt);
-
+  /// The wheel's patch on the ground (track contacts only: another car's body never makes a tire patch).
   const ContactPatch& patch(int wheel) const;
   WheelKinematics wheel(int wheel) const;
   BodyKinematics chassis() const;
@@ -122,6 +123,42 @@ class PhysicsWorld {
   std::vector<double> state_vector() const;
   /// Kinetic plus gravitational potential energy of the five bodies [J], z = 0 as datum (spring energy excluded).
   double mechanical_energy() const;
+  /// Contact points this step between this car and other cars (chassis boxes and wheels).
+  int car_contacts() const;
+
+ private:
+  friend class PhysicsWorld;
+  struct Impl;
+  explicit PhysicsCar(std::unique_ptr<Impl> impl);
+  std::unique_ptr<Impl> impl_;
+};
+
+/// The ground and any number of cars in one ODE world: one nested collision space per car, one contact group.
+/// Wheels against the ground get the tire's normal-only contact (the tire model adds the tangential forces);
+/// chassis against the ground, and every car-to-car pair (boxes and wheels), get ordinary ODE Coulomb friction.
+class PhysicsWorld {
+ public:
+  /// Collides with `ground`'s own arrays: the mesh must outlive the world. The ground's tiles near its spawn are
+  /// collision-ready on return; with `background_ground` the rest are built on a worker thread while the cars
+  /// drive (a wheel reaching one first builds it then), else here.
+  PhysicsWorld(const GroundMesh& ground, const SolverSettings& solver, bool background_ground = true);
+  ~PhysicsWorld();
+  PhysicsWorld(const PhysicsWorld&) = delete;
+  PhysicsWorld& operator=(const PhysicsWorld&) = delete;
+
+  /// Builds a car in its build configuration; its id is the number of cars before it.
+  CarId add_car(const ChassisBuild& chassis, const std::array<WheelBuild, kNumWheels>& wheels);
+  int car_count() const;
+  PhysicsCar& car(CarId id);
+  const PhysicsCar& car(CarId id) const;
+  void set_solver(const SolverSettings& s);
+
+  /// Collision of every car, in id order: creates this step's contacts and fills the patches (normal force is last
+  /// step's), then the car-to-car contacts.
+  void collide(double dt);
+  /// One rigid-body step of dt with the configured solver; afterwards the patches' normal forces are updated.
+  void step(double dt);
+
   const PhysicsTiming& timing() const;
   void reset_timing();
   /// Makes the whole ground collision-ready (waits for the worker).

@@ -43,7 +43,7 @@ struct BatteryDurations {
 struct StabilityConfig {
   double rate_hz = 60.0;
   int substeps = 1;
-  std::string solver_name = "quick:50";  ///< as given on the command line (quick:N or world)
+  std::string solver_name = "world";  ///< as given on the command line (quick:N or world)
   SolverSettings solver;
 };
 

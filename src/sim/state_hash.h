@@ -12,6 +12,9 @@ class StateHasher {
   void add(double v) {
     uint64_t bits;
     std::memcpy(&bits, &v, sizeof bits);
+    add_word(bits);
+  }
+  void add_word(uint64_t bits) {
     for (int i = 0; i < 8; ++i) {
       h_ ^= (bits >> (8 * i)) & 0xffu;
       h_ *= 1099511628211ull;

@@ -21,15 +21,15 @@ class ApexCar final : public StudyCar {
   uint32_t step(const DriverInputs& in) override { return sim_.step(in); }
   const SimSnapshot& snapshot() const override { return sim_.snapshot(); }
   void set_initial_speed(double v, int gear) override { sim_.set_initial_speed(v, gear); }
-  double energy() const override { return sim_.physics().mechanical_energy(); }
+  double energy() const override { return sim_.body().mechanical_energy(); }
   double joint_error() const override {
     double e = 0.0;
-    for (int i = 0; i < kNumWheels; ++i) e = std::max(e, sim_.physics().joint_error(i));
+    for (int i = 0; i < kNumWheels; ++i) e = std::max(e, sim_.body().joint_error(i));
     return e;
   }
   double penetration() const override {
     double d = 0.0;
-    for (int i = 0; i < kNumWheels; ++i) d = std::max(d, sim_.physics().patch(i).depth);
+    for (int i = 0; i < kNumWheels; ++i) d = std::max(d, sim_.body().patch(i).depth);
     return d;
   }
   double dt() const override { return sim_.dt(); }

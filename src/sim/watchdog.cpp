@@ -24,8 +24,8 @@ uint32_t check_bodies(const std::vector<double>& state, double ground_min_z) {
   return s;
 }
 
-uint32_t check_state(const PhysicsWorld& world, const SimSnapshot& snap, double ground_min_z) {
-  uint32_t s = check_bodies(world.state_vector(), ground_min_z);
+uint32_t check_state(const PhysicsCar& car, const SimSnapshot& snap, double ground_min_z) {
+  uint32_t s = check_bodies(car.state_vector(), ground_min_z);
   if (s & kStepNonFinite) return s;
   for (const auto& w : snap.wheels)
     if (std::fabs(w.spin) > kMaxWheelSpin) s |= kStepRunaway;
