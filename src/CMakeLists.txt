@@ -27,6 +27,9 @@ add_library(apex_sim STATIC
   sim/simulation.cpp
   sim/sim_car.cpp
   sim/world.cpp
+  sim/racing_line.cpp
+  sim/ai_driver.cpp
+  sim/race.cpp
   sim/watchdog.cpp
   sim/driver_model.cpp
   sim/demo.cpp
@@ -64,6 +67,7 @@ add_library(apex_io STATIC
   io/stability_thresholds.cpp
   io/solver_text.cpp
   io/scenario_loader.cpp
+  io/racing_line_file.cpp
 )
 target_include_directories(apex_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(apex_io PUBLIC apex_sim tomlplusplus::tomlplusplus PRIVATE PkgConfig::HDF5)
@@ -91,6 +95,7 @@ target_link_options(apex_assets INTERFACE "LINKER:--export-dynamic-symbol=_ZN6As
 add_executable(apex
   app/main.cpp
   app/cmd_run.cpp
+  app/cmd_race.cpp
   app/interrupt.cpp
   app/cmd_tire.cpp
   app/cmd_demo.cpp

@@ -18,6 +18,7 @@ apex_test(test_vehicle_dynamics scenario test_vehicle_dynamics.cpp)
 apex_test(test_driveline scenario test_driveline.cpp)
 apex_test(test_determinism determinism test_determinism.cpp)
 apex_test(test_world determinism test_world.cpp)
+apex_test(test_race scenario test_race.cpp)
 apex_test(test_watchdog scenario test_watchdog.cpp)
 apex_test(test_stability scenario test_stability.cpp)
 apex_test(test_physics_faults scenario test_physics_faults.cpp)
@@ -64,6 +65,15 @@ add_test(NAME Lap.RunDriverLapPrintsOneLinePerLap
          COMMAND $<TARGET_FILE:apex> run --ground skidpad --driver lap --laps 2)
 set_tests_properties(Lap.RunDriverLapPrintsOneLinePerLap PROPERTIES LABELS scenario TIMEOUT 60
                      PASS_REGULAR_EXPRESSION "\nlap 1: [0-9]+\\.[0-9][0-9][0-9] s\nlap 2: [0-9]+\\.[0-9][0-9][0-9] s\n")
+# `apex race`: one `P<n> NAME TOTAL BEST LAPS` line per car in finishing order, and the results CSV with a header
+# and one row per car (issue 15's format).
+add_test(NAME Race.CliPrintsOneLinePerCarAndWritesTheResults
+         COMMAND sh -c "d=$(mktemp -d) && \"$1\" race --opponents 2 --laps 1 --hz 60 --results \"$d/r.csv\" > \"$d/out\" &&
+                        grep -Eq '^P1 corvette_c5-[1-3] [0-9]+\\.[0-9]{3} [0-9]+\\.[0-9]{3} 1$' \"$d/out\" &&
+                        grep -Eq '^P3 corvette_c5-[1-3] ' \"$d/out\" && test $(wc -l < \"$d/r.csv\") -eq 4 &&
+                        head -1 \"$d/r.csv\" | grep -q '^position,name,finished,laps,total_time_s,best_lap_s' &&
+                        rm -r \"$d\"" sh $<TARGET_FILE:apex>)
+set_tests_properties(Race.CliPrintsOneLinePerCarAndWritesTheResults PROPERTIES LABELS scenario TIMEOUT 120)
 apex_test(test_force_feedback scenario test_force_feedback.cpp)
 apex_test(test_keyboard input test_keyboard.cpp)
 apex_test(test_maneuvers scenario test_maneuvers.cpp)

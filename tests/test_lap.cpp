@@ -8,6 +8,7 @@
 #include "assets/track_loader.h"
 #include "sim/lap.h"
 #include "track/centerline.h"
+#include "default_track.h"
 #include "support.h"
 
 namespace apex {
@@ -15,14 +16,7 @@ namespace {
 
 using test::source_path;
 
-const LoadedTrack& default_track() {
-  static const LoadedTrack t = [] {
-    TrackLoadOptions o;
-    o.surfaces_file = source_path("params/surfaces.toml");
-    return load_track(source_path("tracks/apex_park/apex_park.gltf"), o);
-  }();
-  return t;
-}
+using test::default_track;
 
 TEST(DefaultTrack, HasTheAdvertisedLayoutSurfacesAndAreas) {
   const Track& t = default_track().track;

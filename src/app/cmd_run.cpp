@@ -161,20 +161,9 @@ int run_laps(const RunOptions& o, const CarParams& car, RunGround& rg) {
   if (g.path.size() < 3 || !g.path_closed)
     throw InputError(Error{"", 0, "--driver", "lap needs a closed centreline, and " + rg.where + " has none" +
                                                   (o.track.file.empty() ? " (try --ground skidpad or --track)" : "")});
-  Gate gate = rg.track.start_finish;
-  std::vector<Gate> sectors = rg.track.sectors;
-  const char* gate_from = rg.track.start_finish_extracted ? "across the extracted centreline" : "from the sidecar";
-  if (!rg.track.has_start_finish) {
-    size_t nearest = 0;
-    for (size_t i = 0; i < g.path.size(); ++i)
-      if ((g.path[i] - g.spawn_position.head<2>()).squaredNorm() <
-          (g.path[nearest] - g.spawn_position.head<2>()).squaredNorm())
-        nearest = i;
-    gate = gate_across_path(g.path, nearest, rg.track.road_width > 0.0 ? rg.track.road_width : 12.0,
-                            g.spawn_position.z());
-    sectors.clear();
-    gate_from = "across the centreline at the spawn";
-  }
+  const char* gate_from = nullptr;
+  const Gate gate = start_finish_gate(rg.track, g, &gate_from);
+  std::vector<Gate> sectors = rg.track.has_start_finish ? rg.track.sectors : std::vector<Gate>{};
   const LapSettings set = lap_settings(o.target_speed, car);
   Simulation sim(car, rg.ground, o.sim.settings(), std::move(rg.index));
   std::unique_ptr<TelemetryWriter> csv;

@@ -12,6 +12,7 @@ namespace apex {
 using Command = std::function<int()>;
 
 Command add_run_command(CLI::App& app);
+Command add_race_command(CLI::App& app);
 Command add_tire_command(CLI::App& app);
 Command add_demo_command(CLI::App& app);
 Command add_bench_command(CLI::App& app);

@@ -38,6 +38,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   std::map<std::string, apex::Command> commands = {
       {"run", apex::add_run_command(app)},
+      {"race", apex::add_race_command(app)},
       {"tire", apex::add_tire_command(app)},
       {"demo", apex::add_demo_command(app)},
       {"bench", apex::add_bench_command(app)},

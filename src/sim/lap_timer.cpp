@@ -119,4 +119,18 @@ Gate gate_across_path(const std::vector<Vec2>& path, size_t i, double width, dou
   return Gate{"start/finish", Vec3(a.x(), a.y(), z), Vec3(b.x(), b.y(), z)};
 }
 
+Gate start_finish_gate(const Track& track, const GroundMesh& g, const char** from) {
+  if (track.has_start_finish) {
+    if (from) *from = track.start_finish_extracted ? "across the extracted centreline" : "from the sidecar";
+    return track.start_finish;
+  }
+  size_t nearest = 0;
+  for (size_t i = 0; i < g.path.size(); ++i)
+    if ((g.path[i] - g.spawn_position.head<2>()).squaredNorm() <
+        (g.path[nearest] - g.spawn_position.head<2>()).squaredNorm())
+      nearest = i;
+  if (from) *from = "across the centreline at the spawn";
+  return gate_across_path(g.path, nearest, track.road_width > 0.0 ? track.road_width : 12.0, g.spawn_position.z());
+}
+
 }  // namespace apex

@@ -1,0 +1,142 @@
+// apex race: a headless race of AI cars on a track from a standing start; one line per car at the end
+// (`P1 NAME TOTAL BEST LAPS`) and a results CSV.
+#include <CLI/CLI.hpp>
+
+#include <cerrno>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <memory>
+
+#include "app/commands.h"
+#include "app/interrupt.h"
+#include "app/paths.h"
+#include "app/sim_options.h"
+#include "app/track_options.h"
+#include "core/error.h"
+#include "io/car_loader.h"
+#include "io/racing_line_file.h"
+#include "io/telemetry_csv.h"
+#include "sim/race.h"
+#include "sim/watchdog.h"
+
+namespace apex {
+namespace {
+
+struct RaceOptions {
+  SimOptions sim;
+  TrackOptions track;
+  int opponents = 5, laps = 3;
+  std::string grid = "fastest-first", results = "race_results.csv", out;
+  uint64_t seed = 1;
+};
+
+/// The results table, one row per car in finishing order; written whole (temp file + rename).
+void write_results(const std::string& path, const std::vector<RaceStanding>& st) {
+  const std::string tmp = path + ".tmp";
+  std::FILE* f = std::fopen(tmp.c_str(), "w");
+  if (!f) throw InputError(Error{path, 0, "--results", std::string("cannot write: ") + std::strerror(errno)});
+  std::fprintf(f, "position,name,finished,laps,total_time_s,best_lap_s,gap_s,distance_m,resets,longest_off_road_s\n");
+  for (const RaceStanding& s : st)
+    std::fprintf(f, "%d,%s,%d,%d,%.3f,%.3f,%.3f,%.1f,%d,%.3f\n", s.position, s.name.c_str(), s.finished ? 1 : 0,
+                 s.laps, s.total_time, s.best_lap.value_or(0.0), s.gap, s.distance, s.resets, s.longest_off);
+  const bool ok = std::fflush(f) == 0 && !std::ferror(f);
+  if (std::fclose(f) != 0 || !ok) {
+    std::remove(tmp.c_str());
+    throw InputError(Error{path, 0, "--results", std::string("write failed: ") + std::strerror(errno)});
+  }
+  std::filesystem::rename(tmp, path);
+}
+
+std::string clock_text(double t) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%d:%06.3f", static_cast<int>(t / 60.0), std::fmod(t, 60.0));
+  return b;
+}
+
+int race(const RaceOptions& o) {
+  const CarParams car = load_car(o.sim.car);
+  TrackOptions to = o.track;
+  if (to.file.empty()) to.file = default_track_path();
+  LoadedTrack lt = to.load();
+  const Track& track = lt.track;
+  if (!track.ground.path_closed || track.ground.path.size() < 3)
+    throw InputError(Error{to.file, 0, "--track", "has no closed centreline to race on (apex track centreline FILE)"});
+  const GridOrder order = o.grid == "fastest-first" ? GridOrder::kFastestFirst : GridOrder::kFastestLast;
+  const std::string stem = std::filesystem::path(o.sim.car).stem().string();
+  std::vector<RaceEntry> field = make_field(car, stem, o.opponents + 1, o.seed, order);
+  // The racing line keeps the car's half width and 0.6 m from the road's edges.
+  const double margin = 0.5 * car.chassis.body_width + 0.6;
+  std::string cache;
+  auto line = std::make_shared<const RacingLine>(cached_racing_line(to.file, track_corridor(track), margin, &cache));
+  RaceSettings rs;
+  rs.laps = o.laps;
+  std::shared_ptr<const GroundMesh> ground = std::make_shared<const GroundMesh>(std::move(lt.track.ground));
+  Race race(ground, std::move(lt.index), lt.track, line, o.sim.settings(), field, rs);
+  std::printf("race: %d cars (%s), %d lap%s of %s (%.0f m), %.0f Hz x %d substeps, %s; racing line %s\n",
+              race.world().car_count(), car.name.c_str(), o.laps, o.laps == 1 ? "" : "s", ground->name.c_str(),
+              line->path.length(), o.sim.hz, o.sim.substeps, o.sim.solver.c_str(),
+              cache.empty() ? "computed (no folder to cache it in)" : cache.c_str());
+  std::vector<std::unique_ptr<TelemetryWriter>> telemetry;
+  if (!o.out.empty()) {
+    std::filesystem::create_directories(o.out);
+    for (const RaceEntry& e : field) telemetry.push_back(open_telemetry(o.out + "/" + e.name + ".csv"));
+  }
+  std::fflush(stdout);
+  const InterruptScope interrupt;
+  int leader_laps = 0;
+  while (race.step()) {
+    for (CarId k = 0; k < static_cast<CarId>(telemetry.size()); ++k) telemetry[k]->write(race.world().car(k).snapshot());
+    const RaceStanding lead = race.standings().front();
+    if (lead.laps > leader_laps) {
+      leader_laps = lead.laps;
+      std::printf("lap %d/%d: %s leads at %s\n", leader_laps, o.laps, lead.name.c_str(), clock_text(race.time()).c_str());
+      std::fflush(stdout);
+    }
+    if (InterruptScope::requested()) break;
+  }
+  bool telemetry_failed = false;
+  for (auto& t : telemetry) {
+    t->close();
+    if (t->failed()) {
+      std::fprintf(stderr, "apex race: telemetry: %s\n", t->error().c_str());
+      telemetry_failed = true;
+    }
+  }
+  const std::vector<RaceStanding> st = race.standings();
+  std::printf("%s after %s\n", InterruptScope::requested() ? "interrupted" : race.end_reason().c_str(),
+              clock_text(race.time()).c_str());
+  for (const RaceStanding& s : st)
+    std::printf("P%d %s %.3f %.3f %d\n", s.position, s.name.c_str(), s.total_time, s.best_lap.value_or(0.0), s.laps);
+  write_results(o.results, st);
+  std::printf("results: %s%s\n", o.results.c_str(), o.out.empty() ? "" : (", telemetry: " + o.out + "/").c_str());
+  if (race.status() != kStepOk)
+    std::printf("watchdog: %s (the car was reset)\n", describe_status(race.status(), race.world().car(0).snapshot()).c_str());
+  if (InterruptScope::requested()) return InterruptScope::exit_code();
+  return telemetry_failed ? 1 : 0;
+}
+
+}  // namespace
+
+Command add_race_command(CLI::App& app) {
+  auto o = std::make_shared<RaceOptions>();
+  CLI::App* cmd = app.add_subcommand("race", "headless race of AI cars from a standing start; results CSV");
+  o->sim.add_to(*cmd);
+  o->track.add_to(*cmd);
+  cmd->add_option("--opponents", o->opponents, "AI cars besides the first (the field is N + 1)")
+      ->capture_default_str()->check(CLI::Range(0, 39));
+  cmd->add_option("--laps", o->laps, "race distance in laps")->capture_default_str()->check(CLI::Range(1, 1000));
+  cmd->add_option("--grid", o->grid, "grid order by driver skill: fastest-first (as after qualifying) or fastest-last")
+      ->capture_default_str()->check(CLI::IsMember({"fastest-first", "fastest-last"}));
+  cmd->add_option("--seed", o->seed, "the field's skills (same seed, same field)")->capture_default_str();
+  cmd->add_option("--results", o->results, "results CSV to write")->capture_default_str();
+  cmd->add_option("--out", o->out, "folder for one telemetry CSV per car (NAME.csv)");
+  return [cmd, o] {
+    for (const char* f : {"--spawn", "--area"})
+      if (cmd->count(f) > 0) throw InputError(Error{"", 0, f, "not used by a race (the cars start on the grid)"});
+    return race(*o);
+  };
+}
+
+}  // namespace apex

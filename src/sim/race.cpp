@@ -1,0 +1,229 @@
+#include "sim/race.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/error.h"
+
+namespace apex {
+namespace {
+
+Vec2 xy(const Vec3& p) { return Vec2(p.x(), p.y()); }
+
+// The gate's midpoint and its direction of travel (the left end on the left).
+void gate_frame(const Gate& g, Vec2& mid, Vec2& fwd) {
+  mid = 0.5 * (xy(g.left) + xy(g.right));
+  const Vec2 across = xy(g.left) - xy(g.right);  // right to left
+  fwd = Vec2(across.y(), -across.x()).normalized();
+}
+
+// Height of the centreline at arc length s, from its 3D points (the path is their projection).
+double centre_height(const LoopPath& path, const std::vector<double>& z, double s) {
+  if (z.empty()) return 0.0;
+  const size_t i = path.segment_of(s), n = z.size();
+  const double s0 = path.s_at(i), s1 = path.s_at(i + 1);
+  return lerp(z[i % n], z[(i + 1) % n], s1 > s0 ? clamp((path.wrap(s) - s0) / (s1 - s0), 0.0, 1.0) : 0.0);
+}
+
+}  // namespace
+
+Corridor track_corridor(const Track& track) {
+  Corridor c;
+  if (!track.centerline.empty())
+    for (const Vec3& p : track.centerline) c.centre.push_back(xy(p));
+  else
+    c.centre = track.ground.path;
+  if (c.centre.size() < 3) throw InputError(Error{"", 0, "track", "it has no closed centreline to race on"});
+  if (c.centre.size() >= 2 && (c.centre.front() - c.centre.back()).norm() < 1e-9) c.centre.pop_back();
+  const double w = track.road_width > 0.0 ? track.road_width : 10.0;
+  c.width.assign(c.centre.size(), w);
+  if (track.centerline_widths.size() >= c.centre.size())
+    std::copy_n(track.centerline_widths.begin(), c.centre.size(), c.width.begin());
+  return c;
+}
+
+std::vector<SpawnPose> race_grid(const Track& track, const Gate& gate, int cars, const RaceSettings& set) {
+  const Corridor c = track_corridor(track);
+  const LoopPath centre(c.centre);
+  std::vector<double> z;
+  for (const Vec3& p : track.centerline) z.push_back(p.z());
+  Vec2 mid, fwd;
+  gate_frame(gate, mid, fwd);
+  const double gate_s = centre.locate(mid).s;
+  std::vector<SpawnPose> grid;
+  for (int k = 0; k < cars; ++k) {
+    const int row = k / 2, column = k % 2;
+    // Pole 6 m behind the line (its nose clear of it), each row `grid_row` back, the second column half a row
+    // behind the first.
+    const double s = gate_s - 6.0 - set.grid_row * row - 0.5 * set.grid_row * column;
+    const Vec2 t = centre.tangent(s);
+    const double side = (column == 0 ? 1.0 : -1.0) * set.grid_offset;
+    const Vec2 p = centre.point(s) + side * Vec2(-t.y(), t.x());
+    grid.push_back(SpawnPose{Vec3(p.x(), p.y(), centre_height(centre, z, s)), std::atan2(t.y(), t.x())});
+  }
+  return grid;
+}
+
+std::vector<RaceEntry> make_field(const CarParams& car, const std::string& stem, int cars, uint64_t seed,
+                                  GridOrder order) {
+  std::vector<RaceEntry> field;
+  uint64_t x = seed * 6364136223846793005ull + 1442695040888963407ull;
+  auto uniform = [&x] {  // [0, 1): a 64-bit LCG's top bits (same on every platform)
+    x = x * 6364136223846793005ull + 1442695040888963407ull;
+    return static_cast<double>(x >> 11) / 9007199254740992.0;
+  };
+  for (int k = 0; k < cars; ++k) {
+    RaceEntry e;
+    e.name = stem + "-" + std::to_string(k + 1);
+    e.car = car;
+    // Spread evenly over the range (so a small field is not all alike), then jittered.
+    const double u = cars > 1 ? (k + 0.5 * uniform()) / cars : 0.5;
+    e.skill.grip = 0.67 - 0.05 * u;
+    e.skill.reaction = 0.15 * uniform();
+    field.push_back(std::move(e));
+  }
+  std::stable_sort(field.begin(), field.end(), [order](const RaceEntry& a, const RaceEntry& b) {
+    return order == GridOrder::kFastestFirst ? a.skill.grip > b.skill.grip : a.skill.grip < b.skill.grip;
+  });
+  return field;
+}
+
+Race::Race(std::shared_ptr<const GroundMesh> ground, std::unique_ptr<GroundIndex> index, const Track& track,
+           std::shared_ptr<const RacingLine> line, const SimSettings& settings, std::vector<RaceEntry> entries,
+           const RaceSettings& race)
+    : world_(std::move(ground), settings, std::move(index)),
+      entries_(std::move(entries)),
+      line_(std::move(line)),
+      centre_(track_corridor(track).centre),
+      set_(race) {
+  if (entries_.empty()) throw InputError(Error{"", 0, "race", "no cars"});
+  if (set_.laps < 1) throw InputError(Error{"", 0, "--laps", "must be at least 1"});
+  if (set_.time_limit <= 0.0) set_.time_limit = 600.0 * set_.laps;
+  for (const Vec3& p : track.centerline) centre_z_.push_back(p.z());
+  if (world_.ground().path.size() < 3 || !world_.ground().path_closed)
+    throw InputError(Error{"", 0, "track", "it has no closed centreline to race on"});
+  const Gate gate = start_finish_gate(track, world_.ground());
+  const std::vector<Gate> sectors = track.has_start_finish ? track.sectors : std::vector<Gate>{};
+  Vec2 mid, fwd;
+  gate_frame(gate, mid, fwd);
+  gate_s_ = line_->path.locate(mid).s;
+  const std::vector<SpawnPose> grid = race_grid(track, gate, static_cast<int>(entries_.size()), set_);
+  const double grid_depth = 10.0 + set_.grid_row * (static_cast<double>(entries_.size()) / 2.0 + 1.0);
+  for (size_t k = 0; k < entries_.size(); ++k) {
+    const CarId id = world_.add_car(entries_[k].car, grid[k]);
+    Car c{std::make_unique<AiDriver>(line_, entries_[k].car, entries_[k].skill), LapTimer(gate, sectors)};
+    c.timer.start(0.0, world_.car(id).snapshot().chassis.position, grid_depth);
+    cars_.push_back(std::move(c));
+  }
+  inputs_.resize(entries_.size());
+  traffic_.resize(entries_.size());
+}
+
+double Race::distance(CarId id) const {
+  const Car& c = cars_[static_cast<size_t>(id)];
+  const int done = static_cast<int>(c.timer.laps().size());
+  double into = line_->path.wrap(traffic_[static_cast<size_t>(id)].s - gate_s_);
+  if (done == 0 && into > 0.5 * line_->path.length()) into -= line_->path.length();  // on the grid, behind the line
+  return done * line_->path.length() + into;
+}
+
+void Race::reset_car(CarId id) {
+  // Back on the racing line 10 m behind where the driver last was, at rest, pointing along it.
+  Car& c = cars_[static_cast<size_t>(id)];
+  const double s = c.driver->position().s - 10.0;
+  const Vec2 p = line_->path.point(s), t = line_->path.tangent(s);
+  const double z = centre_height(centre_, centre_z_, centre_.locate(p).s);
+  world_.car(id).reset(SpawnPose{Vec3(p.x(), p.y(), z), std::atan2(t.y(), t.x())});
+  c.driver->was_reset();
+  ++c.resets;
+}
+
+bool Race::step() {
+  if (over_) return false;
+  const int n = world_.car_count();
+  for (CarId k = 0; k < n; ++k) {
+    const SimSnapshot& s = world_.car(k).snapshot();
+    traffic_[static_cast<size_t>(k)] = AiDriver::traffic_of(*line_, s, &cars_[static_cast<size_t>(k)].driver->position().segment);
+  }
+  std::vector<Traffic> others;
+  others.reserve(static_cast<size_t>(n));
+  for (CarId k = 0; k < n; ++k) {
+    Car& c = cars_[static_cast<size_t>(k)];
+    others.clear();
+    for (CarId j = 0; j < n; ++j)
+      if (j != k) others.push_back(traffic_[static_cast<size_t>(j)]);
+    inputs_[static_cast<size_t>(k)] =
+        c.finished ? DriverInputs{} : c.driver->update(world_.car(k).snapshot(), others, world_.dt());
+    if (c.finished) inputs_[static_cast<size_t>(k)].brake = 0.3;  // slows down after the flag
+  }
+  world_.step(inputs_);
+  const double t = world_.time();
+  for (CarId k = 0; k < n; ++k) {
+    Car& c = cars_[static_cast<size_t>(k)];
+    SimCar& car = world_.car(k);
+    const SimSnapshot& s = car.snapshot();
+    if (s.status != kStepOk) {
+      status_ |= s.status;
+      reset_car(k);
+      continue;
+    }
+    bool any_on_road = false;
+    for (const WheelSnapshot& w : s.wheels) any_on_road = any_on_road || w.on_road;
+    c.off = any_on_road ? 0.0 : c.off + world_.dt();
+    c.longest_off = std::max(c.longest_off, c.off);
+    if (c.driver->mode() == AiMode::kWantsReset) reset_car(k);
+    if (c.finished) continue;
+    if (const auto lap = c.timer.update(t, s.chassis.position)) {
+      if (static_cast<int>(c.timer.laps().size()) >= set_.laps || winner_time_ >= 0.0) {
+        c.finished = true;
+        c.finish_time = lap->end;
+        if (winner_time_ < 0.0) winner_time_ = lap->end;
+      }
+    }
+  }
+  bool all = true;
+  for (const Car& c : cars_) all = all && c.finished;
+  if (all) {
+    over_ = true;
+    end_reason_ = "finished";
+  } else if (winner_time_ >= 0.0 && t > winner_time_ + set_.finish_window) {
+    over_ = true;
+    end_reason_ = "finished (the rest classified where they were " + std::to_string(static_cast<int>(set_.finish_window)) +
+                  " s after the winner)";
+  } else if (t > set_.time_limit) {
+    over_ = true;
+    end_reason_ = "stopped at the time limit of " + std::to_string(static_cast<int>(set_.time_limit)) + " s";
+  }
+  return !over_;
+}
+
+std::vector<RaceStanding> Race::standings() const {
+  std::vector<RaceStanding> r;
+  for (CarId k = 0; k < world_.car_count(); ++k) {
+    const Car& c = cars_[static_cast<size_t>(k)];
+    RaceStanding st;
+    st.car = k;
+    st.name = entries_[static_cast<size_t>(k)].name;
+    st.laps = static_cast<int>(c.timer.laps().size());
+    st.finished = c.finished;
+    st.total_time = c.finished ? c.finish_time : (st.laps > 0 ? c.timer.laps().back().end : 0.0);
+    st.best_lap = c.timer.best();
+    st.distance = distance(k);
+    st.resets = c.resets;
+    st.longest_off = c.longest_off;
+    r.push_back(st);
+  }
+  std::stable_sort(r.begin(), r.end(), [](const RaceStanding& a, const RaceStanding& b) {
+    if (a.finished != b.finished) return a.finished;
+    if (a.finished) return a.total_time < b.total_time;
+    if (a.laps != b.laps) return a.laps > b.laps;
+    return a.distance > b.distance;
+  });
+  for (size_t i = 0; i < r.size(); ++i) {
+    r[i].position = static_cast<int>(i) + 1;
+    r[i].gap = r[i].finished && r[0].finished ? r[i].total_time - r[0].total_time : 0.0;
+  }
+  return r;
+}
+
+}  // namespace apex

@@ -1,0 +1,119 @@
+// A race of AI cars on a track: a grid behind the start/finish gate, a standing start, every car's laps timed at
+// the gate (LapTimer), AI drivers (sim/ai_driver.h) that see each other, resets for a car that cannot get going
+// again, the finish once the leader has done the laps, and the classification.
+#pragma once
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "sim/ai_driver.h"
+#include "sim/lap_timer.h"
+#include "sim/racing_line.h"
+#include "sim/world.h"
+#include "track/track.h"
+
+namespace apex {
+
+struct RaceEntry {
+  std::string name;  ///< one word, unique in the field (e.g. "corvette_c5-3")
+  CarParams car;
+  AiSkill skill;
+};
+
+struct RaceSettings {
+  int laps = 3;
+  /// [s] after the winner finishes, how long the others have to finish their lap; then the race is over and they
+  /// are classified where they are.
+  double finish_window = 120.0;
+  /// [s] a race not over by then stops (a car stuck for good, a track the field cannot lap); 0: 600 s a lap.
+  double time_limit = 0.0;
+  double grid_row = 8.0;      ///< [m] between rows of the grid (two cars a row, the second 4 m further back)
+  double grid_offset = 2.5;   ///< [m] each column's distance from the line's centre
+};
+
+/// One car's standing (live, or at the end).
+struct RaceStanding {
+  int position = 0;           ///< 1 = leading
+  CarId car = 0;
+  std::string name;
+  int laps = 0;               ///< completed
+  bool finished = false;      ///< took the flag
+  double total_time = 0.0;    ///< [s] from the start to the flag (or to the last completed lap)
+  std::optional<double> best_lap;  ///< [s]
+  double distance = 0.0;      ///< [m] race distance covered (for the order of cars not yet finished)
+  double gap = 0.0;           ///< [s] behind the leader at the line (finished cars), 0 for the leader
+  int resets = 0;
+  double longest_off = 0.0;   ///< [s] the longest spell with no tire on a road surface
+};
+
+/// The grid behind the start/finish `gate`: pole 6 m behind it on the left of the centreline, each slot half a row
+/// further back, alternating sides (RaceSettings::grid_row, grid_offset).
+std::vector<SpawnPose> race_grid(const Track& track, const Gate& gate, int cars, const RaceSettings& settings);
+
+/// The corridor of a track: its centreline (Track::centerline, else the ground's path) with the widths (the
+/// sidecar's or the extracted ones; the road width, or 10 m, where there are none). Throws InputError for a track
+/// with no closed centreline.
+Corridor track_corridor(const Track& track);
+
+/// The order of the grid by the drivers' skill.
+enum class GridOrder { kFastestFirst, kFastestLast };
+
+/// A field of `cars` AI drivers in the same car, named STEM-1 .. STEM-N, each with its own skill: grip from 0.62 to
+/// 0.67 of the tires' peak and a reaction time of 0 to 0.15 s, spread over the field by a fixed sequence from
+/// `seed` (the same seed, the same field), lined up by `order`.
+std::vector<RaceEntry> make_field(const CarParams& car, const std::string& stem, int cars, uint64_t seed,
+                                  GridOrder order);
+
+class Race {
+ public:
+  /// The field lines up in `entries` order (pole first). `line` is the track's racing line.
+  Race(std::shared_ptr<const GroundMesh> ground, std::unique_ptr<GroundIndex> index, const Track& track,
+       std::shared_ptr<const RacingLine> line, const SimSettings& settings, std::vector<RaceEntry> entries,
+       const RaceSettings& race);
+
+  /// One step of every car. False once the race is over (nothing more happens).
+  bool step();
+  bool over() const { return over_; }
+  /// Why it ended: "finished", or the time limit.
+  const std::string& end_reason() const { return end_reason_; }
+  double time() const { return world_.time(); }
+  World& world() { return world_; }
+  const World& world() const { return world_; }
+  const RaceEntry& entry(CarId id) const { return entries_.at(static_cast<size_t>(id)); }
+  const LapTimer& timer(CarId id) const { return cars_.at(static_cast<size_t>(id)).timer; }
+  const AiDriver& driver(CarId id) const { return *cars_.at(static_cast<size_t>(id)).driver; }
+  /// Watchdog flags any car has raised (each raises at most once; the car is then reset).
+  uint32_t status() const { return status_; }
+  /// The order now: finished cars by their finishing time, then by race distance.
+  std::vector<RaceStanding> standings() const;
+
+ private:
+  struct Car {
+    std::unique_ptr<AiDriver> driver;
+    LapTimer timer;
+    bool finished = false;
+    double finish_time = 0.0;
+    int resets = 0;
+    double off = 0.0, longest_off = 0.0;  // [s]
+  };
+  void reset_car(CarId id);
+  double distance(CarId id) const;
+
+  World world_;
+  std::vector<RaceEntry> entries_;
+  std::vector<Car> cars_;
+  std::shared_ptr<const RacingLine> line_;
+  LoopPath centre_;
+  std::vector<double> centre_z_;
+  double gate_s_ = 0.0;     // [m] the gate on the racing line
+  RaceSettings set_;
+  std::vector<DriverInputs> inputs_;
+  std::vector<Traffic> traffic_;
+  bool over_ = false;
+  std::string end_reason_;
+  double winner_time_ = -1.0;
+  uint32_t status_ = kStepOk;
+};
+
+}  // namespace apex

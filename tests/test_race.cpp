@@ -1,0 +1,186 @@
+// Races on the shipped default circuit (tracks/apex_park): the racing line, AI drivers in traffic, the race's
+// timing and classification, and that a race repeats bit for bit.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+
+#include "assets/track_loader.h"
+#include "io/racing_line_file.h"
+#include "sim/race.h"
+#include "default_track.h"
+#include "support.h"
+#include "track_fixtures.h"
+
+namespace apex {
+namespace {
+
+using test::source_path;
+
+const LoadedTrack& park() { return test::default_track(); }
+
+double margin() { return 0.5 * test::c5().chassis.body_width + 0.6; }
+
+std::shared_ptr<const RacingLine> park_line() {
+  static const auto line =
+      std::make_shared<const RacingLine>(minimum_curvature_line(track_corridor(park().track), margin()));
+  return line;
+}
+
+// The race over the default circuit with `field`: a copy of the loaded ground for each race.
+Race make_race(std::vector<RaceEntry> field, double hz, int laps) {
+  RaceSettings rs;
+  rs.laps = laps;
+  const Track& t = park().track;
+  return Race(std::make_shared<const GroundMesh>(t.ground), nullptr, t, park_line(), test::at_rate(hz),
+              std::move(field), rs);
+}
+
+// The minimum-curvature line stays inside the road less the margin, is straighter than the centreline (its sum
+// of squared curvature well below), and a lap on it at the same accelerations is planned faster.
+TEST(RacingLine, InsideTheRoadStraighterAndFasterThanTheCentreline) {
+  const Corridor c = track_corridor(park().track);
+  const RacingLine& line = *park_line();
+  const LoopPath centre(c.centre);
+  for (size_t i = 0; i < line.path.size(); ++i) {
+    const double half = 0.5 * 12.0 - margin();  // Apex Park: 12 m of road everywhere
+    EXPECT_LE(std::fabs(line.offset[i]), half + 1e-9) << "point " << i;
+    EXPECT_GE(line.room_left[i], -1e-9);
+    EXPECT_GE(line.room_right[i], -1e-9);
+    // The point lies at its offset from the centreline (within the resampling's chord error).
+    const PathPosition p = centre.locate(line.path.points()[i]);
+    EXPECT_NEAR(p.lateral, line.offset[i], 0.05) << "point " << i;
+  }
+  auto energy = [](const LoopPath& p) {
+    double e = 0.0;
+    for (double s = 0.0; s < p.length(); s += 5.0) e += std::pow(p.curvature(s), 2) * 5.0;
+    return e;
+  };
+  EXPECT_LT(energy(line.path), 0.7 * energy(centre));
+  const AccelLimits lim = car_accel_limits(test::c5(), 0.65);
+  const double t_line = SpeedProfile(line.path.points(), true, lim).planned_time();
+  const double t_centre = SpeedProfile(c.centre, true, lim).planned_time();
+  EXPECT_LT(t_line, 0.97 * t_centre) << "racing line " << t_line << " s, centreline " << t_centre << " s";
+}
+
+// The cache: what is written reads back the same; another corridor's key does not read it; a read-only track
+// folder puts it in the cache folder instead.
+TEST(RacingLine, CacheRoundTripAndKey) {
+  const Corridor c = track_corridor(park().track);
+  const std::string dir = test::temp_dir("racing_line");
+  const std::string f = dir + "/line.csv";
+  const uint64_t key = racing_line_key(c, margin(), 5.0);
+  ASSERT_TRUE(write_racing_line(f, key, *park_line()));
+  const auto back = read_racing_line(f, key);
+  ASSERT_TRUE(back.has_value());
+  ASSERT_EQ(back->path.size(), park_line()->path.size());
+  for (size_t i = 0; i < back->path.size(); ++i) {
+    EXPECT_EQ(back->path.points()[i], park_line()->path.points()[i]);
+    EXPECT_EQ(back->offset[i], park_line()->offset[i]);
+  }
+  EXPECT_FALSE(read_racing_line(f, racing_line_key(c, margin() + 0.1, 5.0)).has_value());
+  Corridor wider = c;
+  wider.width[10] += 1.0;
+  EXPECT_NE(racing_line_key(wider, margin(), 5.0), key);
+}
+
+std::vector<RaceEntry> field(int cars, GridOrder order = GridOrder::kFastestFirst) {
+  return make_field(test::c5(), "c5", cars, 1, order);
+}
+
+void expect_clean(const Race& race, int laps) {
+  EXPECT_EQ(race.status(), kStepOk) << "watchdog";
+  EXPECT_EQ(race.end_reason(), "finished");
+  for (const RaceStanding& s : race.standings()) {
+    EXPECT_TRUE(s.finished) << s.name;
+    EXPECT_EQ(s.laps, laps) << s.name;
+    EXPECT_EQ(s.resets, 0) << s.name;
+    EXPECT_LT(s.longest_off, 1.0) << s.name << " was off the road";
+  }
+}
+
+// Five AI cars, three laps from a standing start, at 250 Hz and at 60 Hz: every car finishes on the road (never
+// more than 1 s with all four tires off it), no watchdog flag, and the winner's best lap within 5 % of the same
+// driver's best lap alone on the track.
+class RaceAtRate : public ::testing::TestWithParam<double> {};
+
+TEST_P(RaceAtRate, FiveCarsFinishThreeLapsCleanly) {
+  const double hz = GetParam();
+  Race race = make_race(field(5), hz, 3);
+  while (race.step()) {
+  }
+  expect_clean(race, 3);
+  const RaceStanding winner = race.standings().front();
+  ASSERT_TRUE(winner.best_lap.has_value());
+  Race alone = make_race({race.entry(winner.car)}, hz, 2);
+  while (alone.step()) {
+  }
+  expect_clean(alone, 2);
+  const double solo = *alone.standings().front().best_lap;
+  EXPECT_NEAR(*winner.best_lap, solo, 0.05 * solo) << "in the race " << *winner.best_lap << " s, alone " << solo;
+  // Lap 1 from the standing start is the slowest lap (timed from rest; the field's laps all above 80 s on a
+  // 3.7 km lap: no short-cut lap counted).
+  for (CarId k = 0; k < race.world().car_count(); ++k) {
+    const auto& laps = race.timer(k).laps();
+    ASSERT_EQ(laps.size(), 3u);
+    EXPECT_GT(laps[0].time, laps[1].time);
+    for (const LapTime& l : laps) EXPECT_GT(l.time, 80.0);
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Hz, RaceAtRate, ::testing::Values(250.0, 60.0));
+
+// Same field, same track, same rate: the same race, bit for bit.
+TEST(Race, SameRaceTwiceSameResult) {
+  auto run = [] {
+    Race race = make_race(field(6), 60.0, 1);
+    while (race.step()) {
+    }
+    return std::make_pair(race.world().state_hash(), race.standings());
+  };
+  const auto [h1, s1] = run();
+  const auto [h2, s2] = run();
+  EXPECT_EQ(h1, h2);
+  ASSERT_EQ(s1.size(), s2.size());
+  for (size_t i = 0; i < s1.size(); ++i) {
+    EXPECT_EQ(s1[i].name, s2[i].name);
+    EXPECT_EQ(s1[i].total_time, s2[i].total_time);
+  }
+}
+
+// A slow car on pole (40 % of the tires' grip against the field's 62-67 %) is passed: it finishes last, and the
+// passing cost nobody a trip off the road or a reset.
+TEST(Race, FasterCarsPassASlowCarOnPole) {
+  std::vector<RaceEntry> f = field(3);
+  RaceEntry slow = f.front();
+  slow.name = "slow";
+  slow.skill.grip = 0.40;
+  f.insert(f.begin(), slow);
+  Race race = make_race(f, 60.0, 2);
+  while (race.step()) {
+  }
+  expect_clean(race, 2);
+  std::string order;
+  for (const RaceStanding& s : race.standings()) order += s.name + " ";
+  EXPECT_EQ(race.standings().back().name, "slow") << order;
+}
+
+// The grid: every slot behind the start/finish line on the road, the rows `grid_row` apart, the columns on
+// either side of the centreline.
+TEST(Race, GridSlotsBehindTheLineOnTheRoad) {
+  const Track& t = park().track;
+  const std::vector<SpawnPose> grid = race_grid(t, t.start_finish, 6, RaceSettings{});
+  ASSERT_EQ(grid.size(), 6u);
+  const GroundIndex index(t.ground);
+  for (size_t k = 0; k < grid.size(); ++k) {
+    EXPECT_LT(grid[k].position.x(), -5.0) << k;  // Apex Park's line is at x = 0, the cars run towards +x
+    EXPECT_NEAR(std::fabs(grid[k].position.y()), 2.5, 1e-6) << k;
+    const auto hit = index.below(grid[k].position.x(), grid[k].position.y(), grid[k].position.z() + 2.0);
+    ASSERT_TRUE(hit.has_value());
+    EXPECT_EQ(t.ground.surfaces[hit->surface].kind, SurfaceKind::kRoad) << k;
+  }
+  EXPECT_NEAR(grid[0].position.x() - grid[2].position.x(), 8.0, 1e-6);
+}
+
+}  // namespace
+}  // namespace apex
