@@ -1,6 +1,6 @@
-// apex bench step: microseconds per physics step of the full car against bare ODE with the same bodies, in one
-// run (the ratio is what matters; absolute times depend on the machine), with collision and solver time split
-// out. The same measurement as bench/bench_step.cpp (Google Benchmark); results are recorded in bench/README.md.
+// apex bench step: microseconds per physics step of the full car against bare ODE with the same bodies (with the
+// same solver, and with QuickStep(20), the usual ODE car), in one run (the ratio is what matters; absolute times
+// depend on the machine), with collision and solver time split out; --cars N: the cost with N AI cars racing. The same measurement as bench/bench_step.cpp (Google Benchmark); results are recorded in bench/README.md.
 // apex bench stability: see cmd_bench_stability.cpp.
 #include <CLI/CLI.hpp>
 
@@ -16,6 +16,7 @@
 #include "app/track_options.h"
 #include "io/car_loader.h"
 #include "physics/bare_ode_car.h"
+#include "sim/race.h"
 
 namespace apex {
 namespace {
@@ -24,6 +25,7 @@ struct BenchOptions {
   SimOptions sim;
   TrackOptions track;
   int steps = 20000;
+  std::vector<int> cars;  ///< --cars: fields to time racing on the track instead
 };
 
 struct Percentiles {
@@ -71,24 +73,64 @@ void bench_ground(const BenchOptions& o, const CarParams& car, const GroundMesh&
   in.throttle = 0.3;
   const auto ours = time_steps([&] { sim.step(in); in.gear = kGearKeep; }, [&] { return sim.physics().timing(); },
                                [&] { sim.physics().reset_timing(); }, o.steps);
-  BareOdeCar bare(ground, sim.chassis_build(), sim.wheel_builds(), car.front.spring_rate, car.front.damper_bump,
-                  s.solver);
   const double h = 1.0 / s.rate_hz;
-  bare.set_rolling_speed(20.0);
-  const auto base = time_steps(
-      [&] {
-        for (int k = 0; k < s.substeps; ++k) bare.step(h / s.substeps, 20.0 / car.rear_tire.radius);
-      },
-      [&] { return bare.timing(); }, [&] { bare.reset_timing(); }, o.steps);
+  // The same five bodies in bare ODE (linear spring-damper joints, ODE's friction at the contacts), with apex's
+  // solver and with QuickStep(20), the usual setup of an ODE car.
+  auto bare_cost = [&](const SolverSettings& solver) {
+    BareOdeCar bare(ground, sim.chassis_build(), sim.wheel_builds(), car.front.spring_rate, car.front.damper_bump,
+                    solver);
+    bare.set_rolling_speed(20.0);
+    return time_steps(
+        [&] {
+          for (int k = 0; k < s.substeps; ++k) bare.step(h / s.substeps, 20.0 / car.rear_tire.radius);
+        },
+        [&] { return bare.timing(); }, [&] { bare.reset_timing(); }, o.steps);
+  };
+  const auto same = bare_cost(s.solver);
+  SolverSettings quick20 = s.solver;
+  quick20.solver = Solver::kQuickStep;
+  quick20.iterations = 20;
+  const auto q20 = bare_cost(quick20);
   std::printf("step cost at %.0f Hz x %d substeps on %s (%zu triangles), %s, cruising at 20 m/s (%d steps each)\n",
               s.rate_hz, s.substeps, ground.name.c_str(), ground.triangle_count(), o.sim.solver.c_str(), o.steps);
   print_cost("apex car", ours, h);
-  print_cost("bare ODE", base, h);
-  std::printf("  ratio apex / bare ODE: %.2f (target <= 1.5)\n", ours.total.median / base.total.median);
+  print_cost(("bare ODE " + o.sim.solver).c_str(), same, h);
+  print_cost("bare ODE quick:20", q20, h);
+  std::printf("  ratio apex / bare ODE %s: %.2f (target <= 1.5); apex / bare ODE quick:20: %.2f (target <= 1.0)\n",
+              o.sim.solver.c_str(), ours.total.median / same.total.median, ours.total.median / q20.total.median);
+}
+
+// N AI cars racing from the grid: the cost of a whole step (drivers, every car's forces, one world step), timed from
+// 10 s after the start (the field strung out, racing) for `steps` steps.
+void bench_race(const BenchOptions& o, const CarParams& car, const LoadedTrack& t, int cars) {
+  const SimSettings s = o.sim.settings();
+  const double margin = 0.5 * car.chassis.body_width + 0.6;
+  auto line = std::make_shared<const RacingLine>(minimum_curvature_line(track_corridor(t.track), margin));
+  RaceSettings rs;
+  rs.laps = 1000;
+  Race race(std::make_shared<const GroundMesh>(t.track.ground), nullptr, t.track, line, s,
+            make_field(car, "car", cars, 1, GridOrder::kFastestFirst), rs);
+  while (race.time() < 10.0) race.step();
+  PhysicsWorld& w = race.world().physics();
+  const auto c = time_steps([&] { race.step(); }, [&] { return w.timing(); }, [&] { w.reset_timing(); }, o.steps);
+  const double other = c.total.median - c.collide.median - c.solve.median;
+  std::printf("  %2d car%s: median %8.2f us a step (p95 %8.2f), %6.2f us a car-step: collide %6.2f, solver %6.2f, "
+              "drivers and cars' forces %6.2f; real-time factor %.0fx\n",
+              cars, cars == 1 ? " " : "s", c.total.median, c.total.p95, c.total.median / cars, c.collide.median / cars,
+              c.solve.median / cars, other / cars, 1e6 / s.rate_hz / c.total.median);
 }
 
 int run(const BenchOptions& o) {
   const CarParams car = load_car(o.sim.car);
+  if (!o.cars.empty()) {
+    TrackOptions to = o.track;
+    if (to.file.empty()) to.file = default_track_path();
+    const LoadedTrack t = to.load();
+    std::printf("step cost at %.0f Hz x %d substeps, %s, AI cars racing on %s from 10 s after the start (%d steps "
+                "each)\n", o.sim.hz, o.sim.substeps, o.sim.solver.c_str(), t.track.ground.name.c_str(), o.steps);
+    for (int n : o.cars) bench_race(o, car, t, n);
+    return 0;
+  }
   GroundMesh flat = make_flat_grid(400.0, 71);
   flat.name = "flat 400 m grid";
   bench_ground(o, car, flat);
@@ -110,6 +152,8 @@ Command add_bench_command(CLI::App& app) {
   o->sim.add_to(*step);
   o->track.add_to(*step);
   step->add_option("--steps", o->steps, "steps to time for each car")->capture_default_str()->check(CLI::Range(100, 10000000));
+  step->add_option("--cars", o->cars, "time fields of N AI cars racing on the track instead, e.g. 1,2,5,10,20")
+      ->delimiter(',')->check(CLI::Range(1, 40));
   const Command stability = add_bench_stability_command(*bench);
   const Command soak = add_bench_soak_command(*bench);
   const CLI::App* soak_cmd = bench->get_subcommand("soak");

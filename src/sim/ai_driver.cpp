@@ -96,9 +96,10 @@ double AiDriver::target_speed(const SimSnapshot& self, std::span<const Traffic> 
   }
   pass_timer_ = std::max(0.0, pass_timer_ - dt);
   if (ahead) {
-    // Follow at a gap that grows with speed.
+    // Follow at a gap that grows with speed; a gap too short is opened at most 5 m/s below the other car's speed
+    // (dropping back, not braking to the limit for it at speed).
     const double desired = 3.0 + 0.4 * v;
-    vt = std::min(vt, std::max(0.0, ahead->speed + 0.8 * (ahead_gap - desired)));
+    vt = std::min(vt, std::max(0.0, ahead->speed + std::max(0.8 * (ahead_gap - desired), -5.0)));
     // A faster car pulls out to pass, to the side with more room, but never into a braking zone: only where the
     // plan holds its speed over the next 3 s.
     bool clear_road = true;
@@ -125,9 +126,18 @@ double AiDriver::target_speed(const SimSnapshot& self, std::span<const Traffic> 
     // A pass under way goes on while the car being passed is up to 40 m ahead and slower than this car's plan (on
     // a straight at equal speeds it holds the side line into the braking zone, where the pass is made), or
     // alongside, until it is 5 m behind.
+    // It also stays out there, dropping back if it must, while the car is closer ahead than the following gap:
+    // moving back in behind it any sooner is moving in at a gap it would brake hard for, at speed, in a corner.
+    // Only while the road ahead (3 s of it) leaves the passing line its room: where it narrows the pass is given up
+    // early enough to drop back behind.
+    const double follow_gap = length_ + 3.0 + 0.4 * v;
     if (pass_timer_ > 0.0 && ds > -(length_ + 5.0) && ds < 40.0 && std::fabs(o.lateral - pass_lateral_) > 0.5 * car_gap &&
-        (ds < length_ + 1.0 || planned > o.speed + 0.5))
-      pass_timer_ = std::max(pass_timer_, 0.5);
+        (ds < follow_gap || planned > o.speed + 0.5)) {
+      bool room = true;
+      for (double x = 0.0; x <= 3.0 * v && room; x += 10.0)
+        room = pass_side_ > 0 ? L.room(pos_.s + x, +1) >= pass_lateral_ - 0.3 : L.room(pos_.s + x, -1) >= -pass_lateral_ - 0.3;
+      if (room) pass_timer_ = std::max(pass_timer_, 0.5);
+    }
     if (std::fabs(ds) > length_ + 1.0) continue;
     // Overlapping and too close across: the car behind gives way (drops back), the one ahead goes on.
     if (ds > 0.0 && std::fabs(o.lateral - pos_.lateral) < car_gap) vt = std::min(vt, std::max(0.0, o.speed - 2.0));

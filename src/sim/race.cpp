@@ -127,6 +127,19 @@ double Race::distance(CarId id) const {
   return done * line_->path.length() + into;
 }
 
+bool Race::clear_behind(CarId id) const {
+  // A car put back on the line must not land in front of one arriving at speed: no car on the road within 150 m
+  // behind the spot (10 m behind where it stopped) or 20 m ahead of it.
+  const double spot = traffic_[static_cast<size_t>(id)].s - 10.0;
+  for (CarId j = 0; j < world_.car_count(); ++j) {
+    if (j == id) continue;
+    const Traffic& o = traffic_[static_cast<size_t>(j)];
+    const double ds = line_->path.delta(spot, o.s);
+    if (ds > -150.0 && ds < 20.0 && std::fabs(o.lateral) < 15.0) return false;
+  }
+  return true;
+}
+
 void Race::reset_car(CarId id) {
   // Back on the racing line 10 m behind where the driver last was, at rest, pointing along it.
   Car& c = cars_[static_cast<size_t>(id)];
@@ -171,7 +184,7 @@ bool Race::step() {
     for (const WheelSnapshot& w : s.wheels) any_on_road = any_on_road || w.on_road;
     c.off = any_on_road ? 0.0 : c.off + world_.dt();
     c.longest_off = std::max(c.longest_off, c.off);
-    if (c.driver->mode() == AiMode::kWantsReset) reset_car(k);
+    if (c.driver->mode() == AiMode::kWantsReset && clear_behind(k)) reset_car(k);
     if (c.finished) continue;
     if (const auto lap = c.timer.update(t, s.chassis.position)) {
       if (static_cast<int>(c.timer.laps().size()) >= set_.laps || winner_time_ >= 0.0) {

@@ -98,6 +98,7 @@ class Race {
     double off = 0.0, longest_off = 0.0;  // [s]
   };
   void reset_car(CarId id);
+  bool clear_behind(CarId id) const;
   double distance(CarId id) const;
 
   World world_;

@@ -50,20 +50,31 @@ double solve_wheel_spin(const WheelSpinInput& w, double omega0, double drive_tor
     lo = std::min(omega0, 0.0) - step;
     while (h(lo) > 0.0 && step < 1e7) { step *= 2.0; lo = std::min(omega0, 0.0) - step; }
   }
-  // Invariant: h(lo) <= 0 <= h(hi).
+  // Invariant: h(lo) <= 0 <= h(hi). Newton with the secant slope of the last two iterates (one tire evaluation an
+  // iteration; the spin solve evaluates the tire dozens of times a step, and a central difference tripled that),
+  // central differences only for the first step and when the secant is unusable.
   double x = clamp(omega0, lo, hi);
   if (x == lo || x == hi) x = 0.5 * (lo + hi);
+  double x_prev = 0.0, h_prev = 0.0, dh = 0.0;
+  bool have_prev = false;
   for (int it = 0; it < 60; ++it) {
     const double hx = h(x);
+    if (have_prev && x != x_prev) dh = (hx - h_prev) / (x - x_prev);
+    if (!have_prev || !(dh > 0.0)) dh = slope(x);
     if (std::fabs(hx) < 1e-7 * (Ih + 1.0)) break;
     (hx < 0.0 ? lo : hi) = x;
-    const double dh = slope(x);
     double xn = dh > 0.0 ? x - hx / dh : 0.5 * (lo + hi);
     if (!(xn > lo && xn < hi)) xn = 0.5 * (lo + hi);  // Newton left the bracket: bisect
     if (std::fabs(xn - x) < 1e-10 * (1.0 + std::fabs(x))) { x = xn; break; }
+    x_prev = x, h_prev = hx, have_prev = true;
     x = xn;
   }
-  if (response) *response = compliance(x);
+  // The response d(w1)/dT on the rising part of the curve: from the converged secant slope when there is one
+  // (the iterates end a fraction of a rad/s apart), else by central differences.
+  if (response) {
+    const double tire = dh - Ih - w.viscous;  // R dFx/dw
+    *response = have_prev && dh > 0.0 ? 1.0 / (Ih + w.viscous + std::max(0.0, tire)) : compliance(x);
+  }
   return x;
 }
 

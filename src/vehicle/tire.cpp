@@ -241,7 +241,8 @@ TireOutput patch_forces(const TireModel& model, const TireState& state, const Pa
   const double kb = m * omega_b * omega_b, cb = 2.0 * m * omega_b;
   double dx = state.bristle_x + k.dt * vpx, dy = state.bristle_y + k.dt * vpy;
   double bx = -kb * dx - cb * vpx, by = -kb * dy - cb * vpy;
-  const double ex = mu * model.peak_fx(k.fz), ey = mu * model.peak_fy(k.fz);
+  const double ex = mu * (k.peak_fx > 0.0 ? k.peak_fx : model.peak_fx(k.fz));
+  const double ey = mu * (k.peak_fy > 0.0 ? k.peak_fy : model.peak_fy(k.fz));
   const double e = std::hypot(bx / ex, by / ey);
   if (e > 1.0) {  // sliding: force on the ellipse, anchor follows so that the spring alone carries that force
     bx /= e; by /= e;
@@ -265,6 +266,8 @@ TireOutput patch_forces(const TireModel& model, const TireState& state, const Pa
 }  // namespace
 
 void set_relaxation(const TireModel& model, const TireState& state, PatchKinematics& k) {
+  k.peak_fx = k.fz > 0.0 ? model.peak_fx(k.fz) : 0.0;
+  k.peak_fy = k.fz > 0.0 ? model.peak_fy(k.fz) : 0.0;
   const double sy = model.relaxation_length_y(k.fz);
   const double travel = std::fabs(k.vx) * k.dt;  // [m] rolled this step
   k.relax_y = sy > 0.0 ? std::exp(-travel / sy) : 0.0;

@@ -89,10 +89,13 @@ struct PatchKinematics {
   /// [-] the same for the relaxed slip ratio, exp(-v dt / sigma_t), with the tangent relaxation length sigma_t
   /// (set_relaxation())
   double relax_x = 0.0;
+  /// [N] the model's peak Fx and Fy at k.fz (the low-speed model's friction ellipse), from set_relaxation(); 0 =
+  /// not set (each force evaluation then asks the model: the spin solve makes dozens of them a step)
+  double peak_fx = 0.0, peak_fy = 0.0;
 };
 
-/// Fills k.relax_y and k.relax_x from the model's relaxation lengths at k.fz, k.vx, k.dt and the tire's state
-/// (once per step).
+/// Fills k.relax_y and k.relax_x from the model's relaxation lengths at k.fz, k.vx, k.dt and the tire's state,
+/// and k.peak_fx, k.peak_fy at k.fz (once per step).
 void set_relaxation(const TireModel& model, const TireState& state, PatchKinematics& k);
 
 struct TireOutput {
