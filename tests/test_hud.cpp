@@ -113,6 +113,29 @@ TEST(Hud, LapTimesShowAtTheTopLeftWhenTheTrackHasAGate) {
   EXPECT_GT(sky, 0.9 * n) << "without the HUD the place shows the sky";
 }
 
+// apex drive --opponents: the AI cars stand on the grid ahead of the driver (who starts at the back), so the
+// road ahead shows their red paint; the lap panel gains the race row (position and lap) in yellow.
+TEST(Hud, OpponentsAheadOnTheGridAndTheRacePanel) {
+  const Rgb race = load(render(test::temp_dir("race_on"), "--opponents 3"));
+  const Rgb alone = load(render(test::temp_dir("race_off"), ""));
+  ASSERT_EQ(race.w, 480);
+  auto count = [](const Rgb& img, int x0, int x1, int y0, int y1, auto pred) {
+    int n = 0;
+    for (int y = y0; y < y1; ++y)
+      for (int x = x0; x < x1; ++x) n += pred(img.at(x, y));
+    return n;
+  };
+  // Car paint (the model's red) above the driver's own car: the band from 40 % to 62 % of the height.
+  auto red = [](const unsigned char* p) { return p[0] > 150 && p[1] < 70 && p[2] < 70; };
+  const int ahead_race = count(race, 0, race.w, race.h * 40 / 100, race.h * 62 / 100, red);
+  const int ahead_alone = count(alone, 0, alone.w, alone.h * 40 / 100, alone.h * 62 / 100, red);
+  EXPECT_GT(ahead_race, ahead_alone + 500) << "no opponents drawn ahead";
+  // The race row's yellow text (255, 210, 60) in the panel's first row.
+  auto yellow = [](const unsigned char* p) { return p[0] > 200 && p[1] > 160 && p[1] < 240 && p[2] < 120; };
+  EXPECT_GT(count(race, 8, 140, 8, 24, yellow), 15);
+  EXPECT_EQ(count(alone, 8, 140, 8, 24, yellow), 0);
+}
+
 TEST(Hud, LapTimeFormat) {
   EXPECT_EQ(format_lap_time(108.6274), "1:48.627");  // minutes, seconds, milliseconds, rounded
   EXPECT_EQ(format_lap_time(59.9996), "1:00.000");

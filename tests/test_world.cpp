@@ -62,6 +62,15 @@ TEST(World, CarAloneAndAmongCarsThatNeverTouchItIsBitIdentical) {
   }
 }
 
+// Why QuickStep is not the default: it reorders each island's constraints with ODE's one process-wide random
+// generator, so cars that never touch car 0 still change its trajectory (if ODE stops doing that, this fails and
+// the solver choice in physics/world.h should be measured again).
+TEST(World, QuickStepLetsCarsThatNeverTouchChangeEachOther) {
+  const Trace alone = drive(0, Solver::kQuickStep, 600), traffic = drive(3, Solver::kQuickStep, 600);
+  EXPECT_GT(traffic.closest, 20.0);
+  EXPECT_NE(alone.car0, traffic.car0);
+}
+
 // A race repeats bit for bit: same cars, same order, same inputs, same world hash (both solvers; QuickStep only
 // because ODE's generator is reseeded when a world is made).
 TEST(World, SameRaceTwiceSameHash) {

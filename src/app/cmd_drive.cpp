@@ -31,6 +31,8 @@
 #include "sim/force_feedback.h"
 #include "sim/keyboard_driver.h"
 #include "sim/lap_timer.h"
+#include "sim/race.h"
+#include "io/racing_line_file.h"
 #include "platform/window.h"
 #include "render/renderer.h"
 #include "render/snapshot_pose.h"
@@ -48,7 +50,7 @@ struct DriveOptions {
   std::string settings, screenshot_dir, camera = "chase", keys, wheel;
   bool offscreen = false, slow = false, no_vsync = false, fullscreen = false, bench = false, hud = true, mph = false;
   bool telemetry = false, mirror = true;
-  int frames = 0, every = 0, width = 1280, height = 720;
+  int frames = 0, every = 0, width = 1280, height = 720, opponents = 0, laps = 3;
   double time_of_day = -1, day_speed = -1000, throttle = 0, speed_kmh = 0, steer_deg = 0;
 };
 
@@ -58,6 +60,21 @@ CameraRig::Mode camera_mode(const std::string& name) {
   if (name == "orbit") return CameraRig::Mode::kOrbit;
   if (name == "free") return CameraRig::Mode::kFree;
   throw InputError(Error{"", 0, "--camera", "expected chase, bumper, orbit or free, got \"" + name + "\""});
+}
+
+// Position, laps and the gaps to the cars just ahead and behind (their race distance apart over the driver's
+// speed, at least 10 m/s) for the HUD.
+void race_hud(const Race& race, CarId me, int laps, HudInfo& hi) {
+  const std::vector<RaceStanding> st = race.standings();
+  const auto it = std::find_if(st.begin(), st.end(), [me](const RaceStanding& s) { return s.car == me; });
+  const size_t i = static_cast<size_t>(it - st.begin());
+  const double v = std::max(race.world().car(me).snapshot().speed, 10.0);
+  hi.race_cars = static_cast<int>(st.size());
+  hi.race_position = it->position;
+  hi.race_laps = laps;
+  hi.gap_ahead = i > 0 ? (st[i - 1].distance - it->distance) / v : -1.0;
+  hi.gap_behind = i + 1 < st.size() ? (it->distance - st[i + 1].distance) / v : -1.0;
+  hi.race_over = race.over();
 }
 
 std::string timestamp_name(const std::string& dir, int n) {
@@ -138,18 +155,38 @@ int drive(const DriveOptions& o) {
   if (!o.mirror) rs.mirror = false;
   if (!o.screenshot_dir.empty()) std::filesystem::create_directories(o.screenshot_dir);
 
-  // The ground's arrays once, shared by the simulation and its physics (its name stays for the title).
+  // The ground's arrays once, shared by the simulation and its physics (its name stays for the title). Alone, a
+  // Simulation; with --opponents, a Race: the AI field on the grid, the driver at the back (checked before the
+  // window opens: a race needs a closed centreline).
   const std::string track_name = track.track.ground.name;
-  Simulation sim(car, std::make_shared<const GroundMesh>(std::move(track.track.ground)), o.sim.settings(),
-                 std::move(track.index));
-  if (o.speed_kmh != 0) sim.set_initial_speed(units::kmh_to_m_per_s(o.speed_kmh), 3);
-  // Lap timing at the track's start/finish gate (the sidecar's or across the extracted centreline): on the HUD and
-  // one `lap N: TIME s` line per lap on stdout.
-  std::optional<LapTimer> lap_timer;
-  if (track.track.has_start_finish) {
-    lap_timer.emplace(track.track.start_finish, track.track.sectors);
-    lap_timer->start(sim.snapshot().time, sim.snapshot().chassis.position);
+  auto ground = std::make_shared<const GroundMesh>(std::move(track.track.ground));
+  std::unique_ptr<Simulation> solo;
+  std::unique_ptr<Race> race;
+  CarId me_id = 0;
+  if (o.opponents > 0) {
+    std::vector<RaceEntry> field = make_field(car, "ai", o.opponents, 1, GridOrder::kFastestFirst);
+    field.push_back(RaceEntry{"you", car, AiSkill{}, true});
+    me_id = o.opponents;
+    const double margin = 0.5 * car.chassis.body_width + 0.6;
+    auto line = std::make_shared<const RacingLine>(cached_racing_line(topt.file, track_corridor(track.track), margin));
+    RaceSettings race_settings;
+    race_settings.laps = o.laps;
+    race = std::make_unique<Race>(ground, std::move(track.index), track.track, line, o.sim.settings(), field,
+                                  race_settings);
+  } else {
+    solo = std::make_unique<Simulation>(car, ground, o.sim.settings(), std::move(track.index));
   }
+  World& world = race ? race->world() : solo->world();
+  SimCar& me = world.car(me_id);
+  if (o.speed_kmh != 0) me.set_initial_speed(units::kmh_to_m_per_s(o.speed_kmh), 3);
+  // Lap timing at the track's start/finish gate (the sidecar's or across the extracted centreline): on the HUD and
+  // one `lap N: TIME s` line per lap on stdout. A race times every car itself.
+  std::optional<LapTimer> lap_timer;
+  if (!race && track.track.has_start_finish) {
+    lap_timer.emplace(track.track.start_finish, track.track.sectors);
+    lap_timer->start(me.snapshot().time, me.snapshot().chassis.position);
+  }
+  const LapTimer* timer = race ? &race->timer(me_id) : lap_timer ? &*lap_timer : nullptr;
   CameraRig rig;
   rig.set_mode(camera_mode(o.camera));
 
@@ -194,9 +231,14 @@ int drive(const DriveOptions& o) {
   std::unique_ptr<AudioDevice> audio_dev = AudioDevice::open_default();
   if (audio_dev->silent()) std::fprintf(stderr, "apex drive: %s\n", audio_dev->warning().c_str());
   CarAudio audio(*audio_dev, CarAudioSettings{}, car);
-  SimSnapshot prev = sim.snapshot(), cur = sim.snapshot();
+  SimSnapshot prev = me.snapshot(), cur = me.snapshot();
   std::array<float, 4> spin{};
-  const double dt = sim.dt();
+  // The other cars' last two snapshots and wheel angles, for their interpolated poses.
+  std::vector<SimSnapshot> prev_o, cur_o;
+  for (CarId k = 0; k < world.car_count(); ++k) prev_o.push_back(world.car(k).snapshot());
+  cur_o = prev_o;
+  std::vector<std::array<float, 4>> spin_o(prev_o.size());
+  const double dt = world.dt();
   double acc = 0, time_of_day = rs.time_of_day;
   bool running = true, paused = false, want_shot = false, info = true, mouse_look = false;
   int frame = 0, shots = 0, rc = 0;
@@ -204,6 +246,15 @@ int drive(const DriveOptions& o) {
   auto last = std::chrono::steady_clock::now();
   double frame_ms_avg = 0, bench_total_ms = 0;
   std::vector<double> bench_ms;
+  // The driver's reset (key, pause menu, or the watchdog): back where the car last stood on its four wheels.
+  const auto reset_me = [&] {
+    me.reset(me.last_valid_pose());
+    prev = cur = me.snapshot();
+    if (lap_timer) lap_timer->relocate(cur.time, cur.chassis.position);
+    if (race) race->relocated(me_id);
+    acc = 0;
+    renderer.reset_history();
+  };
   while (running) {
     const auto now = std::chrono::steady_clock::now();
     double frame_dt = o.offscreen ? 1.0 / 60.0 : std::chrono::duration<double>(now - last).count();
@@ -232,13 +283,7 @@ int drive(const DriveOptions& o) {
       if (k == SDLK_F1) telemetry = !telemetry;
       if (k == SDLK_F2) hud = !hud;
       if (is(kActCameraCycle, k)) rig.cycle(), renderer.reset_history();
-      if (is(kActReset, k) && rig.mode() != CameraRig::Mode::kFree) {
-        sim.reset_car(sim.last_valid_pose());
-        prev = cur = sim.snapshot();
-        if (lap_timer) lap_timer->relocate(cur.time, cur.chassis.position);
-        acc = 0;
-        renderer.reset_history();
-      }
+      if (is(kActReset, k) && rig.mode() != CameraRig::Mode::kFree) reset_me();
       if (is(kActMouseLook, k)) {
         mouse_look = !mouse_look;
         if (mouse_look && rig.mode() != CameraRig::Mode::kFree) rig.set_mode(CameraRig::Mode::kFree);
@@ -286,22 +331,27 @@ int drive(const DriveOptions& o) {
         engage_first_from_neutral(in, cur.gear);
         prev = cur;
         const auto s0 = std::chrono::steady_clock::now();
-        const uint32_t status = sim.step(in);
+        const size_t laps_before = timer ? timer->laps().size() : 0;
+        uint32_t status = kStepOk;
+        if (race) {
+          race->set_inputs(me_id, in);
+          race->step();
+          status = me.snapshot().status;
+        } else {
+          status = solo->step(in);
+        }
         step_us = 0.98 * step_us + 0.02 * std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - s0).count();
-        cur = sim.snapshot();
+        cur = me.snapshot();
+        for (size_t k = 0; k < cur_o.size(); ++k) prev_o[k] = cur_o[k], cur_o[k] = world.car(static_cast<CarId>(k)).snapshot();
         acc -= dt;
-        if (lap_timer)
-          if (const auto lap = lap_timer->update(cur.time, cur.chassis.position)) {
-            std::printf("lap %d: %.3f s\n", lap->number, lap->time);
-            std::fflush(stdout);
-          }
+        if (lap_timer) lap_timer->update(cur.time, cur.chassis.position);
+        if (timer && timer->laps().size() > laps_before) {
+          std::printf("lap %d: %.3f s\n", timer->laps().back().number, timer->laps().back().time);
+          std::fflush(stdout);
+        }
         if (status != kStepOk) {  // the car left the world: put it back where it last was sound
           std::fprintf(stderr, "apex drive: %s; car reset\n", describe_status(status, cur).c_str());
-          sim.reset_car(sim.last_valid_pose());
-          prev = cur = sim.snapshot();
-          if (lap_timer) lap_timer->relocate(cur.time, cur.chassis.position);
-          acc = 0;
-          renderer.reset_history();
+          reset_me();
         }
       }
       // Force feedback once per frame from the latest tire forces.
@@ -312,10 +362,13 @@ int drive(const DriveOptions& o) {
       ffb_out->send(ffb_torque);
       alpha = static_cast<float>(acc / dt);
       advance_spin(spin, prev, cur, alpha, static_cast<float>(frame_dt));
+      for (size_t k = 0; k < cur_o.size(); ++k) advance_spin(spin_o[k], prev_o[k], cur_o[k], alpha, static_cast<float>(frame_dt));
       time_of_day = std::fmod(time_of_day + renderer.settings().day_speed * frame_dt + 24.0, 24.0);
     }
     FrameView view;
     view.car = interpolate_pose(prev, cur, alpha, spin);
+    for (size_t k = 0; k < cur_o.size(); ++k)
+      if (static_cast<CarId>(k) != me_id) view.others.push_back(interpolate_pose(prev_o[k], cur_o[k], alpha, spin_o[k]));
     view.time_of_day = static_cast<float>(time_of_day);
     view.mirror = hud;  // the mirror is part of the HUD (F2), and drawn only when settings().mirror is on (M)
     CameraSubject subject{view.car.position, view.car.orientation,
@@ -358,13 +411,14 @@ int drive(const DriveOptions& o) {
     hi.ffb_clipping = ffb_state.clipping_fraction();
     hi.physics_hz = 1.0 / dt;
     hi.step_us = step_us;
-    if (lap_timer) {
+    if (timer) {
       hi.lap_timing = true;
-      hi.lap = lap_timer->lap_number();
-      hi.lap_time = lap_timer->current(cur.time);
-      hi.last_lap = lap_timer->last().value_or(-1.0);
-      hi.best_lap = lap_timer->best().value_or(-1.0);
+      hi.lap = timer->lap_number();
+      hi.lap_time = timer->current(cur.time);
+      hi.last_lap = timer->last().value_or(-1.0);
+      hi.best_lap = timer->best().value_or(-1.0);
     }
+    if (race) race_hud(*race, me_id, o.laps, hi);
     if (hud && renderer.settings().mirror)
       draw_mirror(renderer.mirror_texture(), renderer.settings().mirror_width, static_cast<float>(window.width()),
                   static_cast<float>(window.height()));
@@ -377,10 +431,7 @@ int drive(const DriveOptions& o) {
       ImGui::Begin("Paused", nullptr, ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_AlwaysAutoResize);
       if (ImGui::Button("Resume", ImVec2(200, 0))) paused = false;
       if (ImGui::Button("Reset car", ImVec2(200, 0))) {
-        sim.reset_car(sim.last_valid_pose());
-        prev = cur = sim.snapshot();
-        if (lap_timer) lap_timer->relocate(cur.time, cur.chassis.position);
-        acc = 0;
+        reset_me();
         rig.snap({cur.chassis.position.cast<float>(), cur.chassis.orientation.cast<float>(), {0, 0, 0}});
         renderer.reset_history();
         paused = false;
@@ -480,6 +531,10 @@ Command add_drive_command(CLI::App& app) {
       ->check(CLI::Range(-3600.0, 3600.0));
   cmd->add_option("--camera", o->camera, "chase, bumper, orbit or free")->capture_default_str();
   cmd->add_option("--throttle", o->throttle, "constant throttle 0..1 (offscreen runs)")->check(CLI::Range(0.0, 1.0));
+  cmd->add_option("--opponents", o->opponents, "race N AI cars from a standing start (you start at the back)")
+      ->capture_default_str()->check(CLI::Range(0, 39));
+  cmd->add_option("--laps", o->laps, "with --opponents: race distance in laps")->capture_default_str()
+      ->check(CLI::Range(1, 1000));
   cmd->add_option("--steer-deg", o->steer_deg, "constant road-wheel steer [deg] added (offscreen runs)")
       ->check(CLI::Range(-90.0, 90.0));
   cmd->add_option("--speed-kmh", o->speed_kmh, "start rolling at this speed [km/h] in 3rd gear")

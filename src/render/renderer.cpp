@@ -17,6 +17,7 @@ struct Renderer::DrawCtx {
   Eigen::Vector3f eye;
   bool env_pass = false;
   const CarPose* car = nullptr;
+  const std::vector<CarPose>* others = nullptr;  // drawn unless env_pass
 };
 
 namespace {
@@ -194,6 +195,10 @@ void Renderer::draw_shadow(const FrameView& v) {
   const auto cm = car_matrices(v.car);
   draw_mesh(*body_, cm[0], cm[0], true);
   for (int i = 0; i < 4; ++i) draw_mesh(*wheel_, cm[1 + i], cm[1 + i], true);
+  for (const CarPose& other : v.others) {
+    const auto om = car_matrices(other);
+    for (int i = 0; i < 5; ++i) draw_mesh(i == 0 ? *body_ : *wheel_, om[i], om[i], true);
+  }
   glDisable(GL_POLYGON_OFFSET_FILL);
 }
 
@@ -235,6 +240,19 @@ void Renderer::draw_scene(const DrawCtx& ctx, bool with_car) {
     glCullFace(GL_BACK);
     draw_mesh(*body_, cm[0], prev_car_[0], true);
     for (int i = 0; i < 4; ++i) draw_mesh(*wheel_, cm[1 + i], prev_car_[1 + i], true);
+    glDisable(GL_CULL_FACE);
+  }
+  if (ctx.others && !ctx.env_pass) {
+    glEnable(GL_CULL_FACE);
+    glCullFace(GL_BACK);
+    for (size_t k = 0; k < ctx.others->size(); ++k) {
+      const CarPose& other = (*ctx.others)[k];
+      const auto om = car_matrices(other);
+      const auto& pm = k < prev_others_.size() ? prev_others_[k] : om;
+      mesh_.set("u_braking", other.braking ? 1 : 0);
+      for (int i = 0; i < 5; ++i) draw_mesh(i == 0 ? *body_ : *wheel_, om[i], pm[i], true);
+    }
+    mesh_.set("u_braking", car.braking ? 1 : 0);
     glDisable(GL_CULL_FACE);
   }
 }
@@ -289,6 +307,7 @@ void Renderer::draw_mirror(const FrameView& v, int w, int h) {
   ctx.sky_prev_view_proj = sky_vp;
   ctx.eye = cam.eye;
   ctx.car = &v.car;
+  ctx.others = &v.others;
   mirror_hdr_.bind();
   glClearColor(0, 0, 0, 1);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
@@ -342,6 +361,7 @@ void Renderer::render(const FrameView& v, int w, int h) {
   ctx.sky_prev_view_proj = prev_sky_view_proj_;
   ctx.eye = v.camera.eye;
   ctx.car = &v.car;
+  ctx.others = &v.others;
 
   hdr_.bind();
   glClearColor(0, 0, 0, 1);
@@ -359,6 +379,8 @@ void Renderer::render(const FrameView& v, int w, int h) {
   prev_view_proj_ = ctx.view_proj;
   prev_sky_view_proj_ = sky_vp;
   prev_car_ = cm;
+  prev_others_.clear();
+  for (const CarPose& other : v.others) prev_others_.push_back(car_matrices(other));
   have_prev_ = true;
   stats_.cpu_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
 }

@@ -44,6 +44,9 @@ struct CarPose {
 struct FrameView {
   CameraPose camera;
   CarPose car;
+  /// The other cars (opponents), drawn and shadowed like the car and seen in the mirror; left out of the
+  /// reflection cube map (it is drawn from the car's roof, among them, and refreshed only every few frames).
+  std::vector<CarPose> others;
   float time_of_day = 14.0f;  ///< [h]
   bool mirror = false;        ///< also draw the rear-view mirror (mirror_camera of the car) into mirror_texture()
 };
@@ -114,6 +117,7 @@ class Renderer {
   Eigen::Matrix4f light_view_proj_ = Eigen::Matrix4f::Identity();
   Eigen::Matrix4f prev_view_proj_ = Eigen::Matrix4f::Identity(), prev_sky_view_proj_ = Eigen::Matrix4f::Identity();
   std::array<Eigen::Matrix4f, 5> prev_car_{};
+  std::vector<std::array<Eigen::Matrix4f, 5>> prev_others_;  ///< last frame's, for their motion blur
   bool have_prev_ = false;
   int env_age_ = 1 << 20;
   int env_size_ = 0;

@@ -111,7 +111,8 @@ Race::Race(std::shared_ptr<const GroundMesh> ground, std::unique_ptr<GroundIndex
   const double grid_depth = 10.0 + set_.grid_row * (static_cast<double>(entries_.size()) / 2.0 + 1.0);
   for (size_t k = 0; k < entries_.size(); ++k) {
     const CarId id = world_.add_car(entries_[k].car, grid[k]);
-    Car c{std::make_unique<AiDriver>(line_, entries_[k].car, entries_[k].skill), LapTimer(gate, sectors)};
+    Car c{entries_[k].human ? nullptr : std::make_unique<AiDriver>(line_, entries_[k].car, entries_[k].skill),
+          LapTimer(gate, sectors)};
     c.timer.start(0.0, world_.car(id).snapshot().chassis.position, grid_depth);
     cars_.push_back(std::move(c));
   }
@@ -125,6 +126,11 @@ double Race::distance(CarId id) const {
   double into = line_->path.wrap(traffic_[static_cast<size_t>(id)].s - gate_s_);
   if (done == 0 && into > 0.5 * line_->path.length()) into -= line_->path.length();  // on the grid, behind the line
   return done * line_->path.length() + into;
+}
+
+void Race::relocated(CarId id) {
+  const SimSnapshot& s = world_.car(id).snapshot();
+  cars_.at(static_cast<size_t>(id)).timer.relocate(s.time, s.chassis.position);
 }
 
 bool Race::clear_behind(CarId id) const {
@@ -152,11 +158,11 @@ void Race::reset_car(CarId id) {
 }
 
 bool Race::step() {
-  if (over_) return false;
   const int n = world_.car_count();
   for (CarId k = 0; k < n; ++k) {
     const SimSnapshot& s = world_.car(k).snapshot();
-    traffic_[static_cast<size_t>(k)] = AiDriver::traffic_of(*line_, s, &cars_[static_cast<size_t>(k)].driver->position().segment);
+    const Car& c = cars_[static_cast<size_t>(k)];
+    traffic_[static_cast<size_t>(k)] = AiDriver::traffic_of(*line_, s, c.driver ? &c.driver->position().segment : nullptr);
   }
   std::vector<Traffic> others;
   others.reserve(static_cast<size_t>(n));
@@ -165,6 +171,7 @@ bool Race::step() {
     others.clear();
     for (CarId j = 0; j < n; ++j)
       if (j != k) others.push_back(traffic_[static_cast<size_t>(j)]);
+    if (!c.driver) continue;  // a human's inputs come from set_inputs
     inputs_[static_cast<size_t>(k)] =
         c.finished ? DriverInputs{} : c.driver->update(world_.car(k).snapshot(), others, world_.dt());
     if (c.finished) inputs_[static_cast<size_t>(k)].brake = 0.3;  // slows down after the flag
@@ -175,7 +182,7 @@ bool Race::step() {
     Car& c = cars_[static_cast<size_t>(k)];
     SimCar& car = world_.car(k);
     const SimSnapshot& s = car.snapshot();
-    if (s.status != kStepOk) {
+    if (s.status != kStepOk && c.driver) {  // a human car's driver (the app) resets it
       status_ |= s.status;
       reset_car(k);
       continue;
@@ -184,8 +191,8 @@ bool Race::step() {
     for (const WheelSnapshot& w : s.wheels) any_on_road = any_on_road || w.on_road;
     c.off = any_on_road ? 0.0 : c.off + world_.dt();
     c.longest_off = std::max(c.longest_off, c.off);
-    if (c.driver->mode() == AiMode::kWantsReset && clear_behind(k)) reset_car(k);
-    if (c.finished) continue;
+    if (c.driver && c.driver->mode() == AiMode::kWantsReset && clear_behind(k)) reset_car(k);
+    if (c.finished || over_) continue;
     if (const auto lap = c.timer.update(t, s.chassis.position)) {
       if (static_cast<int>(c.timer.laps().size()) >= set_.laps || winner_time_ >= 0.0) {
         c.finished = true;
@@ -194,6 +201,7 @@ bool Race::step() {
       }
     }
   }
+  if (over_) return false;
   bool all = true;
   for (const Car& c : cars_) all = all && c.finished;
   if (all) {

@@ -19,6 +19,7 @@ struct RaceEntry {
   std::string name;  ///< one word, unique in the field (e.g. "corvette_c5-3")
   CarParams car;
   AiSkill skill;
+  bool human = false;  ///< driven by Race::set_inputs (the player in apex drive), not by an AI driver
 };
 
 struct RaceSettings {
@@ -72,8 +73,12 @@ class Race {
        std::shared_ptr<const RacingLine> line, const SimSettings& settings, std::vector<RaceEntry> entries,
        const RaceSettings& race);
 
-  /// One step of every car. False once the race is over (nothing more happens).
+  /// One step of every car (the field goes on driving, slowing down, after the race is over). False once it is.
   bool step();
+  /// The inputs of a human car for the next step.
+  void set_inputs(CarId id, const DriverInputs& in) { inputs_.at(static_cast<size_t>(id)) = in; }
+  /// A human car was reset by its driver (SimCar::reset): its lap under way is abandoned (LapTimer::relocate).
+  void relocated(CarId id);
   bool over() const { return over_; }
   /// Why it ended: "finished", or the time limit.
   const std::string& end_reason() const { return end_reason_; }
@@ -90,7 +95,7 @@ class Race {
 
  private:
   struct Car {
-    std::unique_ptr<AiDriver> driver;
+    std::unique_ptr<AiDriver> driver;  ///< null for a human car
     LapTimer timer;
     bool finished = false;
     double finish_time = 0.0;

@@ -20,11 +20,19 @@ struct HudInfo {
   double lap_time = 0.0;         ///< [s] into the lap under way
   double last_lap = -1.0;        ///< [s] the last completed lap; < 0: none yet
   double best_lap = -1.0;        ///< [s]
+  // A race (apex drive --opponents), when race_cars > 0:
+  int race_cars = 0;
+  int race_position = 0;         ///< 1 = leading
+  int race_laps = 0;             ///< the race distance
+  double gap_ahead = -1.0;       ///< [s] to the car ahead; < 0: none (leading)
+  double gap_behind = -1.0;      ///< [s] to the car behind; < 0: none (last)
+  bool race_over = false;        ///< the leader has taken the flag
 };
 
 /// "m:ss.mmm" for a lap time [s] (or "-:--.---" for a negative one: none).
 std::string format_lap_time(double seconds);
-/// The lap panel at the top left of a w x h display: the lap under way and its running time, the last and best.
+/// The lap panel at the top left of a w x h display: the lap under way and its running time, the last and best;
+/// in a race also the position, the lap of the race distance and the gaps to the cars ahead and behind.
 void draw_lap_times(const HudInfo& info, float w, float h);
 
 /// Speedometer and tachometer in the lower right corner of a w x h display.
