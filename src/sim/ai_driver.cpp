@@ -181,13 +181,22 @@ DriverInputs AiDriver::steer_and_pedals(const SimSnapshot& self, double speed, d
   speed = std::min(speed, std::sqrt(limit_.lateral(std::fabs(v)) / std::max(std::fabs(arc), 1e-6)));
   DriverInputs in = feet_.update(self, speed, dt);  // pedals only: the feet have no path
   in.steer_angle = std::atan(wheelbase_ * arc);
-  // Yaw rate beyond what the line asks for (the rear stepping out) is steered against.
+  // No more lock towards the line than the tyres can use: the kinematic angle for the lateral limit at this speed,
+  // plus the steer an understeering car needs beyond it (about 1 deg per g: the C5's 1.03 deg/g,
+  // docs/validation.md), times 1.5. A larger input at speed only saturates the fronts and then snaps the rear (a
+  // lap-1 spin at 36 m/s, measured).
+  const double a_max = limit_.lateral(std::fabs(v));
+  const double max_steer = 1.5 * (std::atan(wheelbase_ * a_max / std::max(v * v, 1e-6)) + 0.0175 * a_max / 9.80665);
+  in.steer_angle = clamp(in.steer_angle, -max_steer, max_steer);
+  // Yaw rate beyond what the line asks for (the rear stepping out) is steered against, outside that limit.
   const double yaw_rate_line = v * L.path.curvature(pos_.s);
   in.steer_angle += kYawRateGain * (yaw_rate_line - self.angular_velocity_body.z());
   // The rear stepping out: lift (as the lap driver; the speed controller alone knows nothing of yaw).
   const double rear_slip =
       std::max(std::fabs(self.wheels[kRearLeft].slip_angle), std::fabs(self.wheels[kRearRight].slip_angle));
   in.throttle *= std::clamp(1.0 - (rear_slip - 0.07) / 0.05, 0.0, 1.0);
+  // Braking into a corner with the rear stepping out: ease off the brake too (to 30 %), or it keeps the rear light.
+  in.brake *= std::clamp(1.0 - (rear_slip - 0.07) / 0.05, 0.3, 1.0);
   if (self.gear <= kGearNeutral) in.gear = 1;
   // Reaction time: the pedals act on what was decided `reaction` seconds ago.
   if (skill_.reaction > 0.0) {
