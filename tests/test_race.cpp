@@ -165,6 +165,25 @@ TEST(Race, FasterCarsPassASlowCarOnPole) {
   EXPECT_EQ(race.standings().back().name, "slow") << order;
 }
 
+// Recovery: a car that starts turned across the road (a spin's end) or facing the wrong way, 14 m behind the line,
+// gets itself going round the right way (turning, reversing, or as a last resort a reset onto the line) and
+// finishes the lap in about the time of a lap from the grid (105 s).
+TEST(Race, ACarTurnedAroundRejoinsAndFinishes) {
+  for (double turn : {0.5 * M_PI, M_PI}) {
+    Race race = make_race(field(1), 60.0, 1);
+    const SpawnPose grid = race_grid(park().track, park().track.start_finish, 3, RaceSettings{})[2];
+    race.world().car(0).reset(SpawnPose{grid.position, grid.heading + turn});
+    while (race.step()) {
+    }
+    const RaceStanding s = race.standings().front();
+    EXPECT_TRUE(s.finished) << "turned by " << turn << " rad: " << race.end_reason();
+    EXPECT_LE(s.resets, 1) << turn;
+    EXPECT_LT(s.total_time, 130.0) << turn;
+    RecordProperty(turn < 2.0 ? "quarter_turn_time_s" : "half_turn_time_s", std::to_string(s.total_time));
+    RecordProperty(turn < 2.0 ? "quarter_turn_resets" : "half_turn_resets", std::to_string(s.resets));
+  }
+}
+
 // The grid: every slot behind the start/finish line on the road, the rows `grid_row` apart, the columns on
 // either side of the centreline.
 TEST(Race, GridSlotsBehindTheLineOnTheRoad) {
