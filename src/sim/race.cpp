@@ -10,12 +10,8 @@ namespace {
 
 Vec2 xy(const Vec3& p) { return Vec2(p.x(), p.y()); }
 
-// The gate's midpoint and its direction of travel (the left end on the left).
-void gate_frame(const Gate& g, Vec2& mid, Vec2& fwd) {
-  mid = 0.5 * (xy(g.left) + xy(g.right));
-  const Vec2 across = xy(g.left) - xy(g.right);  // right to left
-  fwd = Vec2(across.y(), -across.x()).normalized();
-}
+// The gate's midpoint.
+Vec2 gate_mid(const Gate& g) { return 0.5 * (xy(g.left) + xy(g.right)); }
 
 // Height of the centreline at arc length s, from its 3D points (the path is their projection).
 double centre_height(const LoopPath& path, const std::vector<double>& z, double s) {
@@ -47,9 +43,7 @@ std::vector<SpawnPose> race_grid(const Track& track, const Gate& gate, int cars,
   const LoopPath centre(c.centre);
   std::vector<double> z;
   for (const Vec3& p : track.centerline) z.push_back(p.z());
-  Vec2 mid, fwd;
-  gate_frame(gate, mid, fwd);
-  const double gate_s = centre.locate(mid).s;
+  const double gate_s = centre.locate(gate_mid(gate)).s;
   std::vector<SpawnPose> grid;
   for (int k = 0; k < cars; ++k) {
     const int row = k / 2, column = k % 2;
@@ -104,9 +98,7 @@ Race::Race(std::shared_ptr<const GroundMesh> ground, std::unique_ptr<GroundIndex
     throw InputError(Error{"", 0, "track", "it has no closed centreline to race on"});
   const Gate gate = start_finish_gate(track, world_.ground());
   const std::vector<Gate> sectors = track.has_start_finish ? track.sectors : std::vector<Gate>{};
-  Vec2 mid, fwd;
-  gate_frame(gate, mid, fwd);
-  gate_s_ = line_->path.locate(mid).s;
+  gate_s_ = line_->path.locate(gate_mid(gate)).s;
   const std::vector<SpawnPose> grid = race_grid(track, gate, static_cast<int>(entries_.size()), set_);
   const double grid_depth = 10.0 + set_.grid_row * (static_cast<double>(entries_.size()) / 2.0 + 1.0);
   for (size_t k = 0; k < entries_.size(); ++k) {

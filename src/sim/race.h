@@ -87,7 +87,8 @@ class Race {
   const World& world() const { return world_; }
   const RaceEntry& entry(CarId id) const { return entries_.at(static_cast<size_t>(id)); }
   const LapTimer& timer(CarId id) const { return cars_.at(static_cast<size_t>(id)).timer; }
-  const AiDriver& driver(CarId id) const { return *cars_.at(static_cast<size_t>(id)).driver; }
+  /// The car's AI driver; null for a human car.
+  const AiDriver* driver(CarId id) const { return cars_.at(static_cast<size_t>(id)).driver.get(); }
   /// Watchdog flags any car has raised (each raises at most once; the car is then reset).
   uint32_t status() const { return status_; }
   /// The order now: finished cars by their finishing time, then by race distance.
