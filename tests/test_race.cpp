@@ -63,6 +63,49 @@ TEST(RacingLine, InsideTheRoadStraighterAndFasterThanTheCentreline) {
   EXPECT_LT(t_line, 0.97 * t_centre) << "racing line " << t_line << " s, centreline " << t_centre << " s";
 }
 
+// Cornering on a banked or crested circle at a constant lateral limit mu g matches the closed forms: banked,
+// v^2 = g R (sin th + mu cos th) / (cos th - mu sin th); over a crest of vertical curvature kv < 0,
+// v^2 = mu g / (1/R - mu kv).
+TEST(SpeedProfile, BankAndVerticalCurvatureClosedForms) {
+  const double R = 60.0, mu = 0.8, g = test::g0, th = 9.0 * M_PI / 180.0, kv = -0.004;
+  std::vector<Vec2> circle;
+  for (int i = 0; i < 720; ++i) circle.emplace_back(R * std::cos(i * M_PI / 360.0), R * std::sin(i * M_PI / 360.0));
+  const AccelLimits lim = AccelLimits::constant(mu * g, 0.9 * g, 0.3 * g, 100.0);
+  PathShape banked, crest;
+  banked.bank.assign(circle.size(), th);  // counter-clockwise: a left turn, its outside edge high
+  crest.vertical_curvature.assign(circle.size(), kv);
+  const double flat = SpeedProfile(circle, true, lim).at(10.0);
+  const double v_bank = SpeedProfile(circle, true, lim, banked).at(10.0);
+  const double v_crest = SpeedProfile(circle, true, lim, crest).at(10.0);
+  // The profile's curvature comes from a 10 m chord stencil on the polygon: compare with its own flat speed.
+  const double R_eff = flat * flat / (mu * g);
+  EXPECT_NEAR(R_eff, R, 0.01 * R);
+  EXPECT_NEAR(v_bank * v_bank, g * R_eff * (std::sin(th) + mu * std::cos(th)) / (std::cos(th) - mu * std::sin(th)),
+              0.002 * v_bank * v_bank);
+  EXPECT_NEAR(v_crest * v_crest, mu * g / (1.0 / R_eff - mu * kv), 0.002 * v_crest * v_crest);
+  EXPECT_GT(v_bank, 1.08 * flat);   // 9 degrees is worth about 10 % here
+  EXPECT_LT(v_crest, 0.95 * flat);
+}
+
+// The road under Apex Park's racing line: the 9 degree banked turn shows as a bank of 9 degrees (within the
+// mesh's faceting), and the height profile's curvature stays within what its 13.5 m of elevation allows.
+TEST(RacingLine, RoadShapeOfTheDefaultCircuit) {
+  const RacingLine& line = *park_line();
+  std::vector<double> heights;
+  const LoopPath centre(track_corridor(park().track).centre);
+  for (const Vec2& p : line.path.points()) {
+    const PathPosition c = centre.locate(p);
+    heights.push_back(park().track.centerline[c.segment].z());
+  }
+  const PathShape shape = road_shape(line.path, GroundIndex(park().track.ground), heights);
+  double bank = 0.0, kv = 0.0;
+  for (double b : shape.bank) bank = std::max(bank, std::fabs(b));
+  for (double k : shape.vertical_curvature) kv = std::max(kv, std::fabs(k));
+  EXPECT_NEAR(bank * 180.0 / M_PI, 9.0, 1.5);
+  EXPECT_GT(kv, 1e-5);
+  EXPECT_LT(kv, 0.01);
+}
+
 // The cache: what is written reads back the same; another corridor's key does not read it; a read-only track
 // folder puts it in the cache folder instead.
 TEST(RacingLine, CacheRoundTripAndKey) {

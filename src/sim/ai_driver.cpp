@@ -25,14 +25,15 @@ DriverModelSettings feet_settings() {
 
 }  // namespace
 
-AiDriver::AiDriver(std::shared_ptr<const RacingLine> line, const CarParams& car, const AiSkill& skill)
+AiDriver::AiDriver(std::shared_ptr<const RacingLine> line, const CarParams& car, const AiSkill& skill,
+                   const PathShape& shape)
     : line_(std::move(line)),
       wheelbase_(car.wheelbase),
       half_width_(0.5 * car.chassis.body_width),
       length_(car.chassis.body_length),
       skill_(skill),
       limit_(car_accel_limits(car, 0.85)),
-      profile_(line_->path.points(), true, car_accel_limits(car, skill.grip)),
+      profile_(line_->path.points(), true, car_accel_limits(car, skill.grip), shape),
       feet_({}, false, car.wheelbase, feet_settings()) {}
 
 Traffic AiDriver::traffic_of(const RacingLine& line, const SimSnapshot& s, const size_t* hint) {

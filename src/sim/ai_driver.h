@@ -38,7 +38,9 @@ enum class AiMode { kRacing, kReversing, kWantsReset };
 class AiDriver {
  public:
   /// `line` is shared by the field (one per track); the speed profile is this car's own.
-  AiDriver(std::shared_ptr<const RacingLine> line, const CarParams& car, const AiSkill& skill);
+  /// `shape`: the road's bank and vertical curvature at the line's points (road_shape), for the speed profile.
+  AiDriver(std::shared_ptr<const RacingLine> line, const CarParams& car, const AiSkill& skill,
+           const PathShape& shape = {});
 
   /// Inputs for the next step from the car's snapshot and the other cars (any order; this car not among them).
   DriverInputs update(const SimSnapshot& self, std::span<const Traffic> others, double dt);

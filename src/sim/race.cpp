@@ -58,6 +58,29 @@ std::vector<SpawnPose> race_grid(const Track& track, const Gate& gate, int cars,
   return grid;
 }
 
+PathShape road_shape(const LoopPath& line, const GroundIndex& ground, const std::vector<double>& heights) {
+  const size_t n = line.size();
+  PathShape shape;
+  shape.bank.assign(n, 0.0);
+  shape.vertical_curvature.assign(n, 0.0);
+  std::vector<double> z(n);
+  for (size_t i = 0; i < n; ++i) {
+    const Vec2 p = line.points()[i], t = line.tangent(line.s_at(i));
+    z[i] = i < heights.size() ? heights[i] : 0.0;
+    if (const auto hit = ground.below(p.x(), p.y(), z[i] + 3.0)) {
+      z[i] = hit->z;
+      shape.bank[i] = std::asin(clamp(hit->normal.dot(Vec3(-t.y(), t.x(), 0.0)), -1.0, 1.0));
+    }
+  }
+  // d2z/ds2 over the points about 10 m either side (a mesh's small steps would otherwise be curvature).
+  const double spacing = line.length() / static_cast<double>(n);
+  const size_t k = std::max<size_t>(1, static_cast<size_t>(std::lround(10.0 / std::max(spacing, 1e-3))));
+  const double h = static_cast<double>(k) * spacing;
+  for (size_t i = 0; i < n; ++i)
+    shape.vertical_curvature[i] = (z[(i + k) % n] - 2.0 * z[i] + z[(i + n - k % n) % n]) / (h * h);
+  return shape;
+}
+
 std::vector<RaceEntry> make_field(const CarParams& car, const std::string& stem, int cars, uint64_t seed,
                                   GridOrder order) {
   std::vector<RaceEntry> field;
@@ -100,10 +123,14 @@ Race::Race(std::shared_ptr<const GroundMesh> ground, std::unique_ptr<GroundIndex
   const std::vector<Gate> sectors = track.has_start_finish ? track.sectors : std::vector<Gate>{};
   gate_s_ = line_->path.locate(gate_mid(gate)).s;
   const std::vector<SpawnPose> grid = race_grid(track, gate, static_cast<int>(entries_.size()), set_);
+  // The road under the racing line (bank, crests and dips) for the drivers' speed profiles.
+  std::vector<double> heights;
+  for (const Vec2& p : line_->path.points()) heights.push_back(centre_height(centre_, centre_z_, centre_.locate(p).s));
+  const PathShape shape = road_shape(line_->path, world_.ground_index(), heights);
   const double grid_depth = 10.0 + set_.grid_row * (static_cast<double>(entries_.size()) / 2.0 + 1.0);
   for (size_t k = 0; k < entries_.size(); ++k) {
     const CarId id = world_.add_car(entries_[k].car, grid[k]);
-    Car c{entries_[k].human ? nullptr : std::make_unique<AiDriver>(line_, entries_[k].car, entries_[k].skill),
+    Car c{entries_[k].human ? nullptr : std::make_unique<AiDriver>(line_, entries_[k].car, entries_[k].skill, shape),
           LapTimer(gate, sectors)};
     c.timer.start(0.0, world_.car(id).snapshot().chassis.position, grid_depth);
     cars_.push_back(std::move(c));

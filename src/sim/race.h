@@ -57,6 +57,10 @@ std::vector<SpawnPose> race_grid(const Track& track, const Gate& gate, int cars,
 /// with no closed centreline.
 Corridor track_corridor(const Track& track);
 
+/// The road under a line: its bank and the curvature of its height profile at each of the line's points, from the
+/// ground (`heights`: a height near the road at each point, to find the surface below, e.g. the centreline's).
+PathShape road_shape(const LoopPath& line, const GroundIndex& ground, const std::vector<double>& heights);
+
 /// The order of the grid by the drivers' skill.
 enum class GridOrder { kFastestFirst, kFastestLast };
 

@@ -93,7 +93,8 @@ AccelLimits car_accel_limits(const CarParams& car, double margin, double v_cap) 
   return a;
 }
 
-SpeedProfile::SpeedProfile(const std::vector<Vec2>& path, bool closed, const AccelLimits& lim) : closed_(closed) {
+SpeedProfile::SpeedProfile(const std::vector<Vec2>& path, bool closed, const AccelLimits& lim, const PathShape& shape)
+    : closed_(closed) {
   const size_t n = path.size();
   s_.assign(n, 0.0);
   for (size_t i = 1; i < n; ++i) s_[i] = s_[i - 1] + (path[i] - path[i - 1]).norm();
@@ -120,16 +121,28 @@ SpeedProfile::SpeedProfile(const std::vector<Vec2>& path, bool closed, const Acc
       if (!closed && (j < 0 || j >= nl)) continue;
       if (std::fabs(kap[wrap(j)]) > std::fabs(kappa_[i])) kappa_[i] = kap[wrap(j)];
     }
-  // Cornering speed: the root of v^2 |kappa| = lateral(v) below v_max (bisection; downforce makes lateral grow
-  // with v, so there is no closed form).
+  // Cornering speed: the highest speed below v_max where the corner's need fits the limit (bisection; downforce
+  // makes lateral grow with v, so there is no closed form). Bank and vertical curvature per PathShape.
+  const bool banked = shape.bank.size() == n, vertical = shape.vertical_curvature.size() == n;
+  constexpr double g = units::kStandardGravity;
+  // Normal load factor at vertex i and speed v (1 on level ground), at least 0.1 (over a sharp crest the tyres
+  // keep some load in the plan; a car that leaves the road is beyond any plan).
+  const auto load = [&](size_t i, double v) {
+    const double th = banked ? shape.bank[i] * (kappa_[i] >= 0.0 ? 1.0 : -1.0) : 0.0;  // helping the turn
+    const double kv = vertical ? shape.vertical_curvature[i] : 0.0;
+    return std::max(0.1, std::cos(th) + v * v * (std::fabs(kappa_[i]) * std::sin(th) + kv * std::cos(th)) / g);
+  };
+  const auto fits = [&](size_t i, double v) {
+    const double th = banked ? shape.bank[i] * (kappa_[i] >= 0.0 ? 1.0 : -1.0) : 0.0;
+    return v * v * std::fabs(kappa_[i]) * std::cos(th) - g * std::sin(th) <= lim.lateral(v) * load(i, v);
+  };
   v_.assign(n, lim.v_max);
   for (size_t i = 0; i < n; ++i) {
-    const double kap = std::fabs(kappa_[i]);
-    if (lim.v_max * lim.v_max * kap <= lim.lateral(lim.v_max)) continue;
+    if (fits(i, lim.v_max)) continue;
     double lo = 0.0, hi = lim.v_max;
     for (int it = 0; it < 50; ++it) {
       const double mid = 0.5 * (lo + hi);
-      (mid * mid * kap <= lim.lateral(mid) ? lo : hi) = mid;
+      (fits(i, mid) ? lo : hi) = mid;
     }
     v_[i] = lo;
   }
@@ -141,14 +154,14 @@ SpeedProfile::SpeedProfile(const std::vector<Vec2>& path, bool closed, const Acc
     for (size_t c = n; c-- > 0;) {
       if (!closed && c + 1 >= n) continue;
       const size_t next = c + 1 < n ? c + 1 : 0;
-      const double a = std::max(lim.braking(v_[next]), 0.0);
+      const double a = std::max(lim.braking(v_[next]), 0.0) * std::min(load(next, v_[next]), 1.0);
       v_[c] = std::min(v_[c], std::sqrt(v_[next] * v_[next] + 2.0 * a * ds(c, next)));
     }
   for (int r = 0; r < rounds; ++r)
     for (size_t c = 0; c < n; ++c) {
       if (!closed && c + 1 >= n) continue;
       const size_t next = c + 1 < n ? c + 1 : 0;
-      const double a = std::max(lim.drive(v_[c]), 0.0);
+      const double a = std::max(lim.drive(v_[c]), 0.0) * std::min(load(c, v_[c]), 1.0);
       v_[next] = std::min(v_[next], std::sqrt(v_[c] * v_[c] + 2.0 * a * ds(c, next)));
     }
 }

@@ -28,11 +28,26 @@ struct AccelLimits {
 /// into the peak. 0.7 is measured: at 0.8 the driver model leaves Apex Park's road (docs/tracks.md).
 AccelLimits car_accel_limits(const CarParams& car, double margin = 0.7, double v_cap = 120.0);
 
-/// Target speed along a path: v(s) = min(v_max, the speed where v^2 |curvature| = lateral(v)), then limited by
-/// braking before corners (backward pass) and by the drive limit after them (forward pass).
+/// The road's shape along a path beyond its plan view, one value per path vertex (empty: level ground).
+struct PathShape {
+  /// [rad] the road's tilt across the path: the angle of its normal towards the path's left (a left turn banked
+  /// with its outside edge high has a positive bank)
+  std::vector<double> bank;
+  /// [1/m] the curvature of the road's height profile, d2z/ds2: positive in a dip (compression), negative over a
+  /// crest (the car goes light)
+  std::vector<double> vertical_curvature;
+};
+
+/// Target speed along a path: v(s) = min(v_max, the speed where the corner's lateral need is the tires' limit),
+/// then limited by braking before corners (backward pass) and by the drive limit after them (forward pass). On a
+/// banked road (bank theta helping the turn) and a vertical curvature kv, the limits scale with the normal load
+/// factor f = cos(theta) + (v^2 |kappa| sin(theta) + v^2 kv cos(theta)) / g, and the need in the road's plane is
+/// v^2 |kappa| cos(theta) - g sin(theta): the classic banked-curve balance
+/// v^2 = g R (sin(theta) + mu cos(theta)) / (cos(theta) - mu sin(theta)) for a constant lateral limit mu g. Braking
+/// and drive scale with the same factor where it is below 1 (over a crest), never above.
 class SpeedProfile {
  public:
-  SpeedProfile(const std::vector<Vec2>& path, bool closed, const AccelLimits& limits);
+  SpeedProfile(const std::vector<Vec2>& path, bool closed, const AccelLimits& limits, const PathShape& shape = {});
   double at(double s) const;  ///< [m/s] at arc length s [m] (wrapped on a closed path)
   double length() const { return length_; }
   double min_speed() const;
