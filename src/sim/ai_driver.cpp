@@ -43,7 +43,8 @@ Traffic AiDriver::traffic_of(const RacingLine& line, const SimSnapshot& s, const
 
 void AiDriver::was_reset() {
   mode_ = AiMode::kRacing;
-  stuck_time_ = mode_time_ = 0.0;
+  stuck_time_ = mode_time_ = off_time_ = pass_timer_ = 0.0;
+  reverse_tries_ = 0;
   offset_ = offset_goal_ = 0.0;
   located_ = false;
   delayed_.clear();
