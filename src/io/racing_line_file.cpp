@@ -7,6 +7,9 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <string>
+
+#include <unistd.h>
 
 #include "sim/state_hash.h"
 
@@ -62,7 +65,9 @@ std::optional<RacingLine> read_racing_line(const std::string& path, uint64_t key
 }
 
 bool write_racing_line(const std::string& path, uint64_t key, const RacingLine& line) {
-  const std::string tmp = path + ".tmp";
+  // A temporary of this process's own (two runs computing the same line at once each write theirs; the last
+  // rename wins, whole).
+  const std::string tmp = path + "." + std::to_string(::getpid()) + ".tmp";
   {
     std::FILE* f = std::fopen(tmp.c_str(), "w");
     if (!f) return false;
