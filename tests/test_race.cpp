@@ -19,7 +19,7 @@ using test::source_path;
 
 const LoadedTrack& park() { return test::default_track(); }
 
-double margin() { return 0.5 * test::c5().chassis.body_width + 0.6; }
+double margin() { return racing_line_margin(test::c5()); }
 
 std::shared_ptr<const RacingLine> park_line() {
   static const auto line =

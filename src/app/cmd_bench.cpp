@@ -104,7 +104,7 @@ void bench_ground(const BenchOptions& o, const CarParams& car, const GroundMesh&
 // 10 s after the start (the field strung out, racing) for `steps` steps.
 void bench_race(const BenchOptions& o, const CarParams& car, const LoadedTrack& t, int cars) {
   const SimSettings s = o.sim.settings();
-  const double margin = 0.5 * car.chassis.body_width + 0.6;
+  const double margin = racing_line_margin(car);
   auto line = std::make_shared<const RacingLine>(minimum_curvature_line(track_corridor(t.track), margin));
   RaceSettings rs;
   rs.laps = 1000;

@@ -167,7 +167,7 @@ int drive(const DriveOptions& o) {
     std::vector<RaceEntry> field = make_field(car, "ai", o.opponents, 1, GridOrder::kFastestFirst);
     field.push_back(RaceEntry{"you", car, AiSkill{}, true});
     me_id = o.opponents;
-    const double margin = 0.5 * car.chassis.body_width + 0.6;
+    const double margin = racing_line_margin(car);
     auto line = std::make_shared<const RacingLine>(cached_racing_line(topt.file, track_corridor(track.track), margin));
     RaceSettings race_settings;
     race_settings.laps = o.laps;

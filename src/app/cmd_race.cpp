@@ -2,6 +2,7 @@
 // (`P1 NAME TOTAL BEST LAPS`) and a results CSV.
 #include <CLI/CLI.hpp>
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
@@ -66,8 +67,7 @@ int race(const RaceOptions& o) {
   const GridOrder order = o.grid == "fastest-first" ? GridOrder::kFastestFirst : GridOrder::kFastestLast;
   const std::string stem = std::filesystem::path(o.sim.car).stem().string();
   std::vector<RaceEntry> field = make_field(car, stem, o.opponents + 1, o.seed, order);
-  // The racing line keeps the car's half width and 0.6 m from the road's edges.
-  const double margin = 0.5 * car.chassis.body_width + 0.6;
+  const double margin = racing_line_margin(car);
   std::string cache;
   auto line = std::make_shared<const RacingLine>(cached_racing_line(to.file, track_corridor(track), margin, &cache));
   RaceSettings rs;
@@ -88,9 +88,11 @@ int race(const RaceOptions& o) {
   int leader_laps = 0;
   while (race.step()) {
     for (CarId k = 0; k < static_cast<CarId>(telemetry.size()); ++k) telemetry[k]->write(race.world().car(k).snapshot());
-    const RaceStanding lead = race.standings().front();
-    if (lead.laps > leader_laps) {
-      leader_laps = lead.laps;
+    size_t most = 0;
+    for (CarId k = 0; k < race.world().car_count(); ++k) most = std::max(most, race.timer(k).laps().size());
+    if (static_cast<int>(most) > leader_laps) {
+      const RaceStanding lead = race.standings().front();
+      leader_laps = static_cast<int>(most);
       std::printf("lap %d/%d: %s leads at %s\n", leader_laps, o.laps, lead.name.c_str(), clock_text(race.time()).c_str());
       std::fflush(stdout);
     }

@@ -183,16 +183,14 @@ bool Race::step() {
     const Car& c = cars_[static_cast<size_t>(k)];
     traffic_[static_cast<size_t>(k)] = AiDriver::traffic_of(*line_, s, c.driver ? &c.driver->position().segment : nullptr);
   }
-  std::vector<Traffic> others;
-  others.reserve(static_cast<size_t>(n));
   for (CarId k = 0; k < n; ++k) {
     Car& c = cars_[static_cast<size_t>(k)];
-    others.clear();
+    others_.clear();
     for (CarId j = 0; j < n; ++j)
-      if (j != k) others.push_back(traffic_[static_cast<size_t>(j)]);
+      if (j != k) others_.push_back(traffic_[static_cast<size_t>(j)]);
     if (!c.driver) continue;  // a human's inputs come from set_inputs
     inputs_[static_cast<size_t>(k)] =
-        c.finished ? DriverInputs{} : c.driver->update(world_.car(k).snapshot(), others, world_.dt());
+        c.finished ? DriverInputs{} : c.driver->update(world_.car(k).snapshot(), others_, world_.dt());
     if (c.finished) inputs_[static_cast<size_t>(k)].brake = 0.3;  // slows down after the flag
   }
   world_.step(inputs_);

@@ -57,6 +57,9 @@ std::vector<SpawnPose> race_grid(const Track& track, const Gate& gate, int cars,
 /// with no closed centreline.
 Corridor track_corridor(const Track& track);
 
+/// How far inside the road edges a car's racing line keeps: half its body width and 0.6 m [m].
+inline double racing_line_margin(const CarParams& car) { return 0.5 * car.chassis.body_width + 0.6; }
+
 /// The road under a line: its bank and the curvature of its height profile at each of the line's points, from the
 /// ground (`heights`: a height near the road at each point, to find the surface below, e.g. the centreline's).
 PathShape road_shape(const LoopPath& line, const GroundIndex& ground, const std::vector<double>& heights);
@@ -121,6 +124,7 @@ class Race {
   RaceSettings set_;
   std::vector<DriverInputs> inputs_;
   std::vector<Traffic> traffic_;
+  std::vector<Traffic> others_;  // the other cars as one driver sees them (reused every step)
   bool over_ = false;
   std::string end_reason_;
   double winner_time_ = -1.0;
