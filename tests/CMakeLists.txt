@@ -3,13 +3,18 @@ include(GoogleTest)
 # No test writes the user's lap database (~/.local/share/apex/apex.sqlite): a test that records laps (apex run
 # --driver lap, race, drive) without its own --database writes this scratch file (set on every test at the end).
 set(APEX_TEST_DATABASE "APEX_DATABASE=${CMAKE_CURRENT_BINARY_DIR}/scratch_laps.sqlite")
+# Scratch files in this build folder's own temporary folder (TMPDIR, which std::filesystem::temp_directory_path and
+# mktemp follow): two build trees testing at once (worktrees, CI beside a developer) never share a fixed name.
+set(APEX_TEST_TMPDIR "${CMAKE_CURRENT_BINARY_DIR}/tmp")
+file(MAKE_DIRECTORY "${APEX_TEST_TMPDIR}")
 
 # One executable per kind; CTest labels let a person run one kind: ctest -L rig
 function(apex_test name label)
   add_executable(${name} ${ARGN})
   target_link_libraries(${name} PRIVATE apex_assets apex_io GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE APEX_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-  gtest_discover_tests(${name} PROPERTIES LABELS ${label} ENVIRONMENT "${APEX_TEST_DATABASE}" DISCOVERY_TIMEOUT 30)
+  gtest_discover_tests(${name} PROPERTIES LABELS ${label} ENVIRONMENT "${APEX_TEST_DATABASE};TMPDIR=${APEX_TEST_TMPDIR}"
+                       DISCOVERY_TIMEOUT 30)
 endfunction()
 
 apex_test(test_tire unit test_tire.cpp)
@@ -203,10 +208,12 @@ if(APEX_SANITIZE)
   endforeach()
 endif()
 
-# Every test above that is not a discovered GoogleTest gets the scratch lap database too (apex_test's get it there),
-# and, as apex drive records every session into $XDG_DATA_HOME/apex/replays, a data folder in the build folder.
+# Every test above that is not a discovered GoogleTest gets the scratch lap database and TMPDIR too (apex_test's get
+# them there), and, as apex drive records every session into $XDG_DATA_HOME/apex/replays, a data folder in the build
+# folder.
 get_property(apex_all_tests DIRECTORY PROPERTY TESTS)
 set_property(TEST ${apex_all_tests} APPEND PROPERTY ENVIRONMENT "${APEX_TEST_DATABASE}")
+set_property(TEST ${apex_all_tests} APPEND PROPERTY ENVIRONMENT "TMPDIR=${APEX_TEST_TMPDIR}")
 foreach(t IN LISTS apex_all_tests)
   set_property(TEST ${t} APPEND PROPERTY ENVIRONMENT "XDG_DATA_HOME=${CMAKE_CURRENT_BINARY_DIR}/xdg_data")
 endforeach()

@@ -21,7 +21,8 @@ PATH="$PATH:/usr/sbin:/sbin"
 for p in slurmctld slurmd munged sbatch squeue sinfo scancel; do
   command -v "$p" > /dev/null 2>&1 || skip "$p not installed (apt-get install slurmctld slurmd slurm-client munge)"
 done
-t=$(mktemp -d "${TMPDIR:-/tmp}/apex_slurm.XXXXXX")
+# In /tmp, not the build folder's TMPDIR: munge and slurm keep Unix sockets here (108-byte path limit).
+t=$(mktemp -d /tmp/apex_slurm.XXXXXX)
 chmod 711 "$t"
 pids=""
 stop_cluster() {

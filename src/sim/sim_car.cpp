@@ -1,6 +1,8 @@
 #include "sim/sim_car.h"
 
 #include <cmath>
+#include <string>
+#include <type_traits>
 
 #include "core/units.h"
 #include "sim/force_feedback.h"
@@ -407,28 +409,15 @@ void SimCar::restore_state(const SimCarState& s) {
 }
 
 uint64_t SimCar::state_hash() const {
+  // Every field a replay saves and restores (car_state.h's one list), so that a state the hash calls equal is one
+  // a keyframe would also call equal: clutch, gearbox timers and the limiter included.
+  SimCarState s = save_state();
   StateHasher h;
-  h.add(body_->state_vector());
-  h.add(drive_.wheel_speed);
-  h.add(drive_.engine.speed);
-  h.add(static_cast<double>(drive_.gearbox.gear));
-  for (const TireState& t : tire_state_) {
-    h.add(t.bristle_x); h.add(t.bristle_y); h.add(t.slip_ratio); h.add(t.slip_angle);
-  }
-  h.add(abs_.clock);
-  h.add(abs_.holding ? 1.0 : 0.0);
-  for (const AbsChannelState& c : abs_.channel) {
-    h.add(c.modulator);
-    h.add(static_cast<double>(c.phase));
-    h.add(c.lock_level);
-    h.add(c.last_slip);
-    h.add(c.active ? 1.0 : 0.0);
-  }
-  h.add(tc_.clock);
-  h.add(tc_.throttle_factor);
-  h.add(tc_.rate);
-  h.add(tc_.last_slip);
-  h.add(tc_.holding ? 1.0 : 0.0);
+  visit_fields(s, [&h](const std::string&, auto& v) {
+    using T = std::remove_reference_t<decltype(v)>;
+    if constexpr (std::is_same_v<T, double>) h.add(v);
+    else h.add_word(static_cast<uint64_t>(v));
+  });
   return h.value();
 }
 

@@ -46,7 +46,7 @@ class SimCar {
   const DrivelineState& driveline() const { return drive_; }
   const AbsState& abs_state() const { return abs_; }
   const TractionControlState& traction_control_state() const { return tc_; }
-  /// 64-bit hash of the car's bodies, driveline, tire, ABS and traction-control states, bit-exact.
+  /// 64-bit hash of the full state (save_state: every field sim/car_state.h lists), bit-exact.
   uint64_t state_hash() const;
   /// The full state between steps (sim/car_state.h), bit-exact; restore_state puts the car back into it, so the
   /// next steps are bit-identical to those that followed the save. The snapshot is rebuilt from the restored
