@@ -12,6 +12,7 @@
 #include <functional>
 #include <regex>
 #include <sstream>
+#include <vector>
 
 #include "core/error.h"
 #include "core/units.h"
@@ -419,6 +420,46 @@ TEST(MagicFormula, SlipRatioRelaxesOverTheTangentRelaxationLength) {
     const TireOutput o = tire_patch_forces(*m, s, k, v * 1.4 / t.radius);
     EXPECT_NEAR(o.slip_ratio, 0.4, 1e-9) << hz;
   }
+}
+
+}  // namespace
+}  // namespace apex
+
+namespace apex {
+namespace {
+
+// The wheel-spin solve's split evaluation (mf_fx_curve once a step, mf_fx per trial slip) is the combined-slip
+// model's Fx to the last bit, over slip, slip angle, load, camber, speed and both C5 tyres, with the slip-speed
+// friction decay (LMUV) and the fit's slip limits in play; its derivative matches central differences (step
+// 1e-6: truncation and rounding below 1e-6 relative of the slip stiffness).
+TEST(MagicFormula, SplitLongitudinalForceEqualsTheFullModelAndItsSlope) {
+  std::vector<MagicFormulaParams> tyres = {sample(), load_tir(src("params/tires/c5_front.tir")),
+                                           load_tir(src("params/tires/c5_rear.tir"))};
+  MagicFormulaParams lmuv = tyres[1];
+  lmuv.LMUV = 0.3;
+  tyres.push_back(lmuv);
+  MagicFormulaParams wide = tyres[2];
+  wide.KPUMIN = wide.KPUMAX = 0.0;  // no slip limit
+  tyres.push_back(wide);
+  for (const MagicFormulaParams& p : tyres)
+    for (double fz : {0.0, 800.0, 3500.0, 7000.0, 12000.0})
+      for (double alpha : {-0.3, -0.02, 0.0, 0.07, 0.6})
+        for (double gamma : {-0.05, 0.0, 0.03})
+          for (double vx : {-5.0, 0.0, 25.0}) {
+            const MfFxCurve curve = mf_fx_curve(p, {fz, 0.0, alpha, gamma, vx});
+            for (double kappa : {-1.5, -0.3, -0.02, 0.0, 1e-4, 0.05, 0.12, 0.4, 2.0}) {
+              double slope = 0.0;
+              const double fx = magic_formula(p, {fz, kappa, alpha, gamma, vx}).fx;
+              ASSERT_EQ(mf_fx(curve, kappa), fx) << "fz " << fz << " alpha " << alpha << " kappa " << kappa;
+              ASSERT_EQ(mf_fx(curve, kappa, &slope), fx);
+              const double h = 1e-6;
+              const double fd = (magic_formula(p, {fz, kappa + h, alpha, gamma, vx}).fx -
+                                 magic_formula(p, {fz, kappa - h, alpha, gamma, vx}).fx) / (2.0 * h);
+              const bool at_limit = p.KPUMAX > p.KPUMIN && (kappa < p.KPUMIN || kappa > p.KPUMAX);
+              EXPECT_NEAR(slope, at_limit ? 0.0 : fd, 1e-6 * (std::fabs(mf_slip_stiffness(p, fz)) + 1.0))
+                  << "fz " << fz << " alpha " << alpha << " gamma " << gamma << " kappa " << kappa;
+            }
+          }
 }
 
 }  // namespace

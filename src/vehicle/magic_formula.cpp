@@ -58,33 +58,127 @@ double gamma_x(const MagicFormulaParams& p, const Common& c) { return p.is_mf52(
 double gamma_y(const MagicFormulaParams& p, const Common& c) { return p.is_mf52() ? c.gamma * p.LGAY : c.gamma_s; }
 double gamma_z(const MagicFormulaParams& p, const Common& c) { return p.is_mf52() ? c.gamma * p.LGAZ : c.gamma_s; }
 
-struct PureX {
-  double fx0, kxk, mux;
-};
-PureX pure_x(const MagicFormulaParams& p, const Common& c) {
-  const double g = gamma_x(p, c);
-  const double Cx = p.PCX1 * p.LCX;                                                                  // (4.E11)
-  const double mux = (p.PDX1 + p.PDX2 * c.dfz) * (1.0 + p.PPX3 * c.dpi + p.PPX4 * c.dpi * c.dpi) *
-                     (1.0 - p.PDX3 * g * g) * c.lmux;                                                // (4.E13)
-  const double Dx = mux * c.fz;                                                                      // (4.E12)
-  const double Kxk = c.fz * (p.PKX1 + p.PKX2 * c.dfz) * std::exp(p.PKX3 * c.dfz) *
-                     (1.0 + p.PPX1 * c.dpi + p.PPX2 * c.dpi * c.dpi) * p.LKX;                         // (4.E15)
-  const double Bx = Kxk / (Cx * Dx + kEps);                                                          // (4.E16)
-  const double SHx = (p.PHX1 + p.PHX2 * c.dfz) * p.LHX;                                              // (4.E17)
-  const double SVx = c.fz * (p.PVX1 + p.PVX2 * c.dfz) * p.LVX * c.lmux;                              // (4.E18)
-  const double kx = c.kappa + SHx;                                                                   // (4.E10)
-  const double Ex = std::min((p.PEX1 + p.PEX2 * c.dfz + p.PEX3 * c.dfz * c.dfz) * (1.0 - p.PEX4 * sgn(kx)) * p.LEX,
-                             1.0);                                                                   // (4.E14)
-  return {Dx * shape(Bx, Cx, Ex, kx) + SVx, Kxk, mux};                                               // (4.E9)
+// shape() and its derivative with respect to x.
+double shape_dx(double B, double C, double E, double x, double* d) {
+  const double Bx = B * x;
+  const double u = Bx - E * (Bx - std::atan(Bx));
+  const double y = C * std::atan(u);
+  *d = std::cos(y) * C / (1.0 + u * u) * B * (1.0 - E + E / (1.0 + Bx * Bx));
+  return std::sin(y);
 }
+// cos_shape() and its derivative with respect to B (x held).
+double cos_shape_dB(double B, double C, double E, double x, double* d) {
+  const double Bx = B * x;
+  const double u = Bx - E * (Bx - std::atan(Bx));
+  const double y = C * std::atan(u);
+  *d = -std::sin(y) * C / (1.0 + u * u) * x * (1.0 - E + E / (1.0 + Bx * Bx));
+  return std::cos(y);
+}
+
+// The peak friction coefficient of Fx before lambda*_mu (4.E13).
+double mu_x0(const MagicFormulaParams& p, const Common& c, double g) {
+  return (p.PDX1 + p.PDX2 * c.dfz) * (1.0 + p.PPX3 * c.dpi + p.PPX4 * c.dpi * c.dpi) * (1.0 - p.PDX3 * g * g);
+}
+
+// Pure longitudinal slip (4.E9-4.E18) and the combined-slip weighting by the slip angle (4.E50-4.E57), split into
+// what depends on kappa (mf_fx) and what does not (here).
+MfFxCurve fx_curve(const MagicFormulaParams& p, const Common& c, double vx) {
+  MfFxCurve q;
+  q.zero = false;
+  q.kpu_min = p.KPUMIN, q.kpu_max = p.KPUMAX;
+  q.fz = c.fz;
+  q.lmuv = p.LMUV, q.lmux0 = p.LMUX, q.v0 = p.LONGVL > 0.0 ? p.LONGVL : 16.7;
+  q.speed = std::fabs(vx), q.alpha_s = c.alpha_s;
+  const double g = gamma_x(p, c);
+  q.Cx = p.PCX1 * p.LCX;                                                                             // (4.E11)
+  q.mux0 = mu_x0(p, c, g);
+  q.mux = q.mux0 * c.lmux;                                                                           // (4.E13)
+  q.Dx = q.mux * c.fz;                                                                               // (4.E12)
+  q.Kxk = c.fz * (p.PKX1 + p.PKX2 * c.dfz) * std::exp(p.PKX3 * c.dfz) *
+          (1.0 + p.PPX1 * c.dpi + p.PPX2 * c.dpi * c.dpi) * p.LKX;                                    // (4.E15)
+  q.Bx = q.Kxk / (q.Cx * q.Dx + kEps);                                                               // (4.E16)
+  q.SHx = (p.PHX1 + p.PHX2 * c.dfz) * p.LHX;                                                         // (4.E17)
+  q.sv0 = c.fz * (p.PVX1 + p.PVX2 * c.dfz) * p.LVX;
+  q.SVx = q.sv0 * c.lmux;                                                                            // (4.E18)
+  const double e0 = p.PEX1 + p.PEX2 * c.dfz + p.PEX3 * c.dfz * c.dfz;
+  for (int s = -1; s <= 1; ++s) q.ex[s + 1] = std::min(e0 * (1.0 - p.PEX4 * s) * p.LEX, 1.0);        // (4.E14)
+  q.bxa0 = p.RBX1 + p.RBX3 * g * g;                                                                  // (4.E54)
+  q.rbx2 = p.RBX2, q.lxal = p.LXAL;
+  q.Cxa = p.RCX1;                                                                                    // (4.E55)
+  q.Exa = std::min(p.REX1 + p.REX2 * c.dfz, 1.0);                                                    // (4.E56)
+  q.xa1 = c.alpha_s + p.RHX1, q.xa2 = p.RHX1;                                                        // (4.E53, 4.E57)
+  return q;
+}
+
+// Fx0 (4.E9) at slip kappa (limited), with lambda*_mu of the slip speed when LMUV is set; *d = dFx0/dkappa.
+double fx0_at(const MfFxCurve& q, double kappa, double* d) {
+  double Dx = q.Dx, Bx = q.Bx, SVx = q.SVx;
+  if (q.lmuv != 0.0) {  // lambda*_mu falls with the slip speed |vx| hypot(kappa, alpha*) (4.E7)
+    const double vs = q.speed * std::hypot(kappa, q.alpha_s);
+    const double lmux = q.lmux0 / (1.0 + q.lmuv * vs / q.v0);
+    Dx = q.mux0 * lmux * q.fz;
+    Bx = q.Kxk / (q.Cx * Dx + kEps);
+    SVx = q.sv0 * lmux;
+  }
+  const double kx = kappa + q.SHx;                                                                   // (4.E10)
+  const double Ex = q.ex[1 + static_cast<int>(sgn(kx))];
+  if (!d) return Dx * shape(Bx, q.Cx, Ex, kx) + SVx;
+  double ds = 0.0;
+  const double s = shape_dx(Bx, q.Cx, Ex, kx, &ds);
+  *d = Dx * ds;
+  return Dx * s + SVx;
+}
+
+}  // namespace
+
+MfFxCurve mf_fx_curve(const MagicFormulaParams& p, const MfInput& in) {
+  if (!(in.fz > 0.0)) return {};
+  MfInput at = in;
+  at.kappa = 0.0;
+  return fx_curve(p, common(p, at), in.vx);
+}
+
+double mf_fx(const MfFxCurve& q, double kappa_in, double* dfx_dkappa) {
+  if (q.zero) {
+    if (dfx_dkappa) *dfx_dkappa = 0.0;
+    return 0.0;
+  }
+  const double kappa = limited(kappa_in, q.kpu_min, q.kpu_max);
+  const double cr = std::cos(std::atan(q.rbx2 * kappa));
+  const double Bxa = q.bxa0 * cr * q.lxal;                                                           // (4.E54)
+  if (!dfx_dkappa) {
+    const double fx0 = fx0_at(q, kappa, nullptr);
+    return cos_shape(Bxa, q.Cxa, q.Exa, q.xa1) / cos_shape(Bxa, q.Cxa, q.Exa, q.xa2) * fx0;          // (4.E50)
+  }
+  if (q.lmuv != 0.0 || kappa != kappa_in) {
+    // Held at the fit's limit: no slope. LMUV's slip-speed term: by central differences (not differentiated).
+    const double h = 1e-6;
+    *dfx_dkappa = kappa != kappa_in ? 0.0 : (mf_fx(q, kappa + h) - mf_fx(q, kappa - h)) / (2.0 * h);
+    return mf_fx(q, kappa_in);
+  }
+  double dfx0 = 0.0, dn = 0.0, dm = 0.0;
+  const double fx0 = fx0_at(q, kappa, &dfx0);
+  const double n = cos_shape_dB(Bxa, q.Cxa, q.Exa, q.xa1, &dn);
+  const double m = cos_shape_dB(Bxa, q.Cxa, q.Exa, q.xa2, &dm);
+  const double G = n / m;
+  // dBxa/dkappa: d cos(atan(r k))/dk = -r^2 k cos^3(atan(r k)).
+  const double dBxa = q.bxa0 * (-q.rbx2 * q.rbx2 * kappa * cr * cr * cr) * q.lxal;
+  *dfx_dkappa = (dn * m - n * dm) / (m * m) * dBxa * fx0 + G * dfx0;
+  return G * fx0;
+}
+
+namespace {
 
 struct PureY {
   double fy0, kya, muy, By, Cy, SHy, SVy;
 };
+double mu_y(const MagicFormulaParams& p, const Common& c, double g) {
+  return (p.PDY1 + p.PDY2 * c.dfz) * (1.0 + p.PPY3 * c.dpi + p.PPY4 * c.dpi * c.dpi) * (1.0 - p.PDY3 * g * g) *
+         c.lmuy;                                                                                     // (4.E23)
+}
 PureY pure_y(const MagicFormulaParams& p, const Common& c, double g) {
   const double Cy = p.PCY1 * p.LCY;                                                                  // (4.E21)
-  const double muy = (p.PDY1 + p.PDY2 * c.dfz) * (1.0 + p.PPY3 * c.dpi + p.PPY4 * c.dpi * c.dpi) *
-                     (1.0 - p.PDY3 * g * g) * c.lmuy;                                                // (4.E23)
+  const double muy = mu_y(p, c, g);
   const double Dy = muy * c.fz;                                                                      // (4.E22)
   const double Kya = p.PKY1 * c.fz0 * (1.0 + p.PPY1 * c.dpi) * (1.0 - p.PKY3 * std::fabs(g)) *
                      std::sin(p.PKY4 * std::atan(c.fz / ((p.PKY2 + p.PKY5 * g * g) * (1.0 + p.PPY2 * c.dpi) * c.fz0))) *
@@ -107,16 +201,6 @@ PureY pure_y(const MagicFormulaParams& p, const Common& c, double g) {
   return {Dy * shape(By, Cy, Ey, ay) + SVy, Kya, muy, By, Cy, SHy, SVy};                             // (4.E19)
 }
 
-// Combined-slip weighting of Fx by the slip angle (4.E50-4.E57).
-double weight_x(const MagicFormulaParams& p, const Common& c) {
-  const double g = gamma_x(p, c);
-  const double Bxa = (p.RBX1 + p.RBX3 * g * g) * std::cos(std::atan(p.RBX2 * c.kappa)) * p.LXAL;
-  const double Cxa = p.RCX1;
-  const double Exa = std::min(p.REX1 + p.REX2 * c.dfz, 1.0);
-  const double SHxa = p.RHX1;
-  return cos_shape(Bxa, Cxa, Exa, c.alpha_s + SHxa) / cos_shape(Bxa, Cxa, Exa, SHxa);
-}
-
 struct WeightY {
   double gyk, svyk;
 };
@@ -132,7 +216,8 @@ WeightY weight_y(const MagicFormulaParams& p, const Common& c, double muy) {
   return {cos_shape(Byk, Cyk, Eyk, c.kappa + SHyk) / cos_shape(Byk, Cyk, Eyk, SHyk), SVyk};
 }
 
-double slip_stiffness_at(const MagicFormulaParams& p, const Common& c) { return pure_x(p, c).kxk; }
+double slip_stiffness_at(const MagicFormulaParams& p, const Common& c) { return fx_curve(p, c, 0.0).Kxk; }
+double rolling_moment(const MagicFormulaParams& p, const Common& c, double vx, double fx);
 
 }  // namespace
 
@@ -140,8 +225,8 @@ MfOutput magic_formula(const MagicFormulaParams& p, const MfInput& in, MfOutputs
   MfOutput out;
   if (!(in.fz > 0.0)) return out;
   const Common c = common(p, in);
-  const PureX px = pure_x(p, c);
-  out.fx = weight_x(p, c) * px.fx0;                                                                  // (4.E50)
+  const MfFxCurve px = fx_curve(p, c, in.vx);
+  out.fx = mf_fx(px, in.kappa);                                                                      // (4.E50)
   if (what == MfOutputs::kFxOnly) return out;
 
   const double gy = gamma_y(p, c), gz = gamma_z(p, c);
@@ -179,7 +264,7 @@ MfOutput magic_formula(const MagicFormulaParams& p, const MfInput& in, MfOutputs
          c.lmuy * cos_a;
   }
   // Combined slip: equivalent slip angles (4.E77, 4.E78), the side force without camber (4.E74).
-  const double r = px.kxk / Kya_s;
+  const double r = px.Kxk / Kya_s;
   const double at_eq = std::copysign(std::sqrt(at * at + r * r * c.kappa * c.kappa), at);
   const double ar_eq = std::copysign(std::sqrt(ar * ar + r * r * c.kappa * c.kappa), ar);
   // The side force the trail acts on: 6.1's camber-free Fy (4.E74); MF 5.2's Fy without the kappa-induced part
@@ -202,14 +287,19 @@ MfOutput magic_formula(const MagicFormulaParams& p, const MfInput& in, MfOutputs
                 p.QSX10 * std::atan(p.QSX11 * fzn) * g) +
            R0 * out.fy * p.LMX * (p.QSX13 + p.QSX14 * std::fabs(g));
 
-  out.my = mf_rolling_moment(p, in.fz, in.vx, in.gamma, out.fx);
+  out.my = rolling_moment(p, c, in.vx, out.fx);
   return out;
 }
 
 double mf_rolling_moment(const MagicFormulaParams& p, double fz, double vx, double gamma, double fx) {
-  // 4.E70 (MF 5.2: proportional to Fz). Negative for forward rolling: it opposes the spin.
   if (!(fz > 0.0)) return 0.0;
-  const Common c = common(p, {fz, 0.0, 0.0, gamma, vx});
+  return rolling_moment(p, common(p, {fz, 0.0, 0.0, gamma, vx}), vx, fx);
+}
+
+namespace {
+
+// 4.E70 (MF 5.2: proportional to Fz) at c's load and inclination. Negative for forward rolling: it opposes the spin.
+double rolling_moment(const MagicFormulaParams& p, const Common& c, double vx, double fx) {
   const double v0 = p.LONGVL > 0.0 ? p.LONGVL : 16.7;
   const double vr = vx / v0;
   const double fnom = p.FNOMIN;
@@ -225,9 +315,12 @@ double mf_rolling_moment(const MagicFormulaParams& p, double fz, double vx, doub
   return vx < 0.0 ? my : -my;
 }
 
+}  // namespace
+
 double magic_formula_fx0(const MagicFormulaParams& p, double fz, double kappa, double gamma) {
   if (!(fz > 0.0)) return 0.0;
-  return pure_x(p, common(p, {fz, kappa, 0.0, gamma, 0.0})).fx0;
+  const Common c = common(p, {fz, kappa, 0.0, gamma, 0.0});
+  return fx0_at(fx_curve(p, c, 0.0), c.kappa, nullptr);
 }
 
 double magic_formula_fy0(const MagicFormulaParams& p, double fz, double alpha, double gamma) {
@@ -245,11 +338,12 @@ double mf_cornering_stiffness(const MagicFormulaParams& p, double fz) {
 }
 
 double mf_peak_mu_x(const MagicFormulaParams& p, double fz) {
-  return pure_x(p, common(p, {std::max(fz, 1.0), 0.0, 0.0, 0.0, 0.0})).mux;
+  const Common c = common(p, {std::max(fz, 1.0), 0.0, 0.0, 0.0, 0.0});
+  return mu_x0(p, c, gamma_x(p, c)) * c.lmux;
 }
 
 double mf_peak_mu_y(const MagicFormulaParams& p, double fz) {
-  return pure_y(p, common(p, {std::max(fz, 1.0), 0.0, 0.0, 0.0, 0.0}), 0.0).muy;
+  return mu_y(p, common(p, {std::max(fz, 1.0), 0.0, 0.0, 0.0, 0.0}), 0.0);
 }
 
 double mf_relaxation_length_x(const MagicFormulaParams& p, double fz) {

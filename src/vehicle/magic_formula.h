@@ -119,6 +119,28 @@ struct MfOutput {
 /// What to compute: the wheel-spin solve needs Fx alone, many times a step.
 enum class MfOutputs { kAll, kFxOnly };
 
+/// Fx of the combined-slip model as a function of the longitudinal slip alone, at one load, slip angle,
+/// inclination, speed and pressure (the wheel-spin solve's many trials): mf_fx_curve computes once what does not
+/// depend on kappa (load, camber and pressure terms, slip stiffness, curvatures, the slip angle's weighting
+/// coefficients); mf_fx then gives magic_formula(p, in with that kappa).fx bit for bit, and its exact derivative.
+struct MfFxCurve {
+  bool zero = true;                  ///< no load: Fx = 0 whatever the slip
+  double kpu_min = 0.0, kpu_max = 0.0;  ///< [-] the fit's slip range (equal: no limit)
+  double fz = 0.0;                   ///< [N] load, limited to the fit's range
+  double lmuv = 0.0, lmux0 = 0.0, v0 = 1.0, speed = 0.0, alpha_s = 0.0;  ///< LMUV's slip-speed terms (LMUV != 0)
+  double mux0 = 0.0;                 ///< [-] peak friction coefficient before lambda*_mu
+  double mux = 0.0, Dx = 0.0, Bx = 0.0, SVx = 0.0;  ///< [-], [N], [-], [N] at lambda*_mu of zero slip speed
+  double Cx = 0.0, Kxk = 0.0, SHx = 0.0, sv0 = 0.0; ///< [-], [N], [-], [N]
+  double ex[3] = {0.0, 0.0, 0.0};    ///< [-] curvature Ex for sgn(kappa + SHx) = -1, 0, +1
+  double bxa0 = 0.0, rbx2 = 0.0, lxal = 0.0, Cxa = 0.0, Exa = 0.0;  ///< weighting G_xa's coefficients
+  double xa1 = 0.0, xa2 = 0.0;       ///< [-] G_xa's arguments alpha* + SHxa and SHxa
+};
+/// The curve at in's load, slip angle, inclination and speed (in.kappa is not used).
+MfFxCurve mf_fx_curve(const MagicFormulaParams& p, const MfInput& in);
+/// magic_formula(p, in with slip kappa).fx [N] bit for bit; *dfx_dkappa [N] its derivative (0 where kappa is
+/// outside the fit's range and held at its limit).
+double mf_fx(const MfFxCurve& c, double kappa, double* dfx_dkappa = nullptr);
+
 /// Combined-slip steady-state forces and moments (4.E1-4.E78). Pure function of its inputs.
 MfOutput magic_formula(const MagicFormulaParams& p, const MfInput& in, MfOutputs what = MfOutputs::kAll);
 /// Rolling resistance moment My [N m] alone (what the wheel-spin solve needs), with Fx [N] for its QSY2 term:
