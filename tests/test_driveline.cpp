@@ -10,6 +10,7 @@
 #include "vehicle/aero.h"
 #include "vehicle/driveline.h"
 #include "vehicle/engine.h"
+#include "vehicle/tire.h"
 
 namespace apex {
 namespace {
@@ -121,8 +122,11 @@ TEST(Driveline, ClosedThrottleNeverSpeedsUpTheEngineOrTheSpinningWheels) {
     std::array<WheelSpinInput, kNumWheels> wheels;
     for (int i = 0; i < kNumWheels; ++i) {
       wheels[i].inertia = 1.2, wheels[i].radius = R, wheels[i].friction_torque = 4.0;
-      wheels[i].fx = is_front(i) ? std::function<double(double)>([=](double w) { return 20.0 * Fz * (w * R - v) / v; })
-                                 : std::function<double(double)>(tire_fx);
+      // No slopes given (NaN): the solve's secant path.
+      wheels[i].fx = [=](double w, double* slope) {
+        if (slope) *slope = std::nan("");
+        return is_front(i) ? 20.0 * Fz * (w * R - v) / v : tire_fx(w);
+      };
     }
     DrivelineState s;
     s.gearbox.gear = 1;
@@ -140,6 +144,49 @@ TEST(Driveline, ClosedThrottleNeverSpeedsUpTheEngineOrTheSpinningWheels) {
       ASSERT_LE(0.5 * (s.wheel_speed[2] + s.wheel_speed[3]), wr + 1e-9) << "slip " << slip0 << ", step " << step;
     }
   }
+}
+
+// The wheel-spin solve with the tire's own slope (Newton, warm-started from the last root of the step) lands on the
+// root the slope-free solve (secant slopes) finds, for the C5's rear tyre from hard braking through the peak to
+// wheelspin: both leave |h| under the solve's tolerance 1e-7 (I/h + 1) [N m], so they agree to 1e-6 rad/s (h's
+// slope is at least I/h = 1.3e3 N m s/rad here), and so do the responses d(omega)/dT to 1e-3 relative (the
+// secant's slope is the chord of iterates a fraction of a rad/s apart).
+TEST(Driveline, SpinSolveWithTireSlopesFindsTheSecantSolvesRoot) {
+  const CarParams car = c5();
+  const TireParams& tp = car.tire(kRearLeft);
+  const auto model = make_tire_model(tp);
+  const double dt = 1e-3, v = 20.0, Tf = 5.0;
+  PatchKinematics k;
+  k.fz = 4500, k.vx = v, k.vy = 0.4, k.camber = 0.01, k.corner_mass = 4500 / 9.81, k.dt = dt;
+  const TireState st{0.0, 0.0, 0.02, 0.01};
+  set_relaxation(*model, st, k);
+  const PatchFx fx(*model, st, k);
+  WheelSpinInput with, without;
+  with.inertia = without.inertia = tp.spin_inertia;
+  with.radius = without.radius = tp.radius;
+  with.friction_torque = without.friction_torque = Tf;
+  with.fx = [&](double w, double* s) { return fx(w, s); };
+  without.fx = [&](double w, double* s) {
+    if (s) *s = std::nan("");
+    return fx(w);
+  };
+  const double Ih = tp.spin_inertia / dt, tol = 1e-7 * (Ih + 1.0);
+  for (double slip0 : {-0.2, 0.0, 0.1})
+    for (double T : {-4000.0, -800.0, 0.0, 300.0, 1500.0, 5000.0}) {
+      const double w0 = (1.0 + slip0) * v / tp.radius;
+      double r1 = 0.0, r2 = 0.0, r3 = 0.0;
+      WheelSpinCache cache;
+      solve_wheel_spin(with, w0, T - 200.0, dt, nullptr, &cache);  // a first solve of the step, then warm
+      const double x1 = solve_wheel_spin(with, w0, T, dt, &r1, &cache);
+      const double x2 = solve_wheel_spin(without, w0, T, dt, &r2);
+      const double x3 = solve_wheel_spin(with, w0, T, dt, &r3);
+      const double residual = tp.spin_inertia / dt * (x1 - w0) - T + tp.radius * fx(x1) + Tf * (x1 > 0 ? 1 : -1);
+      EXPECT_LT(std::fabs(residual), tol) << "slip " << slip0 << " T " << T;
+      EXPECT_NEAR(x1, x2, 1e-6) << "slip " << slip0 << " T " << T;
+      EXPECT_NEAR(x1, x3, 1e-6) << "slip " << slip0 << " T " << T;
+      EXPECT_NEAR(r1, r2, 1e-3 * r2) << "slip " << slip0 << " T " << T;
+      EXPECT_NEAR(r1, r3, 1e-6 * r3);
+    }
 }
 
 TEST(Gearbox, AutoshifterNeverHunts) {

@@ -2,6 +2,7 @@
 // low-speed model. No ODE involved.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "core/units.h"
@@ -167,6 +168,25 @@ TEST(TirePatch, BristleHoldsAtRestAndSaturates) {
   EXPECT_NEAR(o3.f.fy, m->forces(4000, 0.0, std::atan2(0.5, 30.0), 0.0, false).fy, 1e-9);
 }
 
+// The patch tests' grid: both sides, speeds over the bristle, blend and slip ranges, lateral slips, slip ratios.
+template <class F>
+void for_patch_grid(double dt, F f) {
+  for (bool mirrored : {false, true})
+    for (double vx : {0.0, 0.3, 1.2, 8.0, 40.0})
+      for (double vy : {-2.0, 0.0, 0.7})
+        for (double slip : {-1.0, -0.05, 0.0, 0.08, 0.5}) {
+          PatchKinematics k;
+          k.fz = 3500;
+          k.corner_mass = 3500 / 9.81;
+          k.dt = dt;
+          k.vx = vx;
+          k.vy = vy;
+          k.mirrored = mirrored;
+          k.surface_friction = 0.8;
+          f(k, slip);
+        }
+}
+
 // The spin solve's Fx-only evaluation is the same function as the full one's Fx (it only skips Mz and the lateral
 // cap, which Fx does not depend on): equal to the last bit over slip ratio, slip angle, speed (bristle, blend and
 // slip regions), both combined-slip models and both sides of the car.
@@ -175,23 +195,38 @@ TEST(TirePatch, LongitudinalOnlyEvaluationMatchesTheFullOne) {
     TireParams p = report_tire();
     p.combined_slip = model;
     auto m = make_tire_model(p);
-    for (bool mirrored : {false, true})
-      for (double vx : {0.0, 0.3, 1.2, 8.0, 40.0})
-        for (double vy : {-2.0, 0.0, 0.7})
-          for (double slip : {-1.0, -0.05, 0.0, 0.08, 0.5}) {
-            PatchKinematics k;
-            k.fz = 3500;
-            k.corner_mass = 3500 / 9.81;
-            k.dt = 1.0 / 60.0;
-            k.vx = vx;
-            k.vy = vy;
-            k.mirrored = mirrored;
-            k.surface_friction = 0.8;
-            TireState st{0.002, -0.001};
-            const double omega = (1.0 + slip) * vx / p.radius;
-            EXPECT_EQ(tire_patch_fx(*m, st, k, omega), tire_patch_forces(*m, st, k, omega).f.fx)
-                << "vx " << vx << " vy " << vy << " slip " << slip;
-          }
+    for_patch_grid(1.0 / 60.0, [&](const PatchKinematics& k, double slip) {
+      TireState st{0.002, -0.001};
+      const double omega = (1.0 + slip) * k.vx / p.radius;
+      EXPECT_EQ(tire_patch_fx(*m, st, k, omega), tire_patch_forces(*m, st, k, omega).f.fx)
+          << "vx " << k.vx << " vy " << k.vy << " slip " << slip;
+    });
+  }
+}
+
+// The spin solve's prepared Fx (PatchFx: the slip-independent part once a step) is tire_patch_fx to the last bit
+// at every speed (over the low-speed blend the prepared curve, under it the general path), for the C5's Magic
+// Formula tyre and the report's '89 tire, both sides, relaxed slips; where it gives a slope it matches central
+// differences in the spin (step 1e-5 rad/s: within 1e-6 of the slip stiffness's scale R C0 / v).
+TEST(TirePatch, PreparedLongitudinalForceMatchesTheGeneralOneAndItsSlope) {
+  for (const char* file : {"/params/tires/c5_rear.toml", "/params/tires/report_2010.toml"}) {
+    const TireParams p = load_tire(std::string(APEX_SOURCE_DIR) + file);
+    auto m = make_tire_model(p);
+    for_patch_grid(1.0 / 1000.0, [&](PatchKinematics k, double slip) {
+      k.camber = 0.01;
+      const TireState st{0.002, -0.001, 0.03, 0.01};
+      set_relaxation(*m, st, k);
+      const PatchFx fx(*m, st, k);
+      const double omega = (1.0 + slip) * k.vx / p.radius;
+      double slope = 0.0;
+      ASSERT_EQ(fx(omega), tire_patch_fx(*m, st, k, omega)) << file << " vx " << k.vx << " slip " << slip;
+      ASSERT_EQ(fx(omega, &slope), tire_patch_fx(*m, st, k, omega));
+      if (std::isnan(slope)) return;
+      const double d = 1e-5;
+      const double fd = (tire_patch_fx(*m, st, k, omega + d) - tire_patch_fx(*m, st, k, omega - d)) / (2 * d);
+      EXPECT_NEAR(slope, fd, 1e-6 * m->slip_stiffness(k.fz) * p.radius / std::max(std::fabs(k.vx), 0.5))
+          << file << " vx " << k.vx << " vy " << k.vy << " slip " << slip;
+    });
   }
 }
 

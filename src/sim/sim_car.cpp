@@ -187,6 +187,7 @@ void SimCar::apply_forces(const DriverInputs& in, double h) {
   std::array<Vec3, kNumWheels> tx, ty;
   std::array<double, kNumWheels> pitch_spin{};
   std::array<WheelSpinInput, kNumWheels> spin_in;
+  std::array<PatchFx, kNumWheels> patch_fx;  // each tire's Fx at trial spins, prepared once for the step
   for (int i = 0; i < kNumWheels; ++i) {
     wk[i] = W.wheel(i);
     const ContactPatch& cp = W.patch(i);
@@ -220,10 +221,8 @@ void SimCar::apply_forces(const DriverInputs& in, double h) {
     s.viscous = car_.resistance.rolling == RollingModel::kLinear
                     ? 0.25 * car_.resistance.linear_coefficient * tp.radius * tp.radius
                     : 0.0;
-    const TireModel* model = tire_model_[i].get();
-    const TireState state = tire_state_[i];
-    const double ps = pitch_spin[i];
-    s.fx = [model, state, k, ps](double w) { return tire_patch_fx(*model, state, k, w + ps); };
+    patch_fx[i] = PatchFx(*tire_model_[i], tire_state_[i], k);
+    s.fx = [f = &patch_fx[i], ps = pitch_spin[i]](double w, double* slope) { return (*f)(w + ps, slope); };
   }
 
   // Driver aids (vehicle/driver_aids.h) on the kinematic slip at the start of the substep (wheel speed against the

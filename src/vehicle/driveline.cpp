@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "core/math.h"
 #include "vehicle/differential.h"
@@ -12,70 +13,83 @@ bool is_driven(DriveLayout layout, int wheel) {
   return layout == DriveLayout::kRear ? !is_front(wheel) : is_front(wheel);
 }
 
-double solve_wheel_spin(const WheelSpinInput& w, double omega0, double drive_torque, double dt, double* response) {
+double solve_wheel_spin(const WheelSpinInput& w, double omega0, double drive_torque, double dt, double* response,
+                        WheelSpinCache* cache) {
   // Backward Euler for the wheel's spin: g(w1) + Tf sgn(w1) = 0 with
   //   g(w) = I (w - w0)/h + b w - T + R Fx(w),
   // brakes and rolling resistance Tf being Coulomb friction (sgn(0) is anything in [-1, 1]: the wheel can be held).
   // The tire curve saturates and falls past its peak, so plain Newton overshoots from one side of the grip region
-  // to the other (a wheel spinning down at 30 Hz then oscillated by +-25 rad/s per step). Instead: bracket the
-  // root, then Newton steps kept inside the bracket with bisection as the fallback (Numerical Recipes' rtsafe).
+  // to the other (a wheel spinning down at 30 Hz then oscillated by +-25 rad/s per step). Instead: Newton steps
+  // kept inside a bracket of the root, bisection as the fallback (Numerical Recipes' rtsafe).
   const double Ih = w.inertia / dt;
-  auto g = [&](double x) { return Ih * (x - omega0) + w.viscous * x - drive_torque + w.radius * w.fx(x); };
-  auto slope = [&](double x) {
-    const double d = std::max(1e-3, 1e-4 * std::fabs(x));
-    const double J = (w.fx(x + d) - w.fx(x - d)) / (2.0 * d);
-    return Ih + w.viscous + w.radius * J;
-  };
-  auto compliance = [&](double x) {  // d(w1)/dT on the rising part of the curve only
-    const double d = std::max(1e-3, 1e-4 * std::fabs(x));
-    const double J = std::max(0.0, (w.fx(x + d) - w.fx(x - d)) / (2.0 * d));
-    return 1.0 / (Ih + w.viscous + w.radius * J);
+  auto g = [&](double x, double fx) { return Ih * (x - omega0) + w.viscous * x - drive_torque + w.radius * fx; };
+  double fx_held = cache ? cache->fx_held : std::nan("");
+  if (std::isnan(fx_held)) fx_held = w.fx(0.0, nullptr);
+  if (cache) cache->fx_held = fx_held;
+  const auto done = [&](double x, double r) {
+    if (response) *response = r;
+    if (cache) cache->omega = x, cache->torque = drive_torque, cache->response = r;
+    return x;
   };
   const double Tf = w.friction_torque;
-  const double g0 = g(0.0);
-  if (std::fabs(g0) <= Tf) {  // held at rest relative to the chassis by brakes / rolling resistance
-    if (response) *response = 0.0;
-    return 0.0;
-  }
+  const double g0 = g(0.0, fx_held);
+  if (std::fabs(g0) <= Tf) return done(0.0, 0.0);  // held at rest relative to the chassis by brakes / rolling resistance
   // The root lies where h = g + c changes sign: c = +Tf for w1 > 0 (h(0) < 0), c = -Tf for w1 < 0 (h(0) > 0).
   const bool positive = g0 < 0.0;
   const double c = positive ? Tf : -Tf;
-  auto h = [&](double x) { return g(x) + c; };
-  double lo = 0.0, hi = 0.0;
+  // h and its slope: the tire's own dFx/dw where it gives one (one evaluation an iteration, quadratic
+  // convergence), else NaN.
+  auto h = [&](double x, double* dh) {
+    double dfx = 0.0;
+    const double hx = g(x, w.fx(x, &dfx)) + c;
+    *dh = Ih + w.viscous + w.radius * dfx;
+    return hx;
+  };
+  auto central_slope = [&](double x) {
+    const double d = std::max(1e-3, 1e-4 * std::fabs(x));
+    return Ih + w.viscous + w.radius * (w.fx(x + d, nullptr) - w.fx(x - d, nullptr)) / (2.0 * d);
+  };
+  // Invariant: h(lo) <= 0 <= h(hi). h(0) gives one end; the other is found by the iterates themselves (an
+  // unbounded end is pushed out by doubling steps while Newton cannot be used), no evaluation spent on it.
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  double lo = positive ? 0.0 : -kInf, hi = positive ? kInf : 0.0;
   double step = std::max(1.0, 0.1 * std::fabs(omega0));
-  if (positive) {
-    hi = std::max(omega0, 0.0) + step;
-    while (h(hi) < 0.0 && step < 1e7) { step *= 2.0; hi = std::max(omega0, 0.0) + step; }
-  } else {
-    lo = std::min(omega0, 0.0) - step;
-    while (h(lo) > 0.0 && step < 1e7) { step *= 2.0; lo = std::min(omega0, 0.0) - step; }
-  }
-  // Invariant: h(lo) <= 0 <= h(hi). Newton with the secant slope of the last two iterates (one tire evaluation an
-  // iteration; the spin solve evaluates the tire dozens of times a step, and a central difference tripled that),
-  // central differences only for the first step and when the secant is unusable.
-  double x = clamp(omega0, lo, hi);
-  if (x == lo || x == hi) x = 0.5 * (lo + hi);
+  // Start: this wheel's last root in this step moved by its response to the new torque, else the last step's spin.
+  double x = cache && !std::isnan(cache->omega) ? cache->omega + cache->response * (drive_torque - cache->torque)
+                                                 : omega0;
+  if (!(x > lo && x < hi)) x = positive ? std::max(omega0, 0.0) + step : std::min(omega0, 0.0) - step;
+  // Slopes where the tire has none: the secant of the last two iterates (one tire evaluation an iteration),
+  // central differences for the first step and when the secant is unusable.
   double x_prev = 0.0, h_prev = 0.0, dh = 0.0;
   bool have_prev = false;
   for (int it = 0; it < 60; ++it) {
-    const double hx = h(x);
-    if (have_prev && x != x_prev) dh = (hx - h_prev) / (x - x_prev);
-    if (!have_prev || !(dh > 0.0)) dh = slope(x);
+    double dh_tire = 0.0;
+    const double hx = h(x, &dh_tire);
+    if (!std::isnan(dh_tire)) {
+      dh = dh_tire;
+    } else {
+      if (have_prev && x != x_prev) dh = (hx - h_prev) / (x - x_prev);
+      if (!have_prev || !(dh > 0.0)) dh = central_slope(x);
+    }
     if (std::fabs(hx) < 1e-7 * (Ih + 1.0)) break;
     (hx < 0.0 ? lo : hi) = x;
-    double xn = dh > 0.0 ? x - hx / dh : 0.5 * (lo + hi);
-    if (!(xn > lo && xn < hi)) xn = 0.5 * (lo + hi);  // Newton left the bracket: bisect
+    double xn = dh > 0.0 ? x - hx / dh : std::nan("");
+    if (!(xn > lo && xn < hi)) {  // Newton left the bracket: bisect, or push the open end out
+      if (std::isfinite(lo) && std::isfinite(hi)) {
+        xn = 0.5 * (lo + hi);
+      } else {
+        xn = positive ? lo + step : hi - step;
+        step *= 2.0;
+      }
+    }
     if (std::fabs(xn - x) < 1e-10 * (1.0 + std::fabs(x))) { x = xn; break; }
     x_prev = x, h_prev = hx, have_prev = true;
     x = xn;
   }
-  // The response d(w1)/dT on the rising part of the curve: from the converged secant slope when there is one
-  // (the iterates end a fraction of a rad/s apart), else by central differences.
-  if (response) {
-    const double tire = dh - Ih - w.viscous;  // R dFx/dw
-    *response = have_prev && dh > 0.0 ? 1.0 / (Ih + w.viscous + std::max(0.0, tire)) : compliance(x);
-  }
-  return x;
+  // The response d(w1)/dT on the rising part of the curve, from the last slope (the tire's, or the converged
+  // secant's: the iterates end a fraction of a rad/s apart).
+  const double tire = dh - Ih - w.viscous;  // R dFx/dw
+  return done(x, 1.0 / (Ih + w.viscous + std::max(0.0, tire)));
 }
 
 void driveline_step(const CarParams& car, DrivelineState& s, const DriverInputs& in,
@@ -106,9 +120,10 @@ void driveline_step(const CarParams& car, DrivelineState& s, const DriverInputs&
   const double Ie = ep.inertia;
 
   std::array<double, kNumWheels> w1{}, resp{};
+  std::array<WheelSpinCache, kNumWheels> cache{};  // each wheel's held force and last root, for its next solve
   s.drive_torque.fill(0.0);
   for (int i = 0; i < kNumWheels; ++i)
-    if (!is_driven(dp.layout, i)) w1[i] = solve_wheel_spin(wheels[i], s.wheel_speed[i], 0.0, dt);
+    if (!is_driven(dp.layout, i)) w1[i] = solve_wheel_spin(wheels[i], s.wheel_speed[i], 0.0, dt, nullptr, &cache[i]);
 
   // Losses: eta when the engine drives the wheels, 1/eta when they drive it (overrun).
   const auto eta_for = [&](double tc) { return tc >= 0.0 ? dp.efficiency : 1.0 / dp.efficiency; };
@@ -123,7 +138,7 @@ void driveline_step(const CarParams& car, DrivelineState& s, const DriverInputs&
     for (int pass = 0; pass < 2; ++pass) {
       for (int k = 0; k < 2; ++k) {
         const int i = driven[k];
-        w1[i] = solve_wheel_spin(wheels[i], s.wheel_speed[i], T[k], dt, &resp[i]);
+        w1[i] = solve_wheel_spin(wheels[i], s.wheel_speed[i], T[k], dt, &resp[i], &cache[i]);
       }
       const double lim = diff_lock_limit(dp, Ta);
       if (lim <= 0.0 || pass == 1) break;

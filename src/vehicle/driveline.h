@@ -12,6 +12,7 @@
 // and brake torques into the chassis.
 #pragma once
 #include <array>
+#include <cmath>
 #include <functional>
 
 #include "core/frame.h"
@@ -29,7 +30,18 @@ struct WheelSpinInput {
   double radius = 0.0;           ///< [m]
   double friction_torque = 0.0;  ///< [N m] Coulomb capacity: brakes + rolling resistance (can hold the wheel)
   double viscous = 0.0;          ///< [N m s/rad] torque proportional to spin (linear rolling-resistance form)
-  std::function<double(double)> fx;  ///< tire Fx [N] at a trial spin [rad/s], all else frozen
+  /// Tire Fx [N] at a trial spin [rad/s], all else frozen; when the second argument is not null it receives
+  /// dFx/dspin [N s/rad], or NaN where the tire has no slope to give (the solve then takes secant slopes).
+  std::function<double(double, double*)> fx;
+};
+
+/// What the solves of one wheel within a step share (driveline_step keeps one per wheel): the tire force with the
+/// wheel held, and the last root as the next solve's start.
+struct WheelSpinCache {
+  double fx_held = std::nan("");  ///< [N] fx(0), the same for every solve of the step
+  double omega = std::nan("");    ///< [rad/s] the last root (NaN: none yet)
+  double torque = 0.0;            ///< [N m] the drive torque it was solved for
+  double response = 0.0;          ///< [rad/s per N m] d(omega)/d(torque) there
 };
 
 struct DrivelineState {
@@ -48,7 +60,7 @@ bool is_driven(DriveLayout layout, int wheel);
 /// Solves one wheel's spin for the end of the step with a given drive torque [N m]. Returns the new spin and, in
 /// *response, d(omega_new)/d(drive torque) (0 when the brakes hold it).
 double solve_wheel_spin(const WheelSpinInput& w, double omega0, double drive_torque, double dt,
-                        double* response = nullptr);
+                        double* response = nullptr, WheelSpinCache* cache = nullptr);
 
 /// Advances the whole driveline by dt.
 void driveline_step(const CarParams& car, DrivelineState& s, const DriverInputs& in,

@@ -146,6 +146,10 @@ class MagicFormulaTire final : public TireModel {
     if (pure_only_) return forces(s).fx;
     return magic_formula(params_.mf, input(s, mirror(s) ? -1.0 : 1.0), MfOutputs::kFxOnly).fx;
   }
+  LongitudinalCurve longitudinal_curve(const TireSlip& s) const override {
+    if (pure_only_) return {*this, s};  // the friction ellipse couples Fx to Fy: no curve of its own
+    return {*this, s, mf_fx_curve(params_.mf, input(s, mirror(s) ? -1.0 : 1.0))};
+  }
   double peak_fx(double fz) const override { return std::max(std::fabs(mf_peak_mu_x(params_.mf, fz)) * fz, 1e-6); }
   double peak_fy(double fz) const override { return std::max(std::fabs(mf_peak_mu_y(params_.mf, fz)) * fz, 1e-6); }
   double slip_stiffness(double fz) const override { return mf_slip_stiffness(params_.mf, fz); }
@@ -165,6 +169,14 @@ class MagicFormulaTire final : public TireModel {
 };
 
 }  // namespace
+
+double LongitudinalCurve::operator()(double kappa, double* dfx_dkappa) const {
+  if (prepared_) return mf_fx(mf_, kappa, dfx_dkappa);
+  if (dfx_dkappa) *dfx_dkappa = std::nan("");
+  TireSlip s = slip_;
+  s.slip_ratio = kappa;
+  return model_->longitudinal_force(s);
+}
 
 std::unique_ptr<TireModel> make_tire_model(const TireParams& params) {
   if (params.model == TireModelKind::kMagicFormula) return std::make_unique<MagicFormulaTire>(params);
@@ -282,10 +294,9 @@ void set_relaxation(const TireModel& model, const TireState& state, PatchKinemat
   const double c0 = s0 > 0.0 && k.fz > 0.0 ? model.slip_stiffness(k.fz) : 0.0;
   if (c0 > 0.0) {
     constexpr double d = 1e-3;
-    TireSlip a{k.fz, state.slip_ratio - d, state.slip_angle, k.camber, k.mirrored, k.vx};
-    TireSlip b = a;
-    b.slip_ratio += 2.0 * d;
-    const double ct = (model.longitudinal_force(b) - model.longitudinal_force(a)) / (2.0 * d);
+    const LongitudinalCurve fx = model.longitudinal_curve({k.fz, 0.0, state.slip_angle, k.camber, k.mirrored, k.vx});
+    const double ka = state.slip_ratio - d, kb = ka + 2.0 * d;
+    const double ct = (fx(kb) - fx(ka)) / (2.0 * d);
     const double sigma = s0 * clamp(ct / c0, 0.0, 1.0);
     const double v = slip_reference_speed(model.params(), k.vx);
     k.relax_x = sigma > 0.0 ? std::exp(-v * k.dt / sigma) : 0.0;
@@ -299,6 +310,49 @@ TireOutput tire_patch_forces(const TireModel& model, const TireState& state, con
 
 double tire_patch_fx(const TireModel& model, const TireState& state, const PatchKinematics& k, double omega) {
   return patch_forces(model, state, k, omega, false).f.fx;
+}
+
+}  // namespace apex
+
+namespace apex {
+
+PatchFx::PatchFx(const TireModel& model, const TireState& state, const PatchKinematics& k)
+    : model_(&model), state_(&state), k_(&k) {
+  // patch_forces' steps that do not depend on omega. Over blend_high the blend is 1 at every spin (the speed it
+  // is taken at is at least hypot(vx, vy)): the steady-state model alone, at a slip angle fixed for the step.
+  const TireParams& p = model.params();
+  zero_ = k.fz <= 0.0 || k.dt <= 0.0;
+  fast_ = !zero_ && p.low_speed_blend_high > p.low_speed_blend_low &&
+          std::hypot(k.vx, k.vy) >= p.low_speed_blend_high;
+  if (!fast_) return;
+  radius_ = p.radius;
+  v_ref_ = slip_reference_speed(p, k.vx);
+  const double slip_angle_ss = std::atan2(k.vy, v_ref_);
+  const double ry = 1.0 * k.relax_y;
+  const double slip_angle = (1.0 - ry) * slip_angle_ss + ry * state.slip_angle;
+  relax_x_ = 1.0 * k.relax_x;
+  mu_ = k.surface_friction;
+  curve_.emplace(model.longitudinal_curve({k.fz, 0.0, slip_angle, k.camber, k.mirrored, k.vx}));
+}
+
+double PatchFx::operator()(double omega, double* slope) const {
+  if (zero_) {
+    if (slope) *slope = 0.0;
+    return 0.0;
+  }
+  if (!fast_) {
+    if (slope) *slope = std::nan("");
+    return patch_forces(*model_, *state_, *k_, omega, false).f.fx;
+  }
+  const double v_roll = omega * radius_;
+  const double raw = (v_roll - k_->vx) / v_ref_;
+  const double kappa_ss = clamp(raw, -10.0, 10.0);
+  const double kappa = (1.0 - relax_x_) * kappa_ss + relax_x_ * state_->slip_ratio;
+  if (!slope) return mu_ * (*curve_)(kappa);
+  double dfx = 0.0;
+  const double fx = mu_ * (*curve_)(kappa, &dfx);
+  *slope = kappa_ss == raw ? mu_ * dfx * (1.0 - relax_x_) * radius_ / v_ref_ : 0.0;
+  return fx;
 }
 
 }  // namespace apex

@@ -10,6 +10,7 @@
 #pragma once
 #include <array>
 #include <memory>
+#include <optional>
 
 #include "vehicle/tire_params.h"
 
@@ -33,6 +34,27 @@ struct TireSlip {
   double vx = 0.0;          ///< [m/s] forward speed of the wheel centre (speed-dependent terms)
 };
 
+class TireModel;
+
+/// Fx of one tire model as a function of the slip ratio alone, at one load, slip angle, camber and speed
+/// (TireModel::longitudinal_curve): the Magic Formula's slip-independent part is computed once for the many trial
+/// slips of the wheel-spin solve; other models evaluate longitudinal_force each time.
+class LongitudinalCurve {
+ public:
+  LongitudinalCurve(const TireModel& model, const TireSlip& s) : model_(&model), slip_(s) {}
+  LongitudinalCurve(const TireModel& model, const TireSlip& s, const MfFxCurve& mf)
+      : model_(&model), slip_(s), mf_(mf), prepared_(true) {}
+  /// model.longitudinal_force(s with slip_ratio kappa) [N], bit for bit; *dfx_dkappa [N] its exact derivative,
+  /// or NaN where the model has none (then a caller differentiates numerically).
+  double operator()(double kappa, double* dfx_dkappa = nullptr) const;
+
+ private:
+  const TireModel* model_;
+  TireSlip slip_;
+  MfFxCurve mf_;
+  bool prepared_ = false;
+};
+
 /// Steady-state force model of one tire (the run-time selectable part, `model = "..."` in the tire file).
 class TireModel {
  public:
@@ -44,6 +66,8 @@ class TireModel {
   }
   /// forces().fx alone: what the implicit wheel-spin solve evaluates many times.
   virtual double longitudinal_force(const TireSlip& s) const { return forces(s).fx; }
+  /// longitudinal_force at s's load, slip angle, camber and speed for any slip ratio (s.slip_ratio not used).
+  virtual LongitudinalCurve longitudinal_curve(const TireSlip& s) const { return {*this, s}; }
   /// Peak longitudinal and lateral force [N] at a load (scales included): the friction ellipse's axes.
   virtual double peak_fx(double fz) const = 0;
   virtual double peak_fy(double fz) const = 0;
@@ -111,5 +135,29 @@ struct TireOutput {
 TireOutput tire_patch_forces(const TireModel& model, const TireState& state, const PatchKinematics& k, double omega);
 /// tire_patch_forces(...).f.fx, computed without the lateral force's cap and the aligning moment (same value).
 double tire_patch_fx(const TireModel& model, const TireState& state, const PatchKinematics& k, double omega);
+
+/// tire_patch_fx of one step's kinematics at trial spins, with what does not depend on the spin computed once
+/// (slip angle, blend, the model's LongitudinalCurve): the wheel-spin solve evaluates it a few times per wheel.
+class PatchFx {
+ public:
+  PatchFx() = default;
+  PatchFx(const TireModel& model, const TireState& state, const PatchKinematics& k);
+  /// tire_patch_fx(model, state, k, omega) [N] bit for bit (a zero force's sign aside); *slope = dFx/domega
+  /// [N s/rad], exact, or NaN where there is none (the low-speed blend, which moves with the spin; models
+  /// without a curve of their own).
+  double operator()(double omega, double* slope = nullptr) const;
+
+ private:
+  const TireModel* model_ = nullptr;
+  const TireState* state_ = nullptr;
+  const PatchKinematics* k_ = nullptr;
+  bool fast_ = false;       ///< steady-state model alone at every spin (speed over the blend), with a curve
+  bool zero_ = false;       ///< no load or no step: no force
+  double radius_ = 0.0;     ///< [m]
+  double v_ref_ = 0.0;      ///< [m/s] the slip ratio's denominator
+  double relax_x_ = 0.0;    ///< [-] share of the last step's slip ratio kept
+  double mu_ = 1.0;         ///< [-] surface friction
+  std::optional<LongitudinalCurve> curve_;
+};
 
 }  // namespace apex
