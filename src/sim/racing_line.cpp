@@ -56,11 +56,18 @@ double LoopPath::curvature(double s) const {
   return den > 0.0 ? 2.0 * (u.x() * v.y() - u.y() * v.x()) / den : 0.0;
 }
 
+Vec2 LoopPath::offset(const Vec2& p, size_t i, Vec2& ab, double& len2, double& t) const {
+  const Vec2 a = p_[i];
+  ab = p_[(i + 1) % p_.size()] - a;
+  len2 = ab.squaredNorm();
+  t = len2 > 0.0 ? clamp((p - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
+  return p - (a + t * ab);
+}
+
 PathPosition LoopPath::project(const Vec2& p, size_t i) const {
-  const Vec2 a = p_[i], ab = p_[(i + 1) % p_.size()] - a;
-  const double len2 = ab.squaredNorm();
-  const double t = len2 > 0.0 ? clamp((p - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
-  const Vec2 d = p - (a + t * ab);
+  Vec2 ab;
+  double len2 = 0.0, t = 0.0;
+  const Vec2 d = offset(p, i, ab, len2, t);
   PathPosition r;
   r.segment = i;
   r.s = wrap(s_[i] + t * std::sqrt(len2));
@@ -71,14 +78,20 @@ PathPosition LoopPath::project(const Vec2& p, size_t i) const {
 
 PathPosition LoopPath::locate(const Vec2& p, const size_t* hint) const {
   const size_t n = p_.size();
+  // The nearest segment by distance alone (project()'s |lateral|), then its full position: s costs a square root
+  // and a wrap per segment, and the AI drivers locate every car every step.
   auto best_in = [&](size_t first, size_t count) {
-    PathPosition best;
+    size_t best = 0;
+    bool found = false;
     double d = std::numeric_limits<double>::max();
     for (size_t k = 0; k < count; ++k) {
-      const PathPosition r = project(p, (first + k) % n);
-      if (std::fabs(r.lateral) < d) { d = std::fabs(r.lateral); best = r; }
+      const size_t i = (first + k) % n;
+      Vec2 ab;
+      double len2 = 0.0, t = 0.0;
+      const double dist = offset(p, i, ab, len2, t).norm();
+      if (dist < d) { d = dist; best = i; found = true; }
     }
-    return best;
+    return found ? project(p, best) : PathPosition{};
   };
   if (hint && *hint < n) {
     // The segments within about 50 m of the hint, either side.

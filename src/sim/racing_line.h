@@ -42,6 +42,9 @@ class LoopPath {
 
  private:
   PathPosition project(const Vec2& p, size_t i) const;
+  /// p minus its nearest point on segment i (from point i to i + 1), with the segment's vector, squared length
+  /// and the nearest point's fraction t along it.
+  Vec2 offset(const Vec2& p, size_t i, Vec2& ab, double& len2, double& t) const;
   std::vector<Vec2> p_;
   std::vector<double> s_;  // arc length at each point; s_[n] = length (closing segment)
   double length_ = 0.0;
