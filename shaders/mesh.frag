@@ -23,6 +23,7 @@ uniform float u_env_max_lod;
 uniform vec3 u_eye, u_sun_dir, u_sun_color, u_moon_color, u_ambient_sky, u_horizon;
 uniform vec3 u_head_pos, u_head_dir;
 uniform mat4 u_light_view_proj;
+uniform float u_alpha = 1.0;  // < 1: the ghost car, blended over the scene
 
 float shadow_factor(vec3 n) {
   if (u_shadows == 0) return 1.0;
@@ -91,6 +92,6 @@ void main() {
     float fog = 1.0 - exp(-dist / 2500.0);
     color = mix(color, u_horizon, fog);
   }
-  o_color = vec4(max(color, vec3(0.0)), 1.0);
+  o_color = vec4(max(color, vec3(0.0)), u_alpha);
   o_velocity = (v_clip.xy / v_clip.w - v_prev_clip.xy / v_prev_clip.w) * 0.5;
 }

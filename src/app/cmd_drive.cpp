@@ -15,6 +15,8 @@
 #include <optional>
 
 #include "app/commands.h"
+#include "app/drive_ghost.h"
+#include "app/drive_playback.h"
 #include "app/drive_support.h"
 #include "app/lap_recorder.h"
 #include "app/live_options.h"
@@ -59,6 +61,7 @@ struct DriveOptions {
   std::string record;  ///< replay file; "" = a new one in the data directory
   std::string replay;  ///< play this replay back instead of driving
   int replay_car = 0;  ///< the car the camera follows in it
+  PlaybackOptions playback;  ///< --from, --lap
   int frames = 0, every = 0, width = 1280, height = 720, opponents = 0, laps = 3;
   double time_of_day = -1, day_speed = -1000, throttle = 0, speed_kmh = 0, steer_deg = 0;
   LiveOptions live;  ///< sends the driver's car
@@ -76,15 +79,12 @@ int drive(const DriveOptions& o) {
   if (o.offscreen && o.frames <= 0)
     throw InputError(Error{"", 0, "--frames", "--offscreen needs --frames N (N > 0)"});
   // Everything that can fail on input is loaded before the window opens.
-  // --replay: the recorded session's track and cars, stepped with its inputs (ReplayPlayback), nothing recorded.
-  std::optional<ReplayRead> replay;
-  if (!o.replay.empty()) replay = read_replay(o.replay);
-  if (replay && static_cast<size_t>(o.replay_car) >= replay->data.header.cars.size())  // (negative: huge)
-    throw InputError(Error{o.replay, 0, "--replay-car", "no car " + std::to_string(o.replay_car) + " in the replay"});
-  const CarParams car = load_car(replay ? replay->data.header.cars[static_cast<size_t>(o.replay_car)].car_file
-                                 : o.sim.car.empty() ? default_car_path() : o.sim.car);
+  // --replay: the recorded session's track and cars, stepped with its inputs (app/drive_playback), nothing recorded.
+  std::unique_ptr<DrivePlayback> playback;
+  if (!o.replay.empty()) playback = std::make_unique<DrivePlayback>(o.replay, o.replay_car, o.playback);
+  const CarParams car = load_car(playback ? playback->car_file() : o.sim.car.empty() ? default_car_path() : o.sim.car);
   const std::unique_ptr<LiveTelemetry> live = o.live.open(car, "apex drive");
-  TrackOptions topt = replay ? replay_track_options(replay->data.header) : o.track;
+  TrackOptions topt = playback ? playback->track_options() : o.track;
   if (topt.file.empty()) topt.file = default_track_path();
   LoadedTrack track = topt.load(true);
   const std::string model_dir = data_path("models/apex_car");
@@ -107,15 +107,10 @@ int drive(const DriveOptions& o) {
   auto ground = std::make_shared<const GroundMesh>(std::move(track.track.ground));
   std::unique_ptr<Simulation> solo;
   std::unique_ptr<Race> race;
-  std::unique_ptr<World> replayed;
-  std::unique_ptr<ReplayPlayback> playback;
   CarId me_id = 0;
-  if (replay) {
-    if (replay->data.keyframes.empty()) throw InputError(Error{o.replay, 0, "--replay", "it holds no keyframe"});
-    replayed = replay_world_on(replay->data.header, ground, std::move(track.index));
-    playback = std::make_unique<ReplayPlayback>(*replayed, replay->data, 0);
-    me_id = o.replay_car;
-    std::printf("apex drive: playing back %s (%.1f s)\n", o.replay.c_str(), replay->data.duration());
+  if (playback) {
+    playback->start(ground, std::move(track.index), track.track);  // at --from / --lap
+    me_id = playback->followed();
   } else if (o.opponents > 0) {
     std::vector<RaceEntry> field = make_field(car, "ai", o.opponents, 1, GridOrder::kFastestFirst);
     field.push_back(RaceEntry{"you", car, AiSkill{}, true});
@@ -130,13 +125,13 @@ int drive(const DriveOptions& o) {
   } else {
     solo = std::make_unique<Simulation>(car, ground, o.sim.settings(), std::move(track.index));
   }
-  World& world = playback ? *replayed : race ? race->world() : solo->world();
+  World& world = playback ? playback->world() : race ? race->world() : solo->world();
   SimCar& me = world.car(me_id);
   if (o.speed_kmh != 0 && !playback) me.set_initial_speed(units::kmh_to_m_per_s(o.speed_kmh), 3);
   // Lap timing at the track's start/finish gate (the sidecar's or across the extracted centreline) with the
   // session's track limits: on the HUD and one `lap N: TIME s` line per lap on stdout. A race times every car itself.
   std::optional<LapSession> lap_session;
-  if (!race && track.track.has_start_finish) {
+  if (!race && !playback && track.track.has_start_finish) {
     lap_session.emplace(track.track.start_finish, track.track.sectors, o.session.load(SessionType::kPractice),
                         ground->path);
     lap_session->start(me.snapshot());
@@ -152,7 +147,15 @@ int drive(const DriveOptions& o) {
                                              TrackSource{topt.file, track_name}, 250);
     laps_car = laps_db->car(car);
   }
+  // The best lap on this car and track as a ghost, in practice and time trial (app/drive_ghost.h).
+  std::unique_ptr<DriveGhost> ghost;
+  if (lap_session && o.session.type(SessionType::kPractice) != SessionType::kRace) {
+    ghost = std::make_unique<DriveGhost>(laps_db.get(), laps_car);
+    if (ghost->has_ghost()) std::printf("apex drive: %s\n", ghost->label().c_str());
+  }
+  TracksideCameras trackside(trackside_line(track.track, *ground));
   CameraRig rig;
+  rig.set_trackside(&trackside);
   rig.set_mode(camera_mode(o.camera));
 
   WindowOptions wo;
@@ -205,13 +208,19 @@ int drive(const DriveOptions& o) {
   std::vector<std::array<float, 4>> spin_o(prev_o.size());
   const double dt = world.dt();
   double acc = 0, time_of_day = rs.time_of_day;
-  bool running = true, paused = false, want_shot = false, info = true, mouse_look = false, replay_over = false;
+  bool running = true, paused = false, want_shot = false, info = true, mouse_look = false;
   int frame = 0, shots = 0, rc = 0;
   CameraControls cc;
   auto last = std::chrono::steady_clock::now();
   double frame_ms_avg = 0, bench_total_ms = 0;
   std::vector<double> bench_ms;
   // The driver's reset (key, pause menu, or the watchdog): back where the car last stood on its four wheels.
+  // After a step: the last two snapshots of every car, for the interpolated poses; after a seek, both the same.
+  const auto shift_snapshots = [&](bool jump) {
+    prev = jump ? world.car(me_id).snapshot() : cur, cur = world.car(me_id).snapshot();
+    for (size_t k = 0; k < cur_o.size(); ++k)
+      prev_o[k] = jump ? world.car(static_cast<CarId>(k)).snapshot() : cur_o[k], cur_o[k] = world.car(static_cast<CarId>(k)).snapshot();
+  };
   const auto reset_me = [&] {
     if (playback) return;  // a replay's resets are in it
     me.reset(me.last_valid_pose());
@@ -248,6 +257,12 @@ int drive(const DriveOptions& o) {
         if (is(a, k)) held[a] = down;
       if (!down || e.key.repeat) continue;
       if (is(kActPause, k)) paused = !paused;
+      if (playback && playback->key([&](int a) { return is(a, k); })) {  // a seek, or another car followed
+        me_id = playback->followed();
+        shift_snapshots(true);
+        rig.snap({cur.chassis.position.cast<float>(), cur.chassis.orientation.cast<float>(), {0, 0, 0}});
+        renderer.reset_history();
+      }
       if (k == SDLK_F11) window.toggle_fullscreen();
       if (k == SDLK_F12) want_shot = true;
       if (k == SDLK_F3) info = !info;
@@ -282,7 +297,8 @@ int drive(const DriveOptions& o) {
 
     float alpha = 1.0f;
     if (!paused) {
-      acc += frame_dt;
+      if (playback) playback->advance(frame_dt, [&] { shift_snapshots(false); });
+      else acc += frame_dt;
       while (acc >= dt) {
         DriverInputs in = keys.update(held, cur.speed, dt);
         if (wheelset->connected(wheel_map.steering.device)) {
@@ -300,17 +316,11 @@ int drive(const DriveOptions& o) {
           in.steer_angle += units::deg_to_rad(o.steer_deg);
         }
         engage_first_from_neutral(in, cur.gear);
-        prev = cur;
         const auto s0 = std::chrono::steady_clock::now();
         const size_t laps_before = timer ? timer->laps().size() : 0;
+        int64_t lap_id = 0;
         uint32_t status = kStepOk;
-        if (playback) {
-          if (!playback->step()) {  // the recording's end: the cars stand still from here
-            if (!replay_over) std::printf("apex drive: the replay ends at %.3f s\n", world.time());
-            replay_over = true, acc = 0, prev_o = cur_o;
-            break;
-          }
-        } else if (race) {
+        if (race) {
           race->set_inputs(me_id, in);
           race->step();
           status = me.snapshot().status;
@@ -318,16 +328,16 @@ int drive(const DriveOptions& o) {
           status = solo->step(in);
         }
         step_us = 0.98 * step_us + 0.02 * std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - s0).count();
-        cur = me.snapshot();
+        shift_snapshots(false);
         if (live) live->on_step(cur);
-        for (size_t k = 0; k < cur_o.size(); ++k) prev_o[k] = cur_o[k], cur_o[k] = world.car(static_cast<CarId>(k)).snapshot();
         acc -= dt;
         if (lap_session) lap_session->update(cur);
         if (timer && timer->laps().size() > laps_before) {
           std::fputs(lap_line(timer->laps().back()).c_str(), stdout);
           std::fflush(stdout);
-          if (laps_db) laps_db->lap(laps_car, race ? race->entry(me_id).name : "you", timer->laps().back());
+          if (laps_db) lap_id = laps_db->lap(laps_car, race ? race->entry(me_id).name : "you", timer->laps().back());
         }
+        if (ghost && ghost->after_step(prev, cur, *timer, lap_id)) std::printf("apex drive: %s\n", ghost->label().c_str());
         if (status != kStepOk) {  // the car left the world: put it back where it last was sound
           std::fprintf(stderr, "apex drive: %s; car reset\n", describe_status(status, cur).c_str());
           reset_me();
@@ -340,7 +350,7 @@ int drive(const DriveOptions& o) {
       last_rim = rim;
       ffb_torque = ffb_output(wheel_map.ffb, ffb_state, fi, frame_dt);
       ffb_out->send(ffb_torque);
-      alpha = static_cast<float>(acc / dt);
+      alpha = static_cast<float>(playback ? playback->player().alpha() : acc / dt);
       advance_spin(spin, prev, cur, alpha, static_cast<float>(frame_dt));
       for (size_t k = 0; k < cur_o.size(); ++k) advance_spin(spin_o[k], prev_o[k], cur_o[k], alpha, static_cast<float>(frame_dt));
       time_of_day = std::fmod(time_of_day + renderer.settings().day_speed * frame_dt + 24.0, 24.0);
@@ -349,12 +359,14 @@ int drive(const DriveOptions& o) {
     view.car = interpolate_pose(prev, cur, alpha, spin);
     for (size_t k = 0; k < cur_o.size(); ++k)
       if (static_cast<CarId>(k) != me_id) view.others.push_back(interpolate_pose(prev_o[k], cur_o[k], alpha, spin_o[k]));
+    if (ghost)
+      if (const auto g = ghost->at(*timer, prev.time + alpha * (cur.time - prev.time))) view.ghost = ghost_pose(*g);
     view.time_of_day = static_cast<float>(time_of_day);
     view.mirror = hud;  // the mirror is part of the HUD (F2), and drawn only when settings().mirror is on (M)
     CameraSubject subject{view.car.position, view.car.orientation,
                           (prev.chassis.velocity + alpha * (cur.chassis.velocity - prev.chassis.velocity)).cast<float>()};
     view.camera = rig.update(paused ? 0.0f : static_cast<float>(frame_dt), subject, cc);
-    view.camera.fov_deg = renderer.settings().fov_deg;
+    if (rig.mode() != CameraRig::Mode::kTrackside) view.camera.fov_deg = renderer.settings().fov_deg;  // it zooms
     {
       const Vec3 ear = view.camera.eye.cast<double>();
       const Vec3 fwd = (view.camera.target - view.camera.eye).cast<double>().normalized();
@@ -399,6 +411,7 @@ int drive(const DriveOptions& o) {
     if (hud) draw_gauges(cur, car, hi, static_cast<float>(window.width()), static_cast<float>(window.height()));
     if (hud) draw_lap_times(hi, static_cast<float>(window.width()), static_cast<float>(window.height()));
     if (telemetry) draw_telemetry_overlay(cur, car, hi);
+    if (playback) playback->draw_bar(rig.mode_name(), static_cast<float>(window.width()), static_cast<float>(window.height()));
     if (paused) {
       ImGuiIO& io = ImGui::GetIO();
       ImGui::SetNextWindowPos(ImVec2(io.DisplaySize.x * 0.5f, io.DisplaySize.y * 0.5f), ImGuiCond_Always, ImVec2(0.5f, 0.5f));
@@ -531,6 +544,7 @@ Command add_drive_command(CLI::App& app) {
   cmd->add_option("--replay", o->replay, "play this replay back (its track and cars) instead of driving");
   cmd->add_option("--replay-car", o->replay_car, "with --replay: the car the camera follows (0 = the first)")
       ->capture_default_str();
+  o->playback.add_to(*cmd);
   o->session.add_to(*cmd, "the lap panel (default practice, race with --opponents)");
   o->live.add_to(*cmd, false);
   o->database.add_to(*cmd);

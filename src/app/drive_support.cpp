@@ -12,7 +12,18 @@ CameraRig::Mode camera_mode(const std::string& name) {
   if (name == "bumper") return CameraRig::Mode::kBumper;
   if (name == "orbit") return CameraRig::Mode::kOrbit;
   if (name == "free") return CameraRig::Mode::kFree;
-  throw InputError(Error{"", 0, "--camera", "expected chase, bumper, orbit or free, got \"" + name + "\""});
+  if (name == "trackside") return CameraRig::Mode::kTrackside;
+  throw InputError(Error{"", 0, "--camera", "expected chase, bumper, orbit, free or trackside, got \"" + name + "\""});
+}
+
+std::vector<Eigen::Vector3f> trackside_line(const Track& track, const GroundMesh& ground) {
+  std::vector<Eigen::Vector3f> line;
+  if (track.centerline.size() >= 3) {
+    for (const Vec3& p : track.centerline) line.push_back(p.cast<float>());
+  } else if (ground.path.size() >= 3) {
+    for (const Vec2& p : ground.path) line.emplace_back(p.x(), p.y(), ground.spawn_position.z());
+  }
+  return line;
 }
 
 // Position, laps and the gaps to the cars just ahead and behind (their race distance apart over the driver's

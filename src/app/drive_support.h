@@ -11,12 +11,16 @@
 #include "render/camera.h"
 #include "render/settings.h"
 #include "sim/race.h"
+#include "track/track.h"
 #include "ui/hud.h"
 
 namespace apex {
 
-/// --camera NAME: chase, bumper, orbit or free (InputError otherwise).
+/// --camera NAME: chase, bumper, orbit, free or trackside (InputError otherwise).
 CameraRig::Mode camera_mode(const std::string& name);
+/// The line the trackside cameras stand along: the track's 3D centreline, else the ground's path at the spawn's
+/// height; empty (no trackside camera) when neither has three points.
+std::vector<Eigen::Vector3f> trackside_line(const Track& track, const GroundMesh& ground);
 /// Position, laps and the gaps to the cars just ahead and behind (their race distance apart over the driver's
 /// speed, at least 10 m/s) for the HUD.
 void race_hud(const Race& race, CarId me, int laps, HudInfo& hi);

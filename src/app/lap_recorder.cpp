@@ -170,8 +170,8 @@ int64_t LapRecorder::car_id(int car) {
   return id;
 }
 
-void LapRecorder::lap(int car, const std::string& driver, const LapTime& lap) {
-  if (!db_ || car < 0) return;
+int64_t LapRecorder::lap(int car, const std::string& driver, const LapTime& lap) {
+  if (!db_ || car < 0) return 0;
   LapRecord r;
   r.driver = driver;
   r.number = lap.number;
@@ -180,9 +180,30 @@ void LapRecorder::lap(int car, const std::string& driver, const LapTime& lap) {
   r.valid = lap.valid;  // the session's track limits (sim/track_limits.h)
   try {
     const int64_t id = car_id(car);  // writes the session's row first when this is its first lap
-    db_->add_lap(session_, id, r);
+    return db_->add_lap(session_, id, r);
   } catch (const DatabaseError& e) {
     stop(e, "lap " + std::to_string(lap.number) + " of " + driver + " and the laps after it are not saved");
+    return 0;
+  }
+}
+
+std::optional<GhostRecord> LapRecorder::ghost(int car) {
+  if (!db_ || car < 0) return std::nullopt;
+  try {
+    return db_->ghost(cars_.at(static_cast<size_t>(car)).hash, track_.hash);
+  } catch (const DatabaseError& e) {
+    stop(e, "laps of this session are not saved");
+    return std::nullopt;
+  }
+}
+
+bool LapRecorder::save_ghost(int64_t lap_id, double sample_hz, const std::string& samples) {
+  if (!db_ || lap_id <= 0) return false;
+  try {
+    return db_->save_ghost(lap_id, sample_hz, samples);
+  } catch (const DatabaseError& e) {
+    stop(e, "the ghost and the laps after it are not saved");
+    return false;
   }
 }
 

@@ -6,6 +6,7 @@
 #pragma once
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -62,8 +63,15 @@ class LapRecorder {
   bool recording() const { return db_ != nullptr; }
   /// A handle of this car for lap() and results(); -1 when not recording (then those do nothing).
   int car(const CarParams& car);
-  /// One completed lap, committed before it returns. A failure warns once and stops the recording.
-  void lap(int car, const std::string& driver, const LapTime& lap);
+  /// One completed lap, committed before it returns; its id in the database (0 when not recorded). A failure warns
+  /// once and stops the recording.
+  int64_t lap(int car, const std::string& driver, const LapTime& lap);
+  /// The ghost kept for this car on the session's track (LapDatabase::ghost); none when there is none or the
+  /// database cannot be read (a warning then).
+  std::optional<GhostRecord> ghost(int car);
+  /// LapDatabase::save_ghost for lap `lap_id` (from lap()); false when not kept. A failure warns and stops the
+  /// recording like a lap's.
+  bool save_ghost(int64_t lap_id, double sample_hz, const std::string& samples);
   /// A race's classification, all cars the one car file `car`.
   void results(int car, const std::vector<RaceStanding>& standings);
 

@@ -50,13 +50,67 @@ CameraPose mirror_camera(const Eigen::Vector3f& cg, const Eigen::Quaternionf& q,
   return p;
 }
 
+TracksideCameras::TracksideCameras(const std::vector<Eigen::Vector3f>& line, float spacing, float offset,
+                                   float height) {
+  if (line.size() < 3) return;
+  float along = 0.5f * spacing;  // the first half a spacing in: not on the start line itself
+  for (size_t i = 1; i + 1 < line.size(); ++i) {
+    along -= (line[i] - line[i - 1]).head<2>().norm();
+    if (along > 0.0f) continue;
+    along += spacing;
+    // The bend's side from the turn of the line here: a left-hand bend puts the camera on the right (outside).
+    const Eigen::Vector2f a = (line[i] - line[i - 1]).head<2>(), b = (line[i + 1] - line[i]).head<2>();
+    const float turn = a.x() * b.y() - a.y() * b.x();
+    const Eigen::Vector2f dir = (a + b).normalized();
+    const Eigen::Vector2f left(-dir.y(), dir.x());
+    const float side = turn > 1e-3f * a.norm() * b.norm() ? -1.0f : 1.0f;
+    Eigen::Vector3f p = line[i];
+    p.head<2>() += side * offset * left;
+    p.z() += height;
+    positions_.push_back(p);
+  }
+}
+
+float TracksideCameras::zoom_fov(float distance) {
+  const float fov = 2.0f * std::atan(0.5f * kFramedHeight / std::max(distance, 0.1f)) * 57.29578f;
+  return std::clamp(fov, kMinFov, kMaxFov);
+}
+
+float TracksideCameras::score(int i, const Eigen::Vector3f& car, const Eigen::Vector3f& velocity) const {
+  const Eigen::Vector3f d = positions_[static_cast<size_t>(i)] - car;
+  const bool ahead = d.head<2>().dot(velocity.head<2>()) >= 0.0f;
+  return d.norm() * (ahead ? 1.0f : 1.5f);
+}
+
+CameraPose TracksideCameras::view(const Eigen::Vector3f& car, const Eigen::Vector3f& velocity) {
+  CameraPose p;
+  if (positions_.empty()) return p;
+  int best = 0;
+  for (int i = 1; i < static_cast<int>(positions_.size()); ++i)
+    if (score(i, car, velocity) < score(best, car, velocity)) best = i;
+  if (live_ < 0 || live_ >= static_cast<int>(positions_.size()) ||
+      score(best, car, velocity) < 0.8f * score(live_, car, velocity))
+    live_ = best;
+  p.eye = positions_[static_cast<size_t>(live_)];
+  p.target = car + Eigen::Vector3f(0, 0, 0.3f);
+  p.fov_deg = zoom_fov((p.target - p.eye).norm());
+  return p;
+}
+
 const char* CameraRig::mode_name() const {
   switch (mode_) {
     case Mode::kChase: return "chase";
     case Mode::kBumper: return "bumper";
     case Mode::kOrbit: return "orbit";
+    case Mode::kTrackside: return "trackside";
     default: return "free";
   }
+}
+
+void CameraRig::cycle() {
+  Mode next = static_cast<Mode>((static_cast<int>(mode_) + 1) % static_cast<int>(Mode::kCount));
+  if (next == Mode::kTrackside && (!trackside_ || trackside_->empty())) next = Mode::kChase;
+  set_mode(next);
 }
 
 void CameraRig::set_mode(Mode m) {
@@ -116,6 +170,12 @@ CameraPose CameraRig::update(float dt, const CameraSubject& s, const CameraContr
       p.target = p.eye + fwd;
       p.up = s.orientation * Eigen::Vector3f::UnitZ();
       break;
+    case Mode::kTrackside:
+      if (trackside_ && !trackside_->empty()) {
+        p = trackside_->view(s.position, s.velocity);
+        break;
+      }
+      [[fallthrough]];
     case Mode::kOrbit: {
       orbit_angle_ += 0.25f * dt + c.yaw_delta;
       p.eye = s.position + Eigen::Vector3f(7.5f * std::cos(orbit_angle_), 7.5f * std::sin(orbit_angle_), 2.2f);

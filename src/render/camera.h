@@ -1,8 +1,9 @@
-// Cameras: chase (spring-damped), bumper, orbit and free (WASD + mouse look); C cycles. Plus the matrix helpers
-// (look-at, perspective) the renderer uses for every view.
+// Cameras: chase (spring-damped), bumper, orbit, free (WASD + mouse look) and trackside (TV cameras along the
+// track); C cycles. Plus the matrix helpers (look-at, perspective) the renderer uses for every view.
 #pragma once
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <vector>
 
 namespace apex {
 
@@ -35,14 +36,44 @@ struct CameraControls {
   bool fast = false;                     ///< shift
 };
 
+/// TV-style cameras at fixed points beside the track: one every `spacing` along its line, on the outside of the
+/// bend there (the left on a straight), `offset` beside the line and `height` above it. The live one is the
+/// nearest to the car, a camera ahead of it counting as nearer than one behind, and it stays live until another is
+/// clearly nearer (no flicker between two at the same distance); it looks at the car with a zoom that keeps the car
+/// the same size in the frame at any distance.
+class TracksideCameras {
+ public:
+  static constexpr float kFramedHeight = 12.0f;  ///< [m] the height of the scene the frame shows at the car
+  static constexpr float kMinFov = 3.0f, kMaxFov = 55.0f;  ///< [deg] the zoom's range
+
+  /// `line`: the track's centreline or racing line [m] (world, in driving order; closed or not).
+  explicit TracksideCameras(const std::vector<Eigen::Vector3f>& line, float spacing = 120.0f, float offset = 14.0f,
+                            float height = 5.0f);
+  bool empty() const { return positions_.empty(); }
+  const std::vector<Eigen::Vector3f>& positions() const { return positions_; }
+  int live() const { return live_; }
+  /// The live camera's view of a car at `car` [m] moving at `velocity` [m/s] (picks the live one first).
+  CameraPose view(const Eigen::Vector3f& car, const Eigen::Vector3f& velocity);
+  /// [deg] the vertical field of view that frames kFramedHeight at distance [m].
+  static float zoom_fov(float distance);
+
+ private:
+  float score(int i, const Eigen::Vector3f& car, const Eigen::Vector3f& velocity) const;
+  std::vector<Eigen::Vector3f> positions_;
+  int live_ = -1;
+};
+
 class CameraRig {
  public:
-  enum class Mode { kChase = 0, kBumper, kOrbit, kFree, kCount };
+  enum class Mode { kChase = 0, kBumper, kOrbit, kFree, kTrackside, kCount };
 
   Mode mode() const { return mode_; }
   const char* mode_name() const;
   void set_mode(Mode m);
-  void cycle() { set_mode(static_cast<Mode>((static_cast<int>(mode_) + 1) % static_cast<int>(Mode::kCount))); }
+  /// The next mode; trackside only when cameras have been given (set_trackside).
+  void cycle();
+  /// The trackside cameras (owned by the caller, outliving the rig); null: none.
+  void set_trackside(TracksideCameras* cameras) { trackside_ = cameras; }
   /// Snaps the chase camera behind the subject (after a reset).
   void snap(const CameraSubject& s);
   /// Advances the camera by dt [s] of real time.
@@ -56,6 +87,7 @@ class CameraRig {
   Eigen::Vector3f free_pos_{0, 0, 0};
   float free_yaw_ = 0, free_pitch_ = -0.2f;
   CameraPose last_;
+  TracksideCameras* trackside_ = nullptr;
 };
 
 }  // namespace apex

@@ -257,6 +257,27 @@ void Renderer::draw_scene(const DrawCtx& ctx, bool with_car) {
   }
 }
 
+void Renderer::draw_ghost(const CarPose& ghost, float alpha) {
+  // Over the opaque scene: blended into the colour target, the velocity target and the depth left as the scene
+  // wrote them (no motion blur of it, and it hides nothing behind it); back faces culled so only its outer shell
+  // shows. The mesh shader's lighting, so it is the car seen through.
+  const auto gm = car_matrices(ghost);
+  mesh_.set("u_alpha", alpha);
+  mesh_.set("u_braking", ghost.braking ? 1 : 0);
+  glEnablei(GL_BLEND, 0);
+  glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+  glColorMaski(1, GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
+  glDepthMask(GL_FALSE);
+  glEnable(GL_CULL_FACE);
+  glCullFace(GL_BACK);
+  for (int i = 0; i < 5; ++i) draw_mesh(i == 0 ? *body_ : *wheel_, gm[i], gm[i], true);
+  glDisable(GL_CULL_FACE);
+  glDepthMask(GL_TRUE);
+  glColorMaski(1, GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+  glDisablei(GL_BLEND, 0);
+  mesh_.set("u_alpha", 1.0f);
+}
+
 void Renderer::draw_environment(const FrameView& v) {
   // Six 90-degree views from just above the car's roof (GL cube-map face orientation), without the car.
   static const Eigen::Vector3f dirs[6] = {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};
@@ -368,6 +389,7 @@ void Renderer::render(const FrameView& v, int w, int h) {
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
   draw_sky(ctx);
   draw_scene(ctx, true);
+  if (v.ghost) draw_ghost(*v.ghost, v.ghost_alpha);
   mark("scene");
   post(w, h);
   mark("post");

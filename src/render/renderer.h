@@ -7,6 +7,7 @@
 #include <Eigen/Geometry>
 #include <array>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -47,6 +48,10 @@ struct FrameView {
   /// The other cars (opponents), drawn and shadowed like the car and seen in the mirror; left out of the
   /// reflection cube map (it is drawn from the car's roof, among them, and refreshed only every few frames).
   std::vector<CarPose> others;
+  /// The ghost car (the best lap driving again): drawn translucent (ghost_alpha) after the opaque scene, with no
+  /// shadow, not in the reflections or the mirror, and behind nothing it is behind (depth tested, not written).
+  std::optional<CarPose> ghost;
+  float ghost_alpha = 0.35f;  ///< [-] its opacity
   float time_of_day = 14.0f;  ///< [h]
   bool mirror = false;        ///< also draw the rear-view mirror (mirror_camera of the car) into mirror_texture()
 };
@@ -93,6 +98,8 @@ class Renderer {
   void draw_environment(const FrameView& v);
   void draw_scene(const DrawCtx& ctx, bool with_car);
   void draw_sky(const DrawCtx& ctx);
+  /// The ghost over the scene drawn in `ctx` (its uniforms still set): alpha-blended into the colour only.
+  void draw_ghost(const CarPose& ghost, float alpha);
   /// `cull`: the pass's view-projection, to skip the mesh's chunks out of view (world-frame meshes: the track).
   void draw_mesh(const GpuMesh& mesh, const Eigen::Matrix4f& model, const Eigen::Matrix4f& prev_model, bool car,
                  const Eigen::Matrix4f* cull = nullptr);

@@ -39,4 +39,17 @@ CarPose interpolate_pose(const SimSnapshot& prev, const SimSnapshot& cur, float 
   return p;
 }
 
+CarPose ghost_pose(const GhostSample& g) {
+  CarPose p;
+  p.position = g.position;
+  p.orientation = g.orientation.normalized();
+  for (int i = 0; i < 4; ++i) {
+    p.wheels[i].center = g.wheels[i].center;
+    p.wheels[i].steer = g.wheels[i].steer;
+    p.wheels[i].spin_angle = g.wheels[i].spin_angle;
+    p.wheels[i].left = is_left(i);
+  }
+  return p;
+}
+
 }  // namespace apex

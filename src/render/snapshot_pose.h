@@ -5,6 +5,7 @@
 #include <array>
 
 #include "render/renderer.h"
+#include "sim/ghost.h"
 #include "sim/simulation.h"
 
 namespace apex {
@@ -20,5 +21,8 @@ void advance_spin(std::array<float, 4>& angles, const SimSnapshot& prev, const S
 /// The pose at alpha in [0, 1] between prev (0) and cur (1).
 CarPose interpolate_pose(const SimSnapshot& prev, const SimSnapshot& cur, float alpha,
                          const std::array<float, 4>& spin_angles);
+
+/// The ghost's sample as the renderer draws a car (FrameView::ghost); its brake lamps dark.
+CarPose ghost_pose(const GhostSample& g);
 
 }  // namespace apex

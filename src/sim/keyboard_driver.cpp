@@ -8,7 +8,11 @@ namespace apex {
 const char* const kKeyActionNames[kNumKeyActions] = {
     "throttle", "brake", "steer_left", "steer_right", "shift_up", "shift_down", "horn", "handbrake", "clutch",
     "reset", "camera_cycle", "toggle_gearbox", "pause", "mouse_look", "camera_forward", "camera_back",
-    "camera_left", "camera_right"};
+    "camera_left", "camera_right", "replay_pause", "replay_slower", "replay_faster", "replay_back",
+    "replay_forward", "replay_back_long", "replay_forward_long", "replay_previous_lap", "replay_next_lap",
+    "replay_previous_car", "replay_next_car"};
+const char* const kDefaultReplayKeys[kNumKeyActions - kFirstOptionalKeyAction] = {
+    "Space", "-", "=", "Left", "Right", "Down", "Up", "PageDown", "PageUp", ",", "."};
 
 namespace {
 

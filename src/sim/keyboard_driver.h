@@ -14,9 +14,17 @@ namespace apex {
 enum KeyAction : int {
   kActThrottle, kActBrake, kActSteerLeft, kActSteerRight, kActShiftUp, kActShiftDown, kActHorn, kActHandbrake,
   kActClutch, kActReset, kActCameraCycle, kActToggleGearbox, kActPause, kActMouseLook, kActCameraForward,
-  kActCameraBack, kActCameraLeft, kActCameraRight, kNumKeyActions
+  kActCameraBack, kActCameraLeft, kActCameraRight,
+  // Replay playback (apex drive --replay), where the driving keys do nothing: optional in keyboard.toml.
+  kActReplayPause, kActReplaySlower, kActReplayFaster, kActReplayBack, kActReplayForward, kActReplayBackLong,
+  kActReplayForwardLong, kActReplayPreviousLap, kActReplayNextLap, kActReplayPreviousCar, kActReplayNextCar,
+  kNumKeyActions
 };
 extern const char* const kKeyActionNames[kNumKeyActions];  ///< "throttle", "brake", ... (keyboard.toml keys)
+/// The first action a keyboard.toml may leave out (the replay keys): those take kDefaultReplayKeys.
+inline constexpr int kFirstOptionalKeyAction = kActReplayPause;
+/// The replay keys' default SDL key names, from kActReplayPause on.
+extern const char* const kDefaultReplayKeys[kNumKeyActions - kFirstOptionalKeyAction];
 
 struct KeyboardSteering {
   double rate_standstill = 540.0 * 3.14159265358979323846 / 180.0;  ///< [rad/s] rim rate at rest

@@ -130,6 +130,14 @@ ReplayPlayback::ReplayPlayback(World& world, const ReplayData& data, size_t from
   in_.resize(static_cast<size_t>(world.car_count()));
 }
 
+void ReplayPlayback::seek(double t) {
+  world_.restore_state(data_.keyframes[keyframe_at(data_, t)]);
+  chunk_ = 0;
+  const double dt = world_.dt();
+  while (world_.time() + dt <= t + 1e-3 * dt && step()) {
+  }
+}
+
 bool ReplayPlayback::step() {
   const uint64_t now = world_.steps();
   while (chunk_ < data_.inputs.size() && data_.inputs[chunk_].first_step + data_.inputs[chunk_].steps <= now) ++chunk_;

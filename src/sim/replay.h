@@ -111,6 +111,10 @@ class ReplayPlayback {
   ReplayPlayback(World& world, const ReplayData& data, size_t from);
   /// One step; false (and no step) once the recorded inputs are used up.
   bool step();
+  /// Goes to time t [s]: restores the keyframe at or before it (keyframe_at) and steps with the recorded inputs
+  /// while the next step ends at or before t (within a thousandth of a step), so the world is in the state a
+  /// playback from the start reaches at that step, bit for bit. A time past the recording stops at its end.
+  void seek(double t);
   World& world() { return world_; }
 
  private:

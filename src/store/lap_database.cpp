@@ -78,6 +78,18 @@ CREATE INDEX laps_by_session ON laps(session_id);
 CREATE INDEX laps_by_car ON laps(car_id);
 CREATE INDEX sessions_by_track ON sessions(track_id);
 )sql"},
+    // Version 3: the ghost of each car on each track, the sampled trajectory of its fastest valid lap that has one
+    // (apex drive samples the laps it times; sim/ghost.h holds the samples' layout).
+    {3, R"sql(
+CREATE TABLE ghosts (
+  car_id INTEGER NOT NULL REFERENCES cars(id),
+  track_id INTEGER NOT NULL REFERENCES tracks(id),
+  lap_id INTEGER NOT NULL UNIQUE REFERENCES laps(id),
+  sample_hz REAL NOT NULL CHECK (sample_hz > 0),
+  samples BLOB NOT NULL,
+  PRIMARY KEY (car_id, track_id)
+);
+)sql"},
 };
 static_assert(sizeof kMigrations / sizeof kMigrations[0] == LapDatabase::kSchemaVersion,
               "one migration step per schema version");
@@ -191,7 +203,7 @@ int64_t LapDatabase::begin_session(const SessionRecord& r, int64_t track_id) {
   return db_->last_insert_id();
 }
 
-void LapDatabase::add_lap(int64_t session, int64_t car_id, const LapRecord& lap) {
+int64_t LapDatabase::add_lap(int64_t session, int64_t car_id, const LapRecord& lap) {
   sqlite::Transaction tx(*db_);
   sqlite::Statement s = db_->prepare(
       "INSERT INTO laps (session_id, car_id, driver, number, time_s, valid, recorded_at) "
@@ -207,6 +219,40 @@ void LapDatabase::add_lap(int64_t session, int64_t car_id, const LapRecord& lap)
     sec.run();
   }
   tx.commit();
+  return lap_id;
+}
+
+bool LapDatabase::save_ghost(int64_t lap_id, double sample_hz, const std::string& samples) {
+  // Inserted for a valid lap; over the pair's ghost only when the lap is faster (the WHERE of the upsert).
+  sqlite::Transaction tx(*db_);
+  sqlite::Statement s = db_->prepare(R"sql(
+INSERT INTO ghosts (car_id, track_id, lap_id, sample_hz, samples)
+SELECT laps.car_id, sessions.track_id, laps.id, ?2, ?3
+FROM laps JOIN sessions ON sessions.id = laps.session_id WHERE laps.id = ?1 AND laps.valid
+ON CONFLICT (car_id, track_id) DO UPDATE SET lap_id = excluded.lap_id, sample_hz = excluded.sample_hz,
+                                             samples = excluded.samples
+WHERE (SELECT time_s FROM laps WHERE id = excluded.lap_id) < (SELECT time_s FROM laps WHERE id = ghosts.lap_id))sql");
+  s.bind(1, lap_id).bind(2, sample_hz).bind_blob(3, samples);
+  s.run();
+  const bool saved = db_->changes() > 0;
+  tx.commit();
+  return saved;
+}
+
+std::optional<GhostRecord> LapDatabase::ghost(const std::string& car_hash, const std::string& track_hash) const {
+  sqlite::Statement s = db_->prepare(R"sql(
+SELECT ghosts.lap_id, laps.time_s, ghosts.sample_hz, ghosts.samples
+FROM ghosts JOIN laps ON laps.id = ghosts.lap_id JOIN cars ON cars.id = ghosts.car_id
+     JOIN tracks ON tracks.id = ghosts.track_id
+WHERE cars.hash = ?1 AND tracks.hash = ?2 AND laps.valid)sql");
+  s.bind(1, car_hash).bind(2, track_hash);
+  if (!s.step()) return std::nullopt;
+  GhostRecord g;
+  g.lap_id = s.integer(0);
+  g.lap_time_s = s.real(1);
+  g.sample_hz = s.real(2);
+  g.samples = s.blob(3);
+  return g;
 }
 
 void LapDatabase::add_results(int64_t session, int64_t car_id, const std::vector<ResultRecord>& results) {

@@ -58,6 +58,14 @@ struct ResultRecord {
   int resets = 0;
 };
 
+/// A ghost: the trajectory of a valid lap, kept for its car and track (one per pair: the fastest stored).
+struct GhostRecord {
+  int64_t lap_id = 0;
+  double lap_time_s = 0.0;  ///< [s] the lap's time (its laps row)
+  double sample_hz = 0.0;   ///< [Hz] the samples' rate
+  std::string samples;      ///< the poses, as sim/ghost.h encodes them (the store does not read them)
+};
+
 /// Which laps a query covers: "" matches every car (track).
 struct LapFilter {
   std::string car_hash, track_hash;
@@ -94,7 +102,7 @@ struct LapRow {
 class LapDatabase {
  public:
   /// The version this apex writes; user_version of a file it has opened for writing.
-  static constexpr int kSchemaVersion = 2;
+  static constexpr int kSchemaVersion = 3;
   /// PRAGMA application_id of an apex lap database ("apxl"): another program's SQLite file is refused.
   static constexpr int kApplicationId = 0x6170786c;
   /// Opens (creating when absent) and migrates to kSchemaVersion. `read_only`: never writes; the file must exist
@@ -115,8 +123,13 @@ class LapDatabase {
   int64_t track(const TrackRecord& t);
   /// A new session on a track, started now (UTC); its id.
   int64_t begin_session(const SessionRecord& s, int64_t track_id);
-  /// One lap and its sectors, committed before it returns.
-  void add_lap(int64_t session, int64_t car_id, const LapRecord& lap);
+  /// One lap and its sectors, committed before it returns; the lap's id.
+  int64_t add_lap(int64_t session, int64_t car_id, const LapRecord& lap);
+  /// Keeps `samples` (at sample_hz [Hz]) as the ghost of lap `lap_id`'s car and track when the lap is valid and
+  /// faster than the ghost kept for them, which it replaces; true when it did. Committed before it returns.
+  bool save_ghost(int64_t lap_id, double sample_hz, const std::string& samples);
+  /// The ghost of the car with hash `car_hash` on the track with hash `track_hash`, if one is kept.
+  std::optional<GhostRecord> ghost(const std::string& car_hash, const std::string& track_hash) const;
   /// A race's classification, committed as one.
   void add_results(int64_t session, int64_t car_id, const std::vector<ResultRecord>& results);
 

@@ -48,6 +48,7 @@ Statement Connection::prepare(const std::string& sql) {
 }
 
 int64_t Connection::last_insert_id() const { return sqlite3_last_insert_rowid(db_); }
+int Connection::changes() const { return sqlite3_changes(db_); }
 bool Connection::read_only() const { return sqlite3_db_readonly(db_, "main") == 1; }
 
 Statement::~Statement() { sqlite3_finalize(s_); }
@@ -68,6 +69,12 @@ Statement& Statement::bind(int i, const std::string& v) {
 Statement& Statement::bind(int i, std::optional<double> v) {
   if (v) return bind(i, *v);
   if (const int rc = sqlite3_bind_null(s_, i); rc != SQLITE_OK) c_->fail(rc);
+  return *this;
+}
+
+Statement& Statement::bind_blob(int i, const std::string& v) {
+  if (const int rc = sqlite3_bind_blob(s_, i, v.data(), static_cast<int>(v.size()), SQLITE_TRANSIENT); rc != SQLITE_OK)
+    c_->fail(rc);
   return *this;
 }
 
@@ -93,6 +100,11 @@ std::optional<double> Statement::maybe_real(int col) const {
 std::string Statement::text(int col) const {
   const unsigned char* t = sqlite3_column_text(s_, col);
   return t ? std::string(reinterpret_cast<const char*>(t), static_cast<size_t>(sqlite3_column_bytes(s_, col))) : "";
+}
+
+std::string Statement::blob(int col) const {
+  const void* b = sqlite3_column_blob(s_, col);
+  return b ? std::string(static_cast<const char*>(b), static_cast<size_t>(sqlite3_column_bytes(s_, col))) : "";
 }
 
 Transaction::Transaction(Connection& c) : c_(c) { c_.exec("BEGIN IMMEDIATE"); }

@@ -27,6 +27,7 @@ class Connection {
   void exec(const std::string& sql);  ///< one or more statements without results
   Statement prepare(const std::string& sql);
   int64_t last_insert_id() const;
+  int changes() const;  ///< rows the last INSERT, UPDATE or DELETE changed
   bool read_only() const;              ///< opened, or fell back to, read-only (a file the process cannot write)
   const std::string& path() const { return path_; }
   /// Throws DatabaseError{path, SQLite's message for rc (and the system error, when there is one): what}.
@@ -51,6 +52,7 @@ class Statement {
   Statement& bind(int i, double v);
   Statement& bind(int i, const std::string& v);
   Statement& bind(int i, std::optional<double> v);
+  Statement& bind_blob(int i, const std::string& bytes);
   /// Runs to the next row: true with a row to read, false when done.
   bool step();
   /// Runs a statement that returns no rows.
@@ -65,6 +67,7 @@ class Statement {
   double real(int col) const;
   std::optional<double> maybe_real(int col) const;  ///< nullopt for NULL
   std::string text(int col) const;                  ///< "" for NULL
+  std::string blob(int col) const;                  ///< the bytes; "" for NULL
 
  private:
   Connection* c_;

@@ -1,0 +1,46 @@
+#include "ui/replay_bar.h"
+
+#include <imgui.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+namespace apex {
+
+std::string format_replay_time(double t) {
+  char b[32];
+  const double s = std::max(t, 0.0);
+  std::snprintf(b, sizeof b, "%d:%04.1f", static_cast<int>(s / 60.0), std::fmod(s, 60.0));
+  return b;
+}
+
+std::string format_replay_speed(double speed) {
+  char b[16];
+  if (speed < 1.0) std::snprintf(b, sizeof b, "1/%dx", static_cast<int>(std::lround(1.0 / speed)));
+  else std::snprintf(b, sizeof b, "%dx", static_cast<int>(std::lround(speed)));
+  return b;
+}
+
+void draw_replay_bar(const ReplayBarInfo& info, float w, float h) {
+  const float bw = std::min(w - 16.0f, 720.0f);
+  ImGui::SetNextWindowPos(ImVec2(0.5f * w, h - 8.0f), ImGuiCond_Always, ImVec2(0.5f, 1.0f));
+  ImGui::SetNextWindowSize(ImVec2(bw, 0.0f));
+  ImGui::SetNextWindowBgAlpha(0.55f);
+  ImGui::Begin("replay", nullptr, ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoInputs |
+                                      ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoFocusOnAppearing);
+  const double span = info.end - info.start;
+  const float frac = span > 0.0 ? static_cast<float>((info.time - info.start) / span) : 1.0f;
+  ImGui::PushStyleColor(ImGuiCol_PlotHistogram, ImVec4(0.95f, 0.25f, 0.2f, 1.0f));
+  ImGui::ProgressBar(std::min(std::max(frac, 0.0f), 1.0f), ImVec2(-1.0f, 6.0f), "");
+  ImGui::PopStyleColor();
+  const std::string state = info.at_end ? "END" : info.paused ? "PAUSED" : format_replay_speed(info.speed);
+  const std::string lap = info.lap > 0 ? "lap " + std::to_string(info.lap) + "/" + std::to_string(info.laps)
+                                       : "out-lap";
+  ImGui::Text("REPLAY  %s / %s  %-6s  %s  car %d/%d %s  | %s camera", format_replay_time(info.time).c_str(),
+              format_replay_time(info.end).c_str(), state.c_str(), lap.c_str(), info.car_index + 1, info.cars,
+              info.car.c_str(), info.camera.c_str());
+  ImGui::End();
+}
+
+}  // namespace apex
