@@ -153,6 +153,10 @@ apex_test(test_lap_database unit test_lap_database.cpp ${PROJECT_SOURCE_DIR}/src
 target_link_libraries(test_lap_database PRIVATE apex_store SQLite::SQLite3 CLI11::CLI11)
 target_compile_definitions(test_lap_database PRIVATE APEX_BINARY="$<TARGET_FILE:apex>")
 add_dependencies(test_lap_database apex)
+# The ghost: sampled laps, their interpolation, and their keeping in the lap database (app/drive_ghost).
+apex_test(test_ghost unit test_ghost.cpp ${PROJECT_SOURCE_DIR}/src/app/lap_recorder.cpp
+          ${PROJECT_SOURCE_DIR}/src/app/drive_ghost.cpp)
+target_link_libraries(test_ghost PRIVATE apex_store CLI11::CLI11)
 # The same from the command line: two runs, the better lap listed; a changed copy of the car a second row.
 add_test(NAME LapDatabase.CliBestLapAcrossRunsAndChangedCar
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/lap_database_test.sh $<TARGET_FILE:apex> ${PROJECT_SOURCE_DIR})

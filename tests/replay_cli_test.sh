@@ -51,6 +51,22 @@ if "$apex" drive --help >/dev/null 2>&1; then
   grep -q "^apex drive: playing back" "$dir/out.txt" || fail "drive --replay did not play back"
   grep -q "^apex drive: the replay ends at" "$dir/out.txt" || fail "drive --replay did not reach the replay's end"
   [ ! -e "$dir/xdg" ] || fail "drive --replay recorded a replay of the replay"
+  # --lap and --from: playback starts there; a lap the car does not have, or a time past the end, exits 2 with a
+  # message before any window opens.
+  SDL_VIDEODRIVER=offscreen XDG_DATA_HOME="$dir/xdg" timeout 120 "$apex" drive --offscreen --frames 2 --slow \
+    --width 160 --height 90 --replay "$dir/r.apexreplay" --lap 2 --camera trackside >"$dir/out.txt" 2>&1 ||
+    fail "apex drive --replay --lap 2 exited $?"
+  grep -q "^apex drive: playing back .* from [1-9][0-9.]* s" "$dir/out.txt" || fail "--lap 2 did not start later"
+  SDL_VIDEODRIVER=offscreen timeout 60 "$apex" drive --offscreen --frames 1 --replay "$dir/r.apexreplay" \
+    --from 99999 >"$dir/out.txt" 2>&1
+  rc=$?
+  [ "$rc" -eq 2 ] || fail "--from past the end exited $rc, expected 2"
+  grep -q "is past the recording's end" "$dir/out.txt" || fail "no message for --from past the end"
+  SDL_VIDEODRIVER=offscreen timeout 60 "$apex" drive --offscreen --frames 1 --replay "$dir/r.apexreplay" \
+    --lap 40 >"$dir/out.txt" 2>&1
+  rc=$?
+  [ "$rc" -eq 2 ] || fail "--lap 40 exited $rc, expected 2"
+  grep -q "starts [0-9]* laps in the recording, not 40" "$dir/out.txt" || fail "no message for a lap it does not have"
 fi
 
 echo "not a replay" >"$dir/bad.apexreplay"

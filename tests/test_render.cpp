@@ -2,6 +2,7 @@
 // small size, plus the sky model and settings loader without GL. Every threshold says what it guards.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -494,6 +495,104 @@ TEST_F(Render, BigTrackIsDrawnInChunksCulledToTheView) {
   window_->swap();
   std::printf("corner: %d draws, %zu triangles\n", r.stats().track_draws, r.stats().track_triangles);
   EXPECT_LT(r.stats().track_triangles, total / 10);
+}
+
+// Contract: the ghost is drawn translucent over the scene: where it covers it, the HDR colour is the background and
+// the same car drawn opaque mixed by its opacity ((G - B) / (O - B) = alpha, the median over the car's pixels, within
+// 0.05); and it casts no shadow: off the car, its frame is the background's, while the opaque car's shadow darkens
+// the road beside it.
+TEST_F(Render, GhostIsDrawnTranslucentAndCastsNoShadow) {
+  FrameView base = chase_view(15.0f);  // the camera on the car at the spawn
+  const CarPose at_spawn = base.car;
+  base.car = car_pose({0, 0, -40});    // the driver's car out of sight, under the ground, in every frame
+  FrameView opaque = base, ghost = base;
+  opaque.others = {at_spawn};
+  ghost.ghost = at_spawn;
+  ghost.ghost_alpha = 0.35f;
+  const auto lum_of = [](const std::vector<float>& hdr) {
+    std::vector<float> l(hdr.size() / 4);
+    for (size_t i = 0; i < l.size(); ++i) l[i] = 0.2126f * hdr[4 * i] + 0.7152f * hdr[4 * i + 1] + 0.0722f * hdr[4 * i + 2];
+    return l;
+  };
+  const auto hdr_of = [&](const FrameView& v) {
+    frame(v);
+    return lum_of(renderer_->read_hdr());
+  };
+  settings().shadows = false;  // first the blend, with no shadow of the opaque car on itself
+  const std::vector<float> b = hdr_of(base), o = hdr_of(opaque), g = hdr_of(ghost);
+  std::vector<bool> car(b.size(), false);  // every pixel the opaque car touches at all
+  std::vector<float> ratio;
+  for (size_t i = 0; i < b.size(); ++i) {
+    car[i] = std::abs(o[i] - b[i]) > 0.005f * b[i] + 1e-5f;
+    if (std::abs(o[i] - b[i]) > 0.25f * b[i] + 1e-3f) ratio.push_back((g[i] - b[i]) / (o[i] - b[i]));
+  }
+  ASSERT_GT(ratio.size(), b.size() / 100) << "the car covers over 1 % of the frame";
+  std::nth_element(ratio.begin(), ratio.begin() + ratio.size() / 2, ratio.end());
+  EXPECT_NEAR(ratio[ratio.size() / 2], 0.35f, 0.05f) << "the ghost is the car at 35 % over the background";
+
+  settings().shadows = true;
+  const std::vector<float> bs = hdr_of(base), os = hdr_of(opaque), gs = hdr_of(ghost);
+  int shadowed_by_car = 0, changed_by_ghost = 0;
+  for (size_t i = 0; i < bs.size(); ++i) {
+    if (car[i]) continue;
+    shadowed_by_car += os[i] < 0.8f * bs[i];
+    changed_by_ghost += std::abs(gs[i] - bs[i]) > 0.02f * bs[i] + 1e-4f;
+  }
+  EXPECT_GT(shadowed_by_car, static_cast<int>(bs.size() / 500)) << "the opaque car's shadow shows beside it";
+  EXPECT_LT(changed_by_ghost, static_cast<int>(bs.size() / 2000)) << "the ghost leaves the scene off it as it was";
+}
+
+// Contract: the live trackside camera is one near the car (within the cameras' spacing), stands outside the bend,
+// keeps the car in the middle of the frame (its CG within 2 deg of the view axis), and zooms so the car keeps its
+// size: the height framed at the car is TracksideCameras::kFramedHeight within 1 % wherever the zoom is not at a
+// limit. Going round, the live camera moves on one camera at a time, forward only (no flicker between two).
+TEST(Camera, TracksideCameraNearTheCarLooksAtItAtASteadySize) {
+  constexpr float kRadius = 150.0f, kSpacing = 120.0f;
+  std::vector<Eigen::Vector3f> line;
+  for (int i = 0; i <= 472; ++i) {  // anticlockwise, 2 m apart, closed
+    const float a = 2.0f * 3.14159265f * static_cast<float>(i) / 472.0f;
+    line.emplace_back(kRadius * std::cos(a), kRadius * std::sin(a), 1.0f);
+  }
+  TracksideCameras cams(line, kSpacing, 14.0f, 5.0f);
+  ASSERT_EQ(cams.positions().size(), 8u) << "942 m of line at 120 m, the first 60 m in";
+  for (const Eigen::Vector3f& c : cams.positions()) {
+    EXPECT_NEAR(c.head<2>().norm(), kRadius + 14.0f, 0.5f) << "outside the (left-hand) bend";
+    EXPECT_NEAR(c.z(), 6.0f, 1e-4f);
+  }
+  CameraRig rig;
+  rig.set_trackside(&cams);
+  rig.set_mode(CameraRig::Mode::kTrackside);
+  EXPECT_STREQ(rig.mode_name(), "trackside");
+  const float v = 40.0f, dt = 1.0f / 60.0f;
+  int switches = 0, last = -1, zoomed = 0;
+  for (int f = 0; f * v * dt < 2.0f * 3.14159265f * kRadius; ++f) {
+    const float a = f * v * dt / kRadius;
+    CameraSubject s;
+    s.position = Eigen::Vector3f(kRadius * std::cos(a), kRadius * std::sin(a), 1.5f);
+    s.velocity = v * Eigen::Vector3f(-std::sin(a), std::cos(a), 0.0f);
+    s.orientation = Eigen::Quaternionf(Eigen::AngleAxisf(a + 1.5707963f, Eigen::Vector3f::UnitZ()));
+    const CameraPose p = rig.update(dt, s, {});
+    const Eigen::Vector3f to_car = s.position - p.eye;
+    const float d = to_car.norm();
+    ASSERT_LT(d, kSpacing) << "frame " << f << ": the live camera is near the car";
+    const float off = std::acos(std::clamp(to_car.normalized().dot((p.target - p.eye).normalized()), -1.0f, 1.0f));
+    EXPECT_LT(off * 57.29578f, 2.0f) << "frame " << f << ": looking at the car";
+    if (p.fov_deg > TracksideCameras::kMinFov + 1e-3f && p.fov_deg < TracksideCameras::kMaxFov - 1e-3f) {
+      const float framed = 2.0f * (p.target - p.eye).norm() * std::tan(0.5f * p.fov_deg / 57.29578f);
+      EXPECT_NEAR(framed, TracksideCameras::kFramedHeight, 0.01f * TracksideCameras::kFramedHeight) << "frame " << f;
+      ++zoomed;
+    }
+    if (cams.live() != last) {
+      if (last >= 0) {
+        EXPECT_EQ(cams.live(), (last + 1) % 8) << "frame " << f << ": on to the next camera";
+        ++switches;
+      }
+      last = cams.live();
+    }
+  }
+  EXPECT_GE(switches, 7) << "every camera in turn over a lap";
+  EXPECT_LE(switches, 8);
+  EXPECT_GT(zoomed, 100) << "the zoom held the size over most of the lap";
 }
 
 TEST(Camera, ChaseFollowsAtItsDistanceAndKeepsClearOfASpinningCar) {

@@ -13,6 +13,7 @@
 #include "io/replay_codec.h"
 #include "io/replay_recorder.h"
 #include "sim/race.h"
+#include "sim/replay_player.h"
 #include "support.h"
 
 namespace apex {
@@ -358,6 +359,85 @@ TEST(Replay, KeyframeEncodingIsExactAndDifferencesAreNamed) {
   moved.drive.gearbox.gear += 1;
   EXPECT_EQ(first_difference(k.cars[2], moved).field, "gearbox.gear");
   EXPECT_THROW(decode_keyframe(encode_keyframe(k).substr(0, 100)), ReplayFormatError);
+}
+
+
+// Contract: a seek lands on the very state a playback from the start reaches at that time (the keyframe at or
+// before it, then the recorded inputs): the state hash equals the one of playing straight through to the same step,
+// forward, backward, between keyframes, at the start and past the end (clamped to the last recorded step).
+TEST(ReplayPlayer, SeekLandsBitIdenticallyOnTheStateOfPlayingStraightThrough) {
+  const ReplayRead r = read(opening().bytes);
+  auto straight = world_for(r.data.header);
+  ReplayPlayback through(*straight, r.data, 0);
+  std::vector<uint64_t> hash{straight->state_hash()};  // hash[n]: after n steps from the first keyframe
+  while (through.step()) hash.push_back(straight->state_hash());
+  ASSERT_GT(hash.size(), 1000u) << "25 s at 60 Hz";
+  auto w = world_for(r.data.header);
+  ReplayPlayer player(*w, r.data);
+  const double t0 = r.data.keyframes.front().time, dt = w->dt();
+  const uint64_t s0 = r.data.keyframes.front().steps;
+  for (double t : {20.0, 12.37, 3.0, 12.37, 0.5 * dt, 1e6}) {
+    player.seek(t);
+    // The steps of a playback from the start whose end time is at or before t (the last one for a time past it).
+    const size_t n = std::min<size_t>(hash.size() - 1, static_cast<size_t>(std::floor((t - t0) / dt + 1e-3)));
+    EXPECT_EQ(w->steps(), s0 + n) << "seek to " << t << " s";
+    EXPECT_EQ(w->state_hash(), hash[n]) << "seek to " << t << " s: not the state of playing straight through";
+    EXPECT_LE(w->time(), t + 1e-3 * dt) << "never past the time asked for";
+  }
+  EXPECT_NEAR(player.end_time(), t0 + (hash.size() - 1) * dt, 1e-6) << "the end is the last recorded step";
+}
+
+// Contract: slow motion steps the recorded world at its speed times real time: frames of 1/60 s at 1/8, 1/4, 1/2, 1
+// and 2x advance a 60 Hz recording by 1/8 .. 2 steps a frame (within one step over 240 frames), never more than
+// ceil(speed) steps in one frame; paused, not at all.
+TEST(ReplayPlayer, SlowMotionStepsTheRecordedWorldAtItsSpeedPerFrame) {
+  const ReplayRead r = read(opening().bytes);
+  auto w = world_for(r.data.header);
+  ReplayPlayer player(*w, r.data);
+  const double frame = 1.0 / 60.0;
+  for (int i = 0; i < kReplaySpeedCount; ++i) {
+    player.seek(1.0);
+    player.set_speed_index(i);
+    const double speed = kReplaySpeeds[i];
+    const uint64_t before = w->steps();
+    int most = 0, counted = 0;
+    for (int f = 0; f < 240; ++f) {
+      const int n = player.advance(frame, [&] { ++counted; });
+      most = std::max(most, n);
+    }
+    const double expected = 240 * frame * speed / w->dt();
+    EXPECT_NEAR(static_cast<double>(w->steps() - before), expected, 1.0) << "speed " << speed;
+    EXPECT_EQ(static_cast<uint64_t>(counted), w->steps() - before) << "after_step once a step";
+    EXPECT_LE(most, static_cast<int>(std::ceil(speed)) + 1) << "speed " << speed << ": steps spread over the frames";
+  }
+  player.toggle_pause();
+  const uint64_t before = w->steps();
+  for (int f = 0; f < 60; ++f) player.advance(frame);
+  EXPECT_EQ(w->steps(), before) << "paused: the world stands";
+}
+
+// Contract: the lap starts found on the keyframes are the race's own lap times: the leader's second lap starts
+// where its first lap ended, within a twentieth of a second (the crossing interpolated between keyframes 1 s apart
+// on the straight), and the lap under way at a time is counted from them.
+TEST(ReplayPlayer, LapStartsOfACarAreItsCrossingsOfTheLine) {
+  const Recorded& rec = full_race();
+  const ReplayRead r = read(rec.bytes);
+  const Track& t = park().track;
+  const Gate gate = start_finish_gate(t, t.ground);
+  // The same race's own timing of car 0 (the race's sessions), by re-simulating it.
+  auto w = world_for(r.data.header);
+  ReplayPlayback play(*w, r.data, 0);
+  LapTimer timer(gate);
+  timer.start(w->time(), w->car(0).snapshot().chassis.position);
+  while (play.step()) timer.update(w->time(), w->car(0).snapshot().chassis.position);
+  ASSERT_GE(timer.laps().size(), 2u);
+  const std::vector<double> starts = replay_lap_starts(r.data, 0, gate);
+  ASSERT_GE(starts.size(), 3u) << "lap 1 from the grid, lap 2, and the lap after the flag";
+  EXPECT_NEAR(starts[0], r.data.keyframes.front().time, 1e-9) << "a standing start times lap 1 from the start";
+  for (size_t i = 0; i < 2; ++i)
+    EXPECT_NEAR(starts[i + 1], timer.laps()[i].end, 0.05) << "lap " << i + 2 << " starts where lap " << i + 1 << " ends";
+  EXPECT_EQ(replay_lap_at(starts, starts[1] - 0.01), 1);
+  EXPECT_EQ(replay_lap_at(starts, starts[1] + 0.01), 2);
 }
 
 }  // namespace
