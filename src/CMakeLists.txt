@@ -154,6 +154,7 @@ add_executable(apex
   app/cmd_plot.cpp
   app/live_options.cpp
   app/lap_recorder.cpp
+  app/drive_ghost.cpp
   app/cmd_laps.cpp
   app/replay_setup.cpp
   app/cmd_replay.cpp
@@ -215,7 +216,7 @@ if(APEX_BUILD_APP)
   target_include_directories(apex_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
   target_link_libraries(apex_ui PUBLIC apex_platform apex_input apex_sim imgui_backends)
 
-  target_sources(apex PRIVATE app/cmd_drive.cpp app/drive_support.cpp app/drive_playback.cpp app/drive_ghost.cpp app/cmd_calibrate.cpp app/cmd_sound.cpp)
+  target_sources(apex PRIVATE app/cmd_drive.cpp app/drive_support.cpp app/drive_playback.cpp app/cmd_calibrate.cpp app/cmd_sound.cpp)
   target_link_libraries(apex PRIVATE apex_ui apex_render apex_platform apex_input apex_audio SDL2::SDL2)
   target_compile_definitions(apex PRIVATE APEX_HAVE_DRIVE=1)
 endif()

@@ -46,13 +46,14 @@ SimSnapshot on_circle(double theta, double t, double v) {
   return s;
 }
 
-// Drives the circle at 250 Hz from angle -2 rad (an out-lap to the gate), lap k (1, 2, ...) at speeds[k - 1], until
+// Drives the circle at 250 Hz from angle `from` [rad] (-2: an out-lap to the gate; -0.2: 10 m behind the line, a
+// standing start that times lap 1 from the grid), lap k (1, 2, ...) at speeds[k - 1], until
 // every lap in `speeds` is done; `each(prev, cur, timer, completed lap)` after every step, `invalid[k - 1]` set:
 // lap k is invalidated half way round.
 template <class F>
-void drive_laps(const std::vector<double>& speeds, const std::vector<bool>& invalid, F&& each) {
+void drive_laps(const std::vector<double>& speeds, const std::vector<bool>& invalid, F&& each, double from = -2.0) {
   LapTimer timer(gate());
-  double theta = -2.0, t = 0.0;
+  double theta = from, t = 0.0;
   SimSnapshot cur = on_circle(theta, t, speeds[0]);
   timer.start(t, cur.chassis.position);
   while (timer.laps().size() < speeds.size()) {
@@ -158,7 +159,7 @@ struct Session {
   double shown_at = 0.0;             // [s] the driver's time into that lap then
 };
 Session run_session(const std::string& db, const CarParams& car, const std::vector<double>& speeds,
-                    const std::vector<bool>& invalid = {}) {
+                    const std::vector<bool>& invalid = {}, double from = -2.0) {
   DatabaseOptions o;
   o.file = db;
   LapRecorder rec(o, practice(), TrackSource{"", "skidpad"});
@@ -172,8 +173,8 @@ Session run_session(const std::string& db, const CarParams& car, const std::vect
     const int64_t id = lap ? rec.lap(handle, "you", *lap) : 0;
     if (ghost.after_step(p, c, timer, id)) s.became_ghost.push_back(static_cast<int>(timer.laps().size()));
     if (timer.laps().size() + 1 == speeds.size() && timer.timing() && std::abs(timer.current(c.time) - 3.0) < 0.5 / kHz)
-      s.shown = ghost.at(timer, c.time), s.shown_at = timer.current(c.time);
-  });
+      s.shown = ghost.at(c.time), s.shown_at = timer.current(c.time);
+  }, from);
   s.ghost = ghost.lap();
   return s;
 }
@@ -230,6 +231,37 @@ TEST(Ghost, StoredBestValidLapIsTheNextSessionsGhostPerCarFile) {
   std::ofstream(d.path / "cars" / "heavier.toml") << changed;
   const Session other = run_session(db, load_car((d.path / "cars" / "heavier.toml").string()), {24.0});
   EXPECT_FALSE(other.started_with_ghost) << "another car file does not see the C5's ghost";
+}
+
+// Contract: a standing start's lap 1 (timed from the grid, 10 m behind the line) never becomes the ghost, however
+// fast: a ghost is a flying lap. With a ghost kept, the ghost waits on the grid lap until the driver crosses the line
+// just ahead, then goes by the time since that crossing (within a step), not by the lap clock that started at rest.
+TEST(Ghost, StandingStartLapIsNoGhostAndTheGhostStartsAtTheLineAhead) {
+  TempDir d;
+  const std::string db = (d.path / "laps.sqlite").string();
+  const CarParams c5 = test::c5();
+  const Session grid = run_session(db, c5, {30.0, 20.0}, {}, -0.2);
+  EXPECT_EQ(grid.became_ghost, (std::vector<int>{2})) << "lap 2, the flying one, though lap 1 was faster";
+
+  DatabaseOptions o;
+  o.file = db;
+  LapRecorder rec(o, practice(), TrackSource{"", "skidpad"});
+  DriveGhost ghost(&rec, rec.car(c5));
+  ASSERT_TRUE(ghost.has_ghost());
+  const double crossing = 0.2 * kR / 20.0;  // [s] 10 m to the line at 20 m/s
+  int before = 0, after = 0;
+  drive_laps({20.0}, {}, [&](const SimSnapshot& p, const SimSnapshot& c, const LapTimer& timer, const auto&) {
+    ghost.after_step(p, c, timer, 0);
+    if (c.time < crossing - 2.0 / kHz) before += ghost.at(c.time).has_value();
+    if (std::abs(c.time - (crossing + 4.0)) < 0.5 / kHz) {
+      ASSERT_TRUE(ghost.at(c.time).has_value());
+      const double off = (ghost.at(c.time)->position - ghost.lap().at(4.0)->position).norm();
+      EXPECT_LT(off, 20.0 * 1.5 / kHz) << "4 s after the crossing, within a step and a half of travel";
+      ++after;
+    }
+  }, -0.2);
+  EXPECT_EQ(before, 0) << "no ghost on the grid before the line";
+  EXPECT_EQ(after, 1);
 }
 
 // Contract: the store itself refuses an invalid lap as a ghost, keeps the faster of two, and keys it by car and track.

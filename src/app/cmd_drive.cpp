@@ -360,7 +360,7 @@ int drive(const DriveOptions& o) {
     for (size_t k = 0; k < cur_o.size(); ++k)
       if (static_cast<CarId>(k) != me_id) view.others.push_back(interpolate_pose(prev_o[k], cur_o[k], alpha, spin_o[k]));
     if (ghost)
-      if (const auto g = ghost->at(*timer, prev.time + alpha * (cur.time - prev.time))) view.ghost = ghost_pose(*g);
+      if (const auto g = ghost->at(prev.time + alpha * (cur.time - prev.time))) view.ghost = ghost_pose(*g);
     view.time_of_day = static_cast<float>(time_of_day);
     view.mirror = hud;  // the mirror is part of the HUD (F2), and drawn only when settings().mirror is on (M)
     CameraSubject subject{view.car.position, view.car.orientation,

@@ -11,6 +11,7 @@
 
 #include "app/commands.h"
 #include "app/interrupt.h"
+#include "app/drive_ghost.h"
 #include "app/lap_recorder.h"
 #include "app/live_options.h"
 #include "app/plot.h"
@@ -203,9 +204,20 @@ int run_laps(const RunOptions& o, const CarParams& car, RunGround& rg) {
   const int car_id = recorder.car(car);
   const InterruptScope interrupt;
   LapSession session(gate, sectors, rules, g.path);
+  // Each lap sampled for the ghost (app/drive_ghost.h): a valid lap faster than the one kept is what apex drive
+  // shows next on this car and track. The timer has seen a step when the next one is observed, so the ghost
+  // follows one step behind, and takes the last step after the run.
+  DriveGhost ghost(&recorder, car_id);
+  SimSnapshot seen[2] = {sim.snapshot(), sim.snapshot()};
+  int64_t lap_id = 0;
+  const auto ghost_step = [&] {
+    if (ghost.after_step(seen[0], seen[1], session.timer(), lap_id)) std::printf("%s\n", ghost.label().c_str());
+    lap_id = 0;
+  };
   const TimedLaps r = run_timed_laps(
       sim, session, o.laps, set,
       [&](const SimSnapshot& s) {
+        if (s.time > seen[1].time) ghost_step(), seen[0] = seen[1], seen[1] = s;
         if (csv) csv->write(s);
         if (live) live->on_step(s);
         pacer.wait(s.time);
@@ -214,8 +226,9 @@ int run_laps(const RunOptions& o, const CarParams& car, RunGround& rg) {
       [&](const LapTime& lap) {
         std::fputs(lap_line(lap).c_str(), stdout);
         std::fflush(stdout);
-        recorder.lap(car_id, "lap driver", lap);
+        lap_id = recorder.lap(car_id, "lap driver", lap);
       });
+  ghost_step();
   const LapTimer& timer = session.timer();
   if (csv) csv->close();
   if (const LapTime* b = timer.best_lap()) {

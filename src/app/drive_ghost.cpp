@@ -24,6 +24,14 @@ DriveGhost::DriveGhost(LapRecorder* laps, int car) : laps_(laps) {
 }
 
 bool DriveGhost::after_step(const SimSnapshot& prev, const SimSnapshot& cur, const LapTimer& timer, int64_t lap_id) {
+  // The driver's last crossing of the line: a lap's end, the first crossing after an out-lap (the timer's lap
+  // start), or a standing start's crossing of the line just ahead of the grid (the timer skips it; within a step).
+  const bool timing = timer.timing(), before = timer.before_line();
+  if (!timing) start_.reset();
+  else if (timer.laps().size() > laps_seen_) start_ = timer.laps().back().end;
+  else if (!was_timing_ && !before) start_ = cur.time - timer.current(cur.time);
+  else if (was_timing_ && was_before_line_ && !before) start_ = cur.time;
+  laps_seen_ = timer.laps().size(), was_timing_ = timing, was_before_line_ = before;
   std::optional<GhostLap> done = recorder_.update(prev, cur, timer);
   if (!done || !done->valid || done->empty()) return false;  // an invalid lap never becomes the ghost
   if (has_ghost() && done->lap_time >= lap_.lap_time) return false;
@@ -32,9 +40,9 @@ bool DriveGhost::after_step(const SimSnapshot& prev, const SimSnapshot& cur, con
   return true;
 }
 
-std::optional<GhostSample> DriveGhost::at(const LapTimer& timer, double t) const {
-  if (!has_ghost() || !timer.timing()) return std::nullopt;
-  return lap_.at(timer.current(t));
+std::optional<GhostSample> DriveGhost::at(double t) const {
+  if (!has_ghost() || !start_) return std::nullopt;
+  return lap_.at(t - *start_);
 }
 
 std::string DriveGhost::label() const {

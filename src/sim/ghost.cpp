@@ -127,13 +127,16 @@ std::optional<GhostLap> GhostRecorder::update(const SimSnapshot& prev, const Sim
     }
     samples_.clear();
     recording_ = timer.timing();
+    standing_ = false;
     lap_start_ = lap.end;
     rebase();
   } else if (!timer.timing()) {
-    recording_ = false;  // the out-lap, or a lap abandoned by a reset
+    recording_ = standing_ = false;  // the out-lap, or a lap abandoned by a reset
     samples_.clear();
-  } else if (!recording_) {
-    recording_ = true;  // the first crossing (or a standing start's lap 1)
+  } else if (!recording_ && !standing_ && timer.before_line()) {
+    standing_ = true;  // a standing start's lap 1 (timed from the grid): from rest, not a lap to chase
+  } else if (!recording_ && !standing_) {
+    recording_ = true;  // the first crossing after an out-lap
     lap_start_ = cur.time - timer.current(cur.time);
     samples_.clear();
     rebase();

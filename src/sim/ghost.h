@@ -51,7 +51,8 @@ std::vector<GhostSample> decode_ghost(const std::string& bytes);
 
 /// Samples a car's laps as it drives them. After each step, update() with the car's snapshots before and after it
 /// and the lap timer that timed it; a lap is sampled from the timer's crossing of the line (interpolated within the
-/// step) to the crossing that ends it. A lap abandoned (a reset: LapTimer::relocate) or the out-lap is not sampled.
+/// step) to the crossing that ends it. A lap abandoned (a reset: LapTimer::relocate), the out-lap and a standing
+/// start's lap 1 (timed from the grid, LapTimer::start) are not sampled: a ghost is a flying lap.
 class GhostRecorder {
  public:
   explicit GhostRecorder(double sample_hz = GhostLap::kDefaultHz) : hz_(sample_hz) {}
@@ -64,6 +65,7 @@ class GhostRecorder {
   void rebase();
   double hz_;
   bool recording_ = false;
+  bool standing_ = false;                     ///< in a standing start's lap 1
   double lap_start_ = 0.0;                    ///< [s] simulation time of the lap's crossing
   size_t laps_seen_ = 0;
   std::array<double, kNumWheels> spin_prev_{}, spin_cur_{};  ///< [rad] rolling angles at prev and cur
