@@ -233,6 +233,49 @@ TEST(LapDatabase, Version1DatabaseMigratesWithItsRows) {
   EXPECT_EQ(raw.integer("SELECT count(*) FROM results"), 1);
 }
 
+// The version 2 step as released (its own copy, like kVersion1: a released step is never edited).
+constexpr const char* kVersion2Step = R"sql(
+ALTER TABLE sessions ADD COLUMN substeps INTEGER NOT NULL DEFAULT 1;
+ALTER TABLE laps ADD COLUMN valid INTEGER NOT NULL DEFAULT 1 CHECK (valid IN (0, 1));
+CREATE TABLE sectors (lap_id INTEGER NOT NULL REFERENCES laps(id), number INTEGER NOT NULL, time_s REAL NOT NULL,
+                      PRIMARY KEY (lap_id, number));
+CREATE TABLE results (session_id INTEGER NOT NULL REFERENCES sessions(id), car_id INTEGER NOT NULL REFERENCES cars(id),
+                      position INTEGER NOT NULL, driver TEXT NOT NULL, finished INTEGER NOT NULL CHECK (finished IN (0, 1)),
+                      laps INTEGER NOT NULL, total_time_s REAL NOT NULL, best_lap_s REAL, gap_s REAL NOT NULL,
+                      distance_m REAL NOT NULL, resets INTEGER NOT NULL, PRIMARY KEY (session_id, position));
+CREATE INDEX laps_by_session ON laps(session_id);
+CREATE INDEX laps_by_car ON laps(car_id);
+CREATE INDEX sessions_by_track ON sessions(track_id);
+INSERT INTO laps VALUES (2, 1, 1, 'you', 2, 87.25, '2026-01-02T03:07:00Z', 0);
+PRAGMA user_version = 2;
+)sql";
+
+// Contract: a database of schema version 2 migrates to version 3 with its rows (an invalid lap stays invalid), and
+// the new ghosts table takes the ghost of its valid lap and refuses its invalid one.
+TEST(LapDatabase, Version2DatabaseMigratesToGhosts) {
+  TempDir d;
+  const fs::path path = d.path / "v2.sqlite";
+  {
+    RawDb raw(path);
+    raw.exec(kVersion1);
+    raw.exec(kVersion2Step);
+  }
+  LapDatabase db(path.string());
+  EXPECT_EQ(db.schema_version(), 3);
+  const std::vector<LapRow> laps = db.laps({});
+  ASSERT_EQ(laps.size(), 2u);
+  EXPECT_TRUE(laps[0].valid);
+  EXPECT_FALSE(laps[1].valid);
+  EXPECT_FALSE(db.ghost("0123456789abcdef", "fedcba9876543210").has_value()) << "no ghost before one is saved";
+  EXPECT_FALSE(db.save_ghost(2, 30.0, "abcd")) << "the invalid lap";
+  EXPECT_TRUE(db.save_ghost(1, 30.0, "abcd"));
+  const std::optional<GhostRecord> g = db.ghost("0123456789abcdef", "fedcba9876543210");
+  ASSERT_TRUE(g.has_value());
+  EXPECT_DOUBLE_EQ(g->lap_time_s, 88.125);
+  EXPECT_EQ(g->samples, "abcd");
+  EXPECT_EQ(RawDb(path).integer("PRAGMA user_version"), LapDatabase::kSchemaVersion);
+}
+
 // Contract: a database from a newer apex (user_version above ours) is refused with a message that says so, and its
 // bytes are not changed; so is a SQLite file of another program.
 TEST(LapDatabase, NewerVersionAndForeignFilesAreRefusedUntouched) {
