@@ -188,6 +188,10 @@ if(APEX_BUILD_APP)
   add_test(NAME Drive.RealWindowKeyboardPullsAway COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/drive_xvfb.sh $<TARGET_FILE:apex>)
   set_tests_properties(Drive.RealWindowKeyboardPullsAway PROPERTIES LABELS render TIMEOUT 240 SKIP_RETURN_CODE 77
                        RUN_SERIAL TRUE)
+  # apex drive --replay in a real X window: seeks, the next lap, pause, slow motion and the next car by key events.
+  add_test(NAME Drive.ReplayPlaybackKeysInARealWindow COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/drive_replay_xvfb.sh $<TARGET_FILE:apex>)
+  set_tests_properties(Drive.ReplayPlaybackKeysInARealWindow PROPERTIES LABELS render TIMEOUT 300 SKIP_RETURN_CODE 77
+                       RUN_SERIAL TRUE)
 
   add_executable(test_render test_render.cpp ac3d_track_fixture.cpp)
   target_link_libraries(test_render PRIVATE apex_render apex_platform apex_assets apex_io GTest::gtest_main

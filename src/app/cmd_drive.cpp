@@ -365,6 +365,7 @@ int drive(const DriveOptions& o) {
     view.mirror = hud;  // the mirror is part of the HUD (F2), and drawn only when settings().mirror is on (M)
     CameraSubject subject{view.car.position, view.car.orientation,
                           (prev.chassis.velocity + alpha * (cur.chassis.velocity - prev.chassis.velocity)).cast<float>()};
+    if (playback) subject.velocity *= static_cast<float>(playback->motion_scale());  // paused, slow motion
     view.camera = rig.update(paused ? 0.0f : static_cast<float>(frame_dt), subject, cc);
     if (rig.mode() != CameraRig::Mode::kTrackside) view.camera.fov_deg = renderer.settings().fov_deg;  // it zooms
     {

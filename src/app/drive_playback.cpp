@@ -50,7 +50,7 @@ void DrivePlayback::start(std::shared_ptr<const GroundMesh> ground, std::unique_
                                                     read_.data.header.cars[static_cast<size_t>(car_)].name +
                                                     ") starts " + std::to_string(lap_starts_.size()) +
                                                     " laps in the recording, not " + std::to_string(options_.lap)});
-    seek(lap_starts_[static_cast<size_t>(options_.lap - 1)]);
+    seek(lap_start(options_.lap));
   } else if (options_.from >= 0.0) {
     seek(options_.from);
   }
@@ -77,6 +77,11 @@ void DrivePlayback::advance(double frame_dt, const std::function<void()>& after_
   }
 }
 
+double DrivePlayback::lap_start(int lap) const {
+  // A step past the crossing: a seek lands on the last step at or before a time, and the lap is under way after it.
+  return lap_starts_[static_cast<size_t>(lap - 1)] + world_->dt();
+}
+
 int DrivePlayback::lap() const { return replay_lap_at(lap_starts_, player_->time()); }
 
 bool DrivePlayback::key(const std::function<bool(int)>& is) {
@@ -96,18 +101,17 @@ bool DrivePlayback::key(const std::function<bool(int)>& is) {
     const int lap = replay_lap_at(lap_starts_, now);
     int target = is(kActReplayNextLap) ? lap + 1 : lap;
     if (is(kActReplayPreviousLap) && lap > 0 && now - lap_starts_[static_cast<size_t>(lap - 1)] < 2.0) --target;
-    if (target >= 1 && target <= static_cast<int>(lap_starts_.size())) to = lap_starts_[static_cast<size_t>(target - 1)];
+    if (target >= 1 && target <= static_cast<int>(lap_starts_.size())) to = lap_start(target);
     else if (target < 1) to = p.start_time();
   }
-  if (to) {
-    seek(std::max(*to, p.start_time()));
-    return true;
-  }
-  if (is(kActReplayPreviousCar) || is(kActReplayNextCar)) {
-    follow(is(kActReplayNextCar) ? 1 : -1);
-    return true;
-  }
-  return false;
+  const bool other_car = is(kActReplayPreviousCar) || is(kActReplayNextCar);
+  if (to) seek(std::max(*to, p.start_time()));
+  else if (other_car) follow(is(kActReplayNextCar) ? 1 : -1);
+  if (!to && !other_car) return false;
+  std::printf("apex drive: replay at %.3f s (lap %d), following car %d (%s)\n", p.time(), lap(), car_,
+              read_.data.header.cars[static_cast<size_t>(car_)].name.c_str());
+  std::fflush(stdout);
+  return true;
 }
 
 void DrivePlayback::draw_bar(const char* camera, float w, float h) const {

@@ -51,12 +51,16 @@ class DrivePlayback {
   bool key(const std::function<bool(int)>& is);
   /// The replay bar over a w x h frame [px], with the camera's name.
   void draw_bar(const char* camera, float w, float h) const;
+  /// [-] how fast the recorded world moves against real time now: the speed, 0 paused or at the end (what scales
+  /// the followed car's velocity for the chase camera, which leads the car by it).
+  double motion_scale() const { return player_->paused() || player_->at_end() ? 0.0 : player_->speed(); }
   /// The lap of the followed car under way now (1, 2, ...; 0 before its first crossing).
   int lap() const;
 
  private:
   void seek(double t);
   void follow(int step);
+  double lap_start(int lap) const;  ///< [s] where a seek to the start of lap 1, 2, ... goes
   std::string file_;
   PlaybackOptions options_;
   ReplayRead read_;

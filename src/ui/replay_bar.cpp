@@ -23,23 +23,27 @@ std::string format_replay_speed(double speed) {
 }
 
 void draw_replay_bar(const ReplayBarInfo& info, float w, float h) {
-  const float bw = std::min(w - 16.0f, 720.0f);
-  ImGui::SetNextWindowPos(ImVec2(0.5f * w, h - 8.0f), ImGuiCond_Always, ImVec2(0.5f, 1.0f));
+  // Top left, where the lap panel is when driving (a replay has none): clear of the mirror (top centre), the
+  // gauges (bottom right) and the info line (bottom left).
+  (void)h;
+  const float bw = std::min(std::max(0.35f * w - 16.0f, 160.0f), 380.0f);  // the mirror starts at 0.35 w
+  ImGui::SetNextWindowPos(ImVec2(8.0f, 8.0f), ImGuiCond_Always);
   ImGui::SetNextWindowSize(ImVec2(bw, 0.0f));
   ImGui::SetNextWindowBgAlpha(0.55f);
   ImGui::Begin("replay", nullptr, ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoInputs |
                                       ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoFocusOnAppearing);
+  const std::string state = info.at_end ? "END" : info.paused ? "PAUSED" : format_replay_speed(info.speed);
+  ImGui::Text("REPLAY %s / %s", format_replay_time(info.time).c_str(), format_replay_time(info.end).c_str());
   const double span = info.end - info.start;
   const float frac = span > 0.0 ? static_cast<float>((info.time - info.start) / span) : 1.0f;
   ImGui::PushStyleColor(ImGuiCol_PlotHistogram, ImVec4(0.95f, 0.25f, 0.2f, 1.0f));
-  ImGui::ProgressBar(std::min(std::max(frac, 0.0f), 1.0f), ImVec2(-1.0f, 6.0f), "");
+  ImGui::ProgressBar(std::min(std::max(frac, 0.0f), 1.0f), ImVec2(-1.0f, 5.0f), "");
   ImGui::PopStyleColor();
-  const std::string state = info.at_end ? "END" : info.paused ? "PAUSED" : format_replay_speed(info.speed);
   const std::string lap = info.lap > 0 ? "lap " + std::to_string(info.lap) + "/" + std::to_string(info.laps)
                                        : "out-lap";
-  ImGui::Text("REPLAY  %s / %s  %-6s  %s  car %d/%d %s  | %s camera", format_replay_time(info.time).c_str(),
-              format_replay_time(info.end).c_str(), state.c_str(), lap.c_str(), info.car_index + 1, info.cars,
-              info.car.c_str(), info.camera.c_str());
+  ImGui::Text("%s  %s", state.c_str(), lap.c_str());
+  ImGui::Text("car %d/%d %s", info.car_index + 1, info.cars, info.car.c_str());
+  ImGui::TextDisabled("%s camera", info.camera.c_str());
   ImGui::End();
 }
 

@@ -1,5 +1,5 @@
-// The replay bar of apex drive --replay: a strip at the bottom centre of the frame with the playback's time and
-// duration, its speed (or PAUSED), the followed car's lap and name, and the camera.
+// The replay bar of apex drive --replay: a panel at the top left of the frame with the playback's time and
+// duration, its speed (or PAUSED), a progress line, the followed car's lap and name, and the camera.
 #pragma once
 #include <string>
 
@@ -23,7 +23,7 @@ struct ReplayBarInfo {
 std::string format_replay_time(double seconds);
 /// "1/4x", "1x", "2x".
 std::string format_replay_speed(double speed);
-/// The bar over a w x h [px] frame: a progress line and one row of text.
+/// The bar over a w x h [px] frame.
 void draw_replay_bar(const ReplayBarInfo& info, float w, float h);
 
 }  // namespace apex
