@@ -197,6 +197,9 @@ if(APEX_BUILD_APP)
   target_link_libraries(test_render PRIVATE apex_render apex_platform apex_assets apex_io GTest::gtest_main
                         PkgConfig::OIIO)
   target_compile_definitions(test_render PRIVATE APEX_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  # The cameras, the sky model and the settings file: no GL.
+  apex_test(test_render_units render test_render_units.cpp)
+  target_link_libraries(test_render_units PRIVATE apex_render)
   # One process for all of them: the track and shaders load once (~3 s) instead of once per test.
   add_test(NAME Render.OffscreenFrames COMMAND test_render)
   set_tests_properties(Render.OffscreenFrames PROPERTIES LABELS render TIMEOUT 120
