@@ -214,13 +214,15 @@ int drive(const DriveOptions& o) {
   auto last = std::chrono::steady_clock::now();
   double frame_ms_avg = 0, bench_total_ms = 0;
   std::vector<double> bench_ms;
-  // The driver's reset (key, pause menu, or the watchdog): back where the car last stood on its four wheels.
   // After a step: the last two snapshots of every car, for the interpolated poses; after a seek, both the same.
   const auto shift_snapshots = [&](bool jump) {
     prev = jump ? world.car(me_id).snapshot() : cur, cur = world.car(me_id).snapshot();
-    for (size_t k = 0; k < cur_o.size(); ++k)
-      prev_o[k] = jump ? world.car(static_cast<CarId>(k)).snapshot() : cur_o[k], cur_o[k] = world.car(static_cast<CarId>(k)).snapshot();
+    for (size_t k = 0; k < cur_o.size(); ++k) {
+      const SimSnapshot now = world.car(static_cast<CarId>(k)).snapshot();
+      prev_o[k] = jump ? now : cur_o[k], cur_o[k] = now;
+    }
   };
+  // The driver's reset (key, pause menu, or the watchdog): back where the car last stood on its four wheels.
   const auto reset_me = [&] {
     if (playback) return;  // a replay's resets are in it
     me.reset(me.last_valid_pose());
@@ -351,8 +353,9 @@ int drive(const DriveOptions& o) {
       ffb_torque = ffb_output(wheel_map.ffb, ffb_state, fi, frame_dt);
       ffb_out->send(ffb_torque);
       alpha = static_cast<float>(playback ? playback->player().alpha() : acc / dt);
-      advance_spin(spin, prev, cur, alpha, static_cast<float>(frame_dt));
-      for (size_t k = 0; k < cur_o.size(); ++k) advance_spin(spin_o[k], prev_o[k], cur_o[k], alpha, static_cast<float>(frame_dt));
+      const float spin_dt = static_cast<float>(frame_dt * (playback ? playback->motion_scale() : 1.0));  // slow motion
+      advance_spin(spin, prev, cur, alpha, spin_dt);
+      for (size_t k = 0; k < cur_o.size(); ++k) advance_spin(spin_o[k], prev_o[k], cur_o[k], alpha, spin_dt);
       time_of_day = std::fmod(time_of_day + renderer.settings().day_speed * frame_dt + 24.0, 24.0);
     }
     FrameView view;
