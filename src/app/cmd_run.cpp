@@ -210,8 +210,9 @@ int run_laps(const RunOptions& o, const CarParams& car, RunGround& rg) {
   DriveGhost ghost(&recorder, car_id);
   SimSnapshot seen[2] = {sim.snapshot(), sim.snapshot()};
   int64_t lap_id = 0;
+  bool new_ghost = false;  // said once at the end: the lap lines stay one a lap, back to back
   const auto ghost_step = [&] {
-    if (ghost.after_step(seen[0], seen[1], session.timer(), lap_id)) std::printf("%s\n", ghost.label().c_str());
+    new_ghost = ghost.after_step(seen[0], seen[1], session.timer(), lap_id) || new_ghost;
     lap_id = 0;
   };
   const TimedLaps r = run_timed_laps(
@@ -241,6 +242,7 @@ int run_laps(const RunOptions& o, const CarParams& car, RunGround& rg) {
     std::printf("no valid lap (%s rules of %s)\n", session_type_name(session_type),
                 o.session.rules.empty() ? "params/rules/default.toml" : o.session.rules.c_str());
   }
+  if (new_ghost) std::printf("%s\n", ghost.label().c_str());
   if (csv) std::printf("telemetry: %s (%zu rows)\n", o.out.c_str(), csv->rows());
   if (live) std::printf("%s", live->summary().c_str());
   if (csv && csv->failed()) {
