@@ -545,10 +545,11 @@ Command add_drive_command(CLI::App& app) {
   cmd->add_flag("--bench", o->bench, "glFinish each frame and print the mean frame time");
   cmd->add_option("--record", o->record, "replay file (default: a new one in $XDG_DATA_HOME/apex/replays)");
   cmd->add_flag("--no-record", o->no_record, "no replay of this drive");
-  cmd->add_option("--replay", o->replay, "play this replay back (its track and cars) instead of driving");
+  CLI::Option* replay =
+      cmd->add_option("--replay", o->replay, "play this replay back (its track and cars) instead of driving");
   cmd->add_option("--replay-car", o->replay_car, "with --replay: the car the camera follows (0 = the first)")
       ->capture_default_str();
-  o->playback.add_to(*cmd);
+  o->playback.add_to(*cmd, replay);
   o->session.add_to(*cmd, "the lap panel (default practice, race with --opponents)");
   o->live.add_to(*cmd, false);
   o->database.add_to(*cmd);

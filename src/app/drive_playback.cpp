@@ -13,9 +13,11 @@
 
 namespace apex {
 
-void PlaybackOptions::add_to(CLI::App& cmd) {
-  cmd.add_option("--from", from, "with --replay: start at this time [s] of the recording")->check(CLI::Range(0.0, 1e9));
-  cmd.add_option("--lap", lap, "with --replay: start at the followed car's lap N")->check(CLI::Range(1, 100000));
+void PlaybackOptions::add_to(CLI::App& cmd, CLI::Option* replay) {
+  cmd.add_option("--from", from, "with --replay: start at this time [s] of the recording")
+      ->check(CLI::Range(0.0, 1e9))->needs(replay);
+  cmd.add_option("--lap", lap, "with --replay: start at the followed car's lap N (wins over --from)")
+      ->check(CLI::Range(1, 100000))->needs(replay);
 }
 
 DrivePlayback::DrivePlayback(const std::string& file, int car, const PlaybackOptions& options)

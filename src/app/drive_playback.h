@@ -16,6 +16,7 @@
 
 namespace CLI {
 class App;
+class Option;
 }
 
 namespace apex {
@@ -24,7 +25,8 @@ struct PlaybackOptions {
   double from = -1.0;  ///< --from [s]: start there; < 0: the start
   int lap = 0;         ///< --lap N: start at the followed car's lap N; 0: not given
 
-  void add_to(CLI::App& cmd);
+  /// --from and --lap, each needing `replay` (--replay FILE).
+  void add_to(CLI::App& cmd, CLI::Option* replay);
 };
 
 class DrivePlayback {
