@@ -153,6 +153,10 @@ apex_test(test_lap_database unit test_lap_database.cpp ${PROJECT_SOURCE_DIR}/src
 target_link_libraries(test_lap_database PRIVATE apex_store SQLite::SQLite3 CLI11::CLI11)
 target_compile_definitions(test_lap_database PRIVATE APEX_BINARY="$<TARGET_FILE:apex>")
 add_dependencies(test_lap_database apex)
+# The ghost: sampled laps, their interpolation, and their keeping in the lap database (app/drive_ghost).
+apex_test(test_ghost unit test_ghost.cpp ${PROJECT_SOURCE_DIR}/src/app/lap_recorder.cpp
+          ${PROJECT_SOURCE_DIR}/src/app/drive_ghost.cpp)
+target_link_libraries(test_ghost PRIVATE apex_store CLI11::CLI11)
 # The same from the command line: two runs, the better lap listed; a changed copy of the car a second row.
 add_test(NAME LapDatabase.CliBestLapAcrossRunsAndChangedCar
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/lap_database_test.sh $<TARGET_FILE:apex> ${PROJECT_SOURCE_DIR})
@@ -184,11 +188,18 @@ if(APEX_BUILD_APP)
   add_test(NAME Drive.RealWindowKeyboardPullsAway COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/drive_xvfb.sh $<TARGET_FILE:apex>)
   set_tests_properties(Drive.RealWindowKeyboardPullsAway PROPERTIES LABELS render TIMEOUT 240 SKIP_RETURN_CODE 77
                        RUN_SERIAL TRUE)
+  # apex drive --replay in a real X window: seeks, the next lap, pause, slow motion and the next car by key events.
+  add_test(NAME Drive.ReplayPlaybackKeysInARealWindow COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/drive_replay_xvfb.sh $<TARGET_FILE:apex>)
+  set_tests_properties(Drive.ReplayPlaybackKeysInARealWindow PROPERTIES LABELS render TIMEOUT 300 SKIP_RETURN_CODE 77
+                       RUN_SERIAL TRUE)
 
   add_executable(test_render test_render.cpp ac3d_track_fixture.cpp)
   target_link_libraries(test_render PRIVATE apex_render apex_platform apex_assets apex_io GTest::gtest_main
                         PkgConfig::OIIO)
   target_compile_definitions(test_render PRIVATE APEX_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  # The cameras, the sky model and the settings file: no GL.
+  apex_test(test_render_units render test_render_units.cpp)
+  target_link_libraries(test_render_units PRIVATE apex_render)
   # One process for all of them: the track and shaders load once (~3 s) instead of once per test.
   add_test(NAME Render.OffscreenFrames COMMAND test_render)
   set_tests_properties(Render.OffscreenFrames PROPERTIES LABELS render TIMEOUT 120

@@ -2,6 +2,7 @@
 // small size, plus the sky model and settings loader without GL. Every threshold says what it guards.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -496,59 +497,49 @@ TEST_F(Render, BigTrackIsDrawnInChunksCulledToTheView) {
   EXPECT_LT(r.stats().track_triangles, total / 10);
 }
 
-TEST(Camera, ChaseFollowsAtItsDistanceAndKeepsClearOfASpinningCar) {
-  CameraRig rig;
-  CameraSubject s{{0, 0, 0.5f}, Eigen::Quaternionf::Identity(), {30, 0, 0}};
-  CameraPose p;
-  for (int i = 0; i < 300; ++i) s.position += s.velocity / 60.0f, p = rig.update(1.0f / 60.0f, s, {});
-  EXPECT_NEAR((s.position - p.eye).x(), 6.5f, 0.6f);  // within one frame of travel (0.5 m)
-  EXPECT_NEAR(p.eye.z() - s.position.z(), 2.0f, 0.05f);
-  float closest = 1e9f, yaw = 0.0f;
-  s.velocity = {20, 0, 0};
-  for (int i = 0; i < 180; ++i) {
-    yaw += 3.0f / 60.0f;
-    s.velocity.x() = std::max(0.0f, s.velocity.x() - 7.85f / 60.0f);
-    s.position += s.velocity / 60.0f;
-    s.orientation = Eigen::Quaternionf(Eigen::AngleAxisf(yaw, Eigen::Vector3f::UnitZ()));
-    p = rig.update(1.0f / 60.0f, s, {});
-    closest = std::min(closest, (p.eye - s.position).head<2>().norm());
+// Contract: the ghost is drawn translucent over the scene: where it covers it, the HDR colour is the background and
+// the same car drawn opaque mixed by its opacity ((G - B) / (O - B) = alpha, the median over the car's pixels, within
+// 0.05); and it casts no shadow: off the car, its frame is the background's, while the opaque car's shadow darkens
+// the road beside it.
+TEST_F(Render, GhostIsDrawnTranslucentAndCastsNoShadow) {
+  FrameView base = chase_view(15.0f);  // the camera on the car at the spawn
+  const CarPose at_spawn = base.car;
+  base.car = car_pose({0, 0, -40});    // the driver's car out of sight, under the ground, in every frame
+  FrameView opaque = base, ghost = base;
+  opaque.others = {at_spawn};
+  ghost.ghost = at_spawn;
+  ghost.ghost_alpha = 0.35f;
+  const auto lum_of = [](const std::vector<float>& hdr) {
+    std::vector<float> l(hdr.size() / 4);
+    for (size_t i = 0; i < l.size(); ++i) l[i] = 0.2126f * hdr[4 * i] + 0.7152f * hdr[4 * i + 1] + 0.0722f * hdr[4 * i + 2];
+    return l;
+  };
+  const auto hdr_of = [&](const FrameView& v) {
+    frame(v);
+    return lum_of(renderer_->read_hdr());
+  };
+  settings().shadows = false;  // first the blend, with no shadow of the opaque car on itself
+  const std::vector<float> b = hdr_of(base), o = hdr_of(opaque), g = hdr_of(ghost);
+  std::vector<bool> car(b.size(), false);  // every pixel the opaque car touches at all
+  std::vector<float> ratio;
+  for (size_t i = 0; i < b.size(); ++i) {
+    car[i] = std::abs(o[i] - b[i]) > 0.005f * b[i] + 1e-5f;
+    if (std::abs(o[i] - b[i]) > 0.25f * b[i] + 1e-3f) ratio.push_back((g[i] - b[i]) / (o[i] - b[i]));
   }
-  EXPECT_GE(closest, 4.5f - 1e-3f);
-}
+  ASSERT_GT(ratio.size(), b.size() / 100) << "the car covers over 1 % of the frame";
+  std::nth_element(ratio.begin(), ratio.begin() + ratio.size() / 2, ratio.end());
+  EXPECT_NEAR(ratio[ratio.size() / 2], 0.35f, 0.05f) << "the ghost is the car at 35 % over the background";
 
-TEST(Sky, ModelNoonBluerBrighterThanSunsetAndSunriseRed) {
-  const SkyParams p;
-  const Eigen::Vector3f noon_sun = sun_direction(12.0f, p);
-  EXPECT_NEAR(std::asin(noon_sun.z()) * 57.2958, 90.0 - 45.0 + 12.0, 0.01) << "noon elevation 90 - lat + dec";
-  const Eigen::Vector3f low(std::cos(1.0f), std::sin(1.0f), 0.0f);
-  const Eigen::Vector3f sunset_sun = Eigen::Vector3f(-0.99f, 0.0f, 0.03f).normalized();
-  const Eigen::Vector3f zen(0, 0, 1);
-  const Eigen::Vector3f a = sky_radiance(zen, noon_sun, p), b = sky_radiance(zen, sunset_sun, p);
-  EXPECT_GT(a.sum(), 2 * b.sum());
-  EXPECT_GT(a.z(), a.x());
-  const Eigen::Vector3f h = sky_radiance(Eigen::Vector3f(-1, 0.1f, 0.02f).normalized(), sunset_sun, p);
-  EXPECT_GT(h.x(), h.z()) << "towards the setting sun the horizon is red";
-  const SkyState s = sky_state(18.5f, p);
-  EXPECT_GT(s.sun_color.x(), 1.5f * s.sun_color.z()) << "the low sun is orange";
-  (void)low;
-}
-
-TEST(RenderSettingsFile, UnknownKeyNamesFileAndLine) {
-  const std::string path = ::testing::TempDir() + "bad_render.toml";
-  FILE* f = std::fopen(path.c_str(), "w");
-  std::fputs("bloom = true\nblooom_strength = 2\n", f);
-  std::fclose(f);
-  try {
-    load_render_settings(path);
-    FAIL() << "expected InputError";
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find(path + ":2:"), std::string::npos) << e.what();
-    EXPECT_NE(std::string(e.what()).find("blooom_strength"), std::string::npos) << e.what();
+  settings().shadows = true;
+  const std::vector<float> bs = hdr_of(base), os = hdr_of(opaque), gs = hdr_of(ghost);
+  int shadowed_by_car = 0, changed_by_ghost = 0;
+  for (size_t i = 0; i < bs.size(); ++i) {
+    if (car[i]) continue;
+    shadowed_by_car += os[i] < 0.8f * bs[i];
+    changed_by_ghost += std::abs(gs[i] - bs[i]) > 0.02f * bs[i] + 1e-4f;
   }
-  const RenderSettings slow = load_render_settings(test::source_path("params/render/slow.toml"));
-  EXPECT_EQ(slow.shadow_map_size, RenderSettings::slow_machine().shadow_map_size);
-  const RenderSettings def = load_render_settings(test::source_path("params/render/default.toml"));
-  EXPECT_TRUE(def.bloom && def.shadows && def.reflections && def.motion_blur);
+  EXPECT_GT(shadowed_by_car, static_cast<int>(bs.size() / 500)) << "the opaque car's shadow shows beside it";
+  EXPECT_LT(changed_by_ghost, static_cast<int>(bs.size() / 2000)) << "the ghost leaves the scene off it as it was";
 }
 
 // A shader file that is there but broken (a typo in the GLSL): RenderError naming the file, with the driver's
