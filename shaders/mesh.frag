@@ -23,6 +23,27 @@ uniform float u_env_max_lod;
 uniform vec3 u_eye, u_sun_dir, u_sun_color, u_moon_color, u_ambient_sky, u_horizon;
 uniform vec3 u_head_pos, u_head_dir;
 uniform mat4 u_light_view_proj;
+// The height-map terrain (u_splat 1): four layers blended by slope and height instead of u_albedo.
+uniform int u_splat;
+uniform sampler2D u_splat_grass, u_splat_dirt, u_splat_rock, u_splat_snow;
+uniform vec2 u_splat_z;  // [m] the terrain's lowest and highest sample
+
+vec3 splat_albedo(vec3 n) {
+  // Each layer at two scales (4 m and 23 m tiles) so that the repeat does not show; rock on slopes steeper than
+  // ~25 degrees, dirt in the lowest fifth of the terrain's height range, snow in its top tenth, grass elsewhere.
+  vec2 a = v_world.xy / 4.0, b = v_world.xy / 23.0;
+  vec3 grass = texture(u_splat_grass, a).rgb * texture(u_splat_grass, b).rgb * 1.6;
+  vec3 dirt = texture(u_splat_dirt, a).rgb * texture(u_splat_dirt, b).rgb * 1.6;
+  vec3 rock = texture(u_splat_rock, a * 0.5).rgb * texture(u_splat_rock, b).rgb * 1.8;
+  vec3 snow = texture(u_splat_snow, a).rgb;
+  float h = clamp((v_world.z - u_splat_z.x) / max(u_splat_z.y - u_splat_z.x, 1e-3), 0.0, 1.0);
+  float slope = 1.0 - n.z;
+  float w_rock = smoothstep(0.07, 0.13, slope);
+  float w_snow = smoothstep(0.88, 0.94, h) * (1.0 - w_rock);
+  float w_dirt = smoothstep(0.22, 0.08, h) * (1.0 - w_rock) * (1.0 - w_snow);
+  float w_grass = max(1.0 - w_rock - w_snow - w_dirt, 0.0);
+  return grass * w_grass + dirt * w_dirt + rock * w_rock + snow * w_snow;
+}
 
 float shadow_factor(vec3 n) {
   if (u_shadows == 0) return 1.0;
@@ -42,6 +63,7 @@ void main() {
   vec3 albedo = tex.rgb * u_base_color.rgb;
   vec3 n = normalize(v_normal);
   if (!gl_FrontFacing) n = -n;
+  if (u_splat == 1) albedo = splat_albedo(n);
   if (u_has_normal_map == 1) {
     vec3 t = normalize(v_tangent.xyz - n * dot(n, v_tangent.xyz));
     vec3 b = cross(n, t) * v_tangent.w;

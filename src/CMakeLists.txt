@@ -16,10 +16,12 @@ add_library(apex_sim STATIC
   vehicle/suspension.cpp
   track/ground.cpp
   track/ground_query.cpp
+  track/terrain.cpp
   track/track_build.cpp
   track/centerline.cpp
   physics/ode_library.cpp
   physics/ode_world.cpp
+  physics/ground_probe.cpp
   physics/ode_ground.cpp
   physics/quarter_car_rig.cpp
   physics/bare_ode_car.cpp
@@ -68,6 +70,7 @@ add_library(apex_io STATIC
   io/telemetry_motec.cpp
   io/surfaces_loader.cpp
   io/track_sidecar.cpp
+  io/terrain_sidecar.cpp
   io/wheel_loader.cpp
   io/keyboard_loader.cpp
   io/stability_thresholds.cpp
@@ -114,6 +117,7 @@ add_library(apex_assets STATIC
   assets/image_file.cpp
   assets/texture_lookup.cpp
   assets/track_loader.cpp
+  assets/terrain_loader.cpp
 )
 target_include_directories(apex_assets PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(apex_assets PUBLIC apex_io PRIVATE assimp::assimp PkgConfig::STB ${CMAKE_DL_LIBS})
@@ -198,6 +202,8 @@ if(APEX_BUILD_APP)
     render/renderer.cpp
     render/post.cpp
     render/snapshot_pose.cpp
+    render/terrain_lod.cpp
+    render/terrain_mesh.cpp
   )
   target_include_directories(apex_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
   target_link_libraries(apex_render PUBLIC apex_io apex_sim GLEW::GLEW OpenGL::GL PRIVATE apex_assets)

@@ -180,6 +180,9 @@ if(APEX_BUILD_APP)
   set_tests_properties(Drive.RealWindowKeyboardPullsAway PROPERTIES LABELS render TIMEOUT 240 SKIP_RETURN_CODE 77
                        RUN_SERIAL TRUE)
 
+  # The terrain's level of detail on the CPU: bounded triangles as the view distance doubles, crack-free seams.
+  apex_test(test_terrain_lod render test_terrain_lod.cpp)
+  target_link_libraries(test_terrain_lod PRIVATE apex_render)
   add_executable(test_render test_render.cpp ac3d_track_fixture.cpp)
   target_link_libraries(test_render PRIVATE apex_render apex_platform apex_assets apex_io GTest::gtest_main
                         PkgConfig::OIIO)
@@ -210,3 +213,7 @@ set_property(TEST ${apex_all_tests} APPEND PROPERTY ENVIRONMENT "${APEX_TEST_DAT
 foreach(t IN LISTS apex_all_tests)
   set_property(TEST ${t} APPEND PROPERTY ENVIRONMENT "XDG_DATA_HOME=${CMAKE_CURRENT_BINARY_DIR}/xdg_data")
 endforeach()
+# Height-map terrain (issue 16): heightfield collision against the PNG, the road mesh over it, the shipped hill
+# climb driven at 60 Hz, bad height maps and scales.
+apex_test(test_terrain track test_terrain.cpp)
+target_link_libraries(test_terrain PRIVATE PkgConfig::STB)

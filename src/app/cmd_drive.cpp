@@ -167,6 +167,7 @@ int drive(const DriveOptions& o) {
                 "quality)\n", gl_renderer.c_str());
   }
   Renderer renderer(rs, data_path("shaders"), track.mesh, body, wheel, car_model_placement(car));
+  if (ground->terrain) renderer.set_terrain(*ground->terrain);
 
   ImGuiLayer ui(window);
 

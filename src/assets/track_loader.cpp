@@ -7,6 +7,7 @@
 #include <map>
 
 #include "assets/mesh_import.h"
+#include "assets/terrain_loader.h"
 #include "core/error.h"
 #include "io/surfaces_loader.h"
 #include "io/track_sidecar.h"
@@ -97,12 +98,23 @@ LoadedTrack load_track(const std::string& mesh_path, const TrackLoadOptions& opt
 
   TrackSidecar sidecar;
   bool has_sidecar = false;
-  const std::string side = options.sidecar_file.empty() ? sidecar_path(mesh_path) : options.sidecar_file;
-  std::error_code ec;
-  if (!options.sidecar_file.empty() || std::filesystem::is_regular_file(side, ec)) {
-    if (side == mesh_path) throw InputError(Error{mesh_path, 0, "", "a .toml file is a sidecar, not a mesh"});
-    sidecar = load_track_sidecar(side);
+  std::string mesh_file = mesh_path;  // "" for a terrain alone
+  if (std::filesystem::path(mesh_path).extension() == ".toml" && options.sidecar_file.empty()) {
+    // The sidecar as the track (a terrain, with or without a road mesh): it names what it describes.
+    sidecar = load_track_sidecar(mesh_path);
     has_sidecar = true;
+    mesh_file = sidecar.mesh;
+    if (mesh_file.empty() && !sidecar.terrain)
+      throw InputError(Error{mesh_path, 0, "", "a sidecar given as the track names its road mesh ([track] mesh) or "
+                                               "a height map ([terrain] heightmap), and this one has neither"});
+  } else {
+    const std::string side = options.sidecar_file.empty() ? sidecar_path(mesh_path) : options.sidecar_file;
+    std::error_code ec;
+    if (!options.sidecar_file.empty() || std::filesystem::is_regular_file(side, ec)) {
+      if (side == mesh_path) throw InputError(Error{mesh_path, 0, "", "a .toml file is a sidecar, not a mesh"});
+      sidecar = load_track_sidecar(side);
+      has_sidecar = true;
+    }
   }
   const SurfaceTable surfaces = load_surfaces(options.surfaces_file);
 
@@ -115,7 +127,7 @@ LoadedTrack load_track(const std::string& mesh_path, const TrackLoadOptions& opt
     if (options.on_phase) options.on_phase(i, name);
   };
   phase(0, "importing the mesh");
-  out.mesh = import_mesh(mesh_path, imp);
+  if (!mesh_file.empty()) out.mesh = import_mesh(mesh_file, imp);
   const auto since = [](std::chrono::steady_clock::time_point& t) {
     const auto now = std::chrono::steady_clock::now();
     const double s = std::chrono::duration<double>(now - t).count();
@@ -134,7 +146,12 @@ LoadedTrack load_track(const std::string& mesh_path, const TrackLoadOptions& opt
   raw.triangle_surface = assign_surfaces(out.mesh, surfaces, has_sidecar ? &sidecar : nullptr, track.surface_names);
   raw.surfaces = surfaces.surfaces();
   if (options.render_data) stand_in_colours(out.mesh, raw.triangle_surface, raw.surfaces);
-  track.ground = build_ground(std::move(raw), mesh_path, &track.clean);
+  if (mesh_file.empty()) {  // a terrain alone: no triangles
+    track.ground.surfaces = std::move(raw.surfaces);
+  } else {
+    track.ground = build_ground(std::move(raw), mesh_file, &track.clean);
+  }
+  if (has_sidecar && sidecar.terrain) add_terrain(track.ground, *sidecar.terrain, surfaces);
   if (!options.render_data) {  // the ground holds the collision copy; free the import's
     out.mesh.positions = {};
     out.mesh.indices = {};
@@ -167,6 +184,11 @@ LoadedTrack load_track(const std::string& mesh_path, const TrackLoadOptions& opt
       throw InputError(Error{sidecar.file, 0, "spawn.position_m", "no ground under the spawn point (" +
                              std::to_string(p.x()) + ", " + std::to_string(p.y()) + ")"});
     }
+  } else if (track.ground.triangle_count() == 0) {  // a terrain alone: its centre, facing +x
+    const Terrain& t = *track.ground.terrain;
+    const Vec2 c(0.5 * (t.x_min + t.x_max()), 0.5 * (t.y_min() + t.y_max));
+    track.ground.spawn_position = Vec3(c.x(), c.y(), t.at(c.x(), c.y())->z);
+    track.ground.spawn_heading = 0.0;
   } else {
     SpawnSearch search;
     if (track.has_start_finish) {  // travel so that the gate's left end is on the left

@@ -43,6 +43,11 @@ TrackSidecar load_track_sidecar(const std::string& path) {
     if (t.has("name")) s.name = t.string("name");
     s.up_axis = t.optional_string_enum("up_axis", {"x", "y", "z", "-x", "-y", "-z"});
     s.scale = t.optional_number("scale", Range::greater_than(0.0));
+    if (t.has("mesh")) {  // relative to the sidecar's folder
+      const std::filesystem::path m = t.string("mesh");
+      s.mesh_line = t.line_of("mesh");
+      s.mesh = (m.is_absolute() ? m : std::filesystem::path(path).parent_path() / m).lexically_normal().string();
+    }
     if (t.has("texture_paths")) {  // relative to the sidecar's folder
       const std::filesystem::path dir = std::filesystem::path(path).parent_path();
       for (const std::string& d : t.string_array("texture_paths"))
@@ -95,6 +100,7 @@ TrackSidecar load_track_sidecar(const std::string& path) {
       s.areas.push_back(std::move(a));
     }
   }
+  if (root.has("terrain")) s.terrain = read_terrain_table(root.sub("terrain"), path);
   root.finish();
   return s;
 }

@@ -5,6 +5,7 @@
 #include <utility>
 #include <vector>
 
+#include "io/terrain_sidecar.h"
 #include "track/centerline.h"
 #include "track/track.h"
 
@@ -29,6 +30,11 @@ struct TrackSidecar {
   std::vector<std::pair<std::string, std::string>> surface_overrides;  ///< material/node name -> surface name
   std::vector<int> surface_override_lines;  ///< source line of each override (for error messages)
   std::vector<TestArea> areas;
+  /// [track] mesh: the road mesh of a sidecar given as the track itself (--track NAME.toml), as a path from the
+  /// working directory; "" when none.
+  std::string mesh;
+  int mesh_line = 0;
+  std::optional<TerrainSpec> terrain;      ///< [terrain]: a height map under the mesh (or alone)
 };
 
 /// The sidecar path for a mesh: same folder and stem, extension .toml.

@@ -4,11 +4,16 @@
 
 namespace apex::physics {
 
+namespace {
+constexpr double kTerrainThickness = 20.0;  // [m] the heightfield is solid this far below its lowest sample
+}
+
 OdeGround::OdeGround(const GroundMesh& ground, const Vec3& near, double near_radius, bool background)
     : ground_(ground) {
   static_assert(sizeof(dTriIndex) == sizeof(uint32_t), "ODE's triangle indices are the GroundMesh's");
+  if (ground.terrain) make_terrain();
   std::vector<GroundTile> ranges = ground.tiles;
-  if (ranges.empty()) {  // an untiled ground is one piece
+  if (ranges.empty() && ground.triangle_count() > 0) {  // an untiled ground is one piece
     GroundTile all;
     all.count = static_cast<uint32_t>(ground.triangle_count());
     ranges.push_back(all);
@@ -31,9 +36,28 @@ OdeGround::OdeGround(const GroundMesh& ground, const Vec3& near, double near_rad
   if (background && built() < tiles_.size()) worker_ = std::thread([this] { work(); });
 }
 
+void OdeGround::make_terrain() {
+  // ODE's heightfield is y-up in its own frame, samples centred on its origin: x along the width (our columns),
+  // z along the depth (our rows, north to south). Turned +90 degrees about x, its y is world z and its z world -y,
+  // so the image's row order is ODE's depth order and the heights go in as they are (no copy: the Terrain
+  // outlives the geom, as the GroundMesh does).
+  const Terrain& t = *ground_.terrain;
+  const double width = (t.columns - 1) * t.cell, depth = (t.rows - 1) * t.cell;
+  terrain_data_ = dGeomHeightfieldDataCreate();
+  dGeomHeightfieldDataBuildDouble(terrain_data_, t.heights.data(), 0, width, depth, t.columns, t.rows, 1.0, 0.0,
+                                  kTerrainThickness, 0);
+  dGeomHeightfieldDataSetBounds(terrain_data_, t.min_z, t.max_z);
+  terrain_geom_ = dCreateHeightfield(nullptr, terrain_data_, 1);
+  dMatrix3 r = {1, 0, 0, 0, 0, 0, -1, 0, 0, 1, 0, 0};  // rows: x' = x, y' = -z, z' = y (exact, no trigonometry)
+  dGeomSetRotation(terrain_geom_, r);
+  dGeomSetPosition(terrain_geom_, t.x_min + 0.5 * width, t.y_max - 0.5 * depth, 0.0);
+}
+
 OdeGround::~OdeGround() {
   stop_ = true;
   if (worker_.joinable()) worker_.join();
+  if (terrain_geom_) dGeomDestroy(terrain_geom_);
+  if (terrain_data_) dGeomHeightfieldDataDestroy(terrain_data_);
   for (auto& t : tiles_) {
     if (t->geom) dGeomDestroy(t->geom);
     if (t->data) dGeomTriMeshDataDestroy(t->data);
@@ -114,6 +138,16 @@ void OdeGround::collide(dGeomID geom, int per_tile, std::vector<dContactGeom>& o
     const int n = dCollide(geom, t.geom, per_tile, cg, sizeof(dContactGeom));
     for (int k = 0; k < n; ++k) {
       cg[k].side2 += static_cast<int>(r.first);
+      out.push_back(cg[k]);
+    }
+  }
+  if (terrain_geom_) {  // after the tiles, so the order of the contacts is fixed
+    dReal t[6];
+    dGeomGetAABB(terrain_geom_, t);
+    if (box[0] > t[1] || box[1] < t[0] || box[2] > t[3] || box[3] < t[2] || box[4] > t[5] || box[5] < t[4]) return;
+    const int n = dCollide(geom, terrain_geom_, per_tile, cg, sizeof(dContactGeom));
+    for (int k = 0; k < n; ++k) {
+      cg[k].side2 = kTerrainContact;
       out.push_back(cg[k]);
     }
   }

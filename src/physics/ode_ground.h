@@ -2,7 +2,8 @@
 // (no copy: the mesh must outlive it). The tiles near the spawn are built before the first step; the rest are
 // built by a worker thread, nearest first, while the car drives. A tile a geom reaches before the worker has
 // built it is built (or waited for) then, so contacts never depend on the worker's timing: runs stay
-// deterministic.
+// deterministic. A height-map terrain (GroundMesh::terrain) is one ODE heightfield over the terrain's own heights,
+// collided after the tiles; its contacts carry side2 = kTerrainContact.
 #pragma once
 #include <ode/ode.h>
 
@@ -16,6 +17,9 @@
 #include "track/ground.h"
 
 namespace apex::physics {
+
+/// side2 of a contact with the terrain's heightfield (tile contacts carry their triangle's index, >= 0).
+constexpr int kTerrainContact = -2;
 
 class OdeGround {
  public:
@@ -33,6 +37,7 @@ class OdeGround {
   void finish();
   size_t tiles() const { return tiles_.size(); }
   size_t built() const;  ///< tiles built so far
+  bool has_terrain() const { return terrain_geom_ != nullptr; }
 
  private:
   struct Tile {
@@ -44,6 +49,7 @@ class OdeGround {
   void build(Tile& t);               ///< any thread: the ODE trimesh data
   Tile& ready(size_t i);             ///< main thread: built (here, or by waiting) and with its geom
   void work();
+  void make_terrain();
 
   const GroundMesh& ground_;
   std::vector<std::unique_ptr<Tile>> tiles_;
@@ -52,6 +58,8 @@ class OdeGround {
   std::condition_variable done_;
   std::atomic<bool> stop_{false};
   std::thread worker_;
+  dHeightfieldDataID terrain_data_ = nullptr;
+  dGeomID terrain_geom_ = nullptr;
 };
 
 }  // namespace apex::physics

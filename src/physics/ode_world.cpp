@@ -112,7 +112,7 @@ PhysicsWorld::PhysicsWorld(const GroundMesh& ground, const SolverSettings& solve
   dWorldSetAutoDisableFlag(m.world, 0);
   set_solver(solver);
 
-  if (ground.triangle_count() == 0) throw std::invalid_argument("ground has no triangles");
+  if (ground.triangle_count() == 0 && !ground.terrain) throw std::invalid_argument("ground has no triangles");
   m.ground_mesh = &ground;
   m.ground = std::make_unique<physics::OdeGround>(ground, ground.spawn_position, kNearGround, background_ground);
 }
@@ -232,6 +232,7 @@ void PhysicsWorld::Impl::collide_with_ground(PhysicsCar::Impl& car, double dt) {
     const std::vector<uint16_t>& tri_surface = ground_mesh->triangle_surface;
     const int tri = c0.side2;
     p.surface = (tri >= 0 && tri < static_cast<int>(tri_surface.size())) ? tri_surface[tri] : 0;
+    if (tri == physics::kTerrainContact && ground_mesh->terrain) p.surface = ground_mesh->terrain->surface;
     // The deepest contact names the patch's surface; a wall touched beside the road by the tire's shoulder is any.
     for (int j = 0; j < n && !p.barrier; ++j) p.barrier = is_barrier(cg[j].side2);
     const double k = car.tire[i].stiffness, c = car.tire[i].damping;

@@ -201,6 +201,11 @@ class PhysicsWorld {
   std::unique_ptr<Impl> impl_;
 };
 
+/// The height [m] of the ground as the physics engine collides with it (triangles and terrain) under each (x, y)
+/// of `points`: the nearest hit of a ray cast straight down from z_top [m]; NaN where it meets nothing. Builds its
+/// own collision of `ground` (for tests and checks; a car's contacts come from PhysicsWorld).
+std::vector<double> collision_heights(const GroundMesh& ground, const std::vector<Vec2>& points, double z_top);
+
 /// Quarter-car rig: a sprung mass on a Hinge-2 suspension whose hub is welded to the world, no gravity, released
 /// from x0 [m] along the strut with the given suspension ERP/CFM at step h [s]. Returns the displacement [m] after
 /// every step. Shows what the ERP/CFM conversion really does at a step size.

@@ -3,6 +3,8 @@
 // rear-view mirror (its own small HDR target, tone mapped into an 8-bit texture) when the frame asks for it.
 #include "render/renderer.h"
 
+#include "render/terrain_mesh.h"
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -56,6 +58,8 @@ Renderer::Renderer(const RenderSettings& settings, const std::string& dir, const
   wheel_ = std::make_unique<GpuMesh>(wheel, textures_);
   glGenVertexArrays(1, &empty_vao_);
 }
+
+void Renderer::set_terrain(const Terrain& t) { terrain_ = std::make_unique<GpuTerrain>(t); }
 
 Renderer::~Renderer() {
   if (empty_vao_) glDeleteVertexArrays(1, &empty_vao_);
@@ -192,6 +196,7 @@ void Renderer::draw_shadow(const FrameView& v) {
   shadow_.set("u_view_proj", light_view_proj_);
   shadow_.set("u_albedo", 0);
   draw_mesh(*track_, Eigen::Matrix4f::Identity(), Eigen::Matrix4f::Identity(), false, &light_view_proj_);
+  if (terrain_) stats_.terrain_triangles += terrain_->draw(shadow_, false, v.camera.eye, light_view_proj_, terrain_lod_);
   const auto cm = car_matrices(v.car);
   draw_mesh(*body_, cm[0], cm[0], true);
   for (int i = 0; i < 4; ++i) draw_mesh(*wheel_, cm[1 + i], cm[1 + i], true);
@@ -234,6 +239,7 @@ void Renderer::draw_scene(const DrawCtx& ctx, bool with_car) {
   glEnable(GL_DEPTH_TEST);
   glDisable(GL_CULL_FACE);  // the track's verges and the wheel faces are seen from both sides
   draw_mesh(*track_, Eigen::Matrix4f::Identity(), Eigen::Matrix4f::Identity(), false, &ctx.view_proj);
+  if (terrain_) stats_.terrain_triangles += terrain_->draw(mesh_, true, ctx.eye, ctx.view_proj, terrain_lod_);
   if (with_car) {
     const auto cm = car_matrices(car);
     glEnable(GL_CULL_FACE);
@@ -327,6 +333,7 @@ void Renderer::render(const FrameView& v, int w, int h) {
   const auto t0 = std::chrono::steady_clock::now();
   stats_.track_draws = 0;
   stats_.track_triangles = 0;
+  stats_.terrain_triangles = 0;
   sky_ = sky_state(v.time_of_day, sky_params_);
   ensure_targets(w, h);
   const auto cm = car_matrices(v.car);

@@ -17,6 +17,7 @@
 #include "render/shader.h"
 #include "render/sky.h"
 #include "render/targets.h"
+#include "render/terrain_lod.h"
 #include "render/texture.h"
 
 namespace apex {
@@ -56,7 +57,10 @@ struct RenderStats {
   int env_updates = 0;
   int track_draws = 0;         ///< the track's draws in the last frame, all passes (chunks out of view skipped)
   size_t track_triangles = 0;  ///< the triangles those draws covered
+  size_t terrain_triangles = 0;  ///< the height-map terrain's triangles in the last frame, all passes
 };
+
+class GpuTerrain;
 
 class Renderer {
  public:
@@ -66,6 +70,9 @@ class Renderer {
   ~Renderer();
 
   RenderSettings& settings() { return settings_; }
+  /// Draws `t` too (a height-map terrain, level of detail by distance: render/terrain_lod.h), from now on.
+  void set_terrain(const Terrain& t);
+  TerrainLodSettings& terrain_lod() { return terrain_lod_; }
   const SkyState& sky() const { return sky_; }
   /// Draws one frame into the default framebuffer of size w x h [px].
   void render(const FrameView& view, int w, int h);
@@ -107,6 +114,8 @@ class Renderer {
   CarModelPlacement placement_;
   TextureCache textures_{settings_.anisotropy};
   std::unique_ptr<GpuMesh> track_, body_, wheel_;
+  std::unique_ptr<GpuTerrain> terrain_;
+  TerrainLodSettings terrain_lod_;
   Shader mesh_, shadow_, sky_shader_, bright_, blur_, composite_;
   RenderTarget hdr_, bloom_a_, bloom_b_, mirror_hdr_, mirror_ldr_;
   ShadowMap shadow_map_;

@@ -50,8 +50,8 @@ bool drive_step(Simulation& sim, LapDriver& driver, const LapObserver& observe, 
 }  // namespace
 
 LapDriver::LapDriver(const Simulation& sim, const LapSettings& set)
-    : model_(sim.ground().path, true, sim.car().wheelbase, model_settings(set)),
-      profile_(sim.ground().path, true, set.limits),
+    : model_(sim.ground().path, sim.ground().path_closed, sim.car().wheelbase, model_settings(set)),
+      profile_(sim.ground().path, sim.ground().path_closed, set.limits),
       progress_(model_) {
   progress_.update(xy(sim.snapshot()));
   start_ = model_.progress(xy(sim.snapshot()));
@@ -78,12 +78,13 @@ double LapDriver::lateral_deviation(const SimSnapshot& s) const { return model_.
 LapResult run_lap(Simulation& sim, const LapSettings& set, const LapObserver& observe) {
   LapResult r;
   const GroundMesh& g = sim.ground();
-  if (const char* why = no_lap_path(g)) {
-    r.message = why;
+  if (g.path.size() < 3) {  // an open path (a hill climb) is driven from the car to its end
+    r.message = "the track has no centreline to drive";
     return r;
   }
   LapDriver driver(sim, set);
-  const double lap = driver.path_length(), t0 = sim.snapshot().time;
+  const double lap = g.path_closed ? driver.path_length() : driver.path_length() - driver.start() - kOpenPathEnd;
+  const double t0 = sim.snapshot().time;
   double sum_sq = 0.0, travelled = 0.0;
   long n = 0;
   while (travelled < lap) {
@@ -100,7 +101,7 @@ LapResult run_lap(Simulation& sim, const LapSettings& set, const LapObserver& ob
     if (off_road(sn, g, &surface)) {
       if (r.off_road_steps == 0) {
         r.off_road_surface = surface;
-        r.off_road_at = std::fmod(driver.start() + travelled + lap, lap);
+        r.off_road_at = g.path_closed ? std::fmod(driver.start() + travelled + lap, lap) : driver.start() + travelled;
       }
       ++r.off_road_steps;
     }

@@ -23,7 +23,7 @@ struct LapSettings {
   double time_limit = 600.0;    ///< [s] give up after this (per lap)
 };
 
-/// The driver of a lap: inputs for each step to follow the ground's closed path at the profile's speed.
+/// The driver of a lap: inputs for each step to follow the ground's path (closed, or open) at the profile's speed.
 class LapDriver {
  public:
   LapDriver(const Simulation& sim, const LapSettings& settings);
@@ -60,8 +60,13 @@ struct LapResult {
 /// Called after every step of a lap; returning false stops the lap (LapResult::message "interrupted").
 using LapObserver = std::function<bool(const SimSnapshot&)>;
 
+/// [m] a run along an open path (a point-to-point road: a hill climb) ends this far before the path's end, where
+/// the driver's lookahead runs out of road.
+constexpr double kOpenPathEnd = 10.0;
+
 /// Drives one lap of the ground's closed path (ground.path) from the car's current position (at rest, or
-/// moving: a flying lap after an out-lap). lap_time counts from the call.
+/// moving: a flying lap after an out-lap), or, on an open path, from there to kOpenPathEnd before the path's end.
+/// lap_time counts from the call.
 LapResult run_lap(Simulation& sim, const LapSettings& settings = {}, const LapObserver& observe = {});
 
 struct TimedLaps {

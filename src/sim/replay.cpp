@@ -34,6 +34,14 @@ uint64_t content_hash(std::string_view bytes) {
 uint64_t ground_hash(const GroundMesh& g) {
   StateHasher h;
   h.add(g.vertices);
+  if (g.terrain) {  // a terrain is part of the ground: its heights, placement and surface
+    h.add(g.terrain->heights);
+    h.add(g.terrain->cell);
+    h.add(g.terrain->x_min);
+    h.add(g.terrain->y_max);
+    h.add_word(static_cast<uint64_t>(g.terrain->columns));
+    h.add_word(static_cast<uint64_t>(g.terrain->surface));
+  }
   for (uint32_t i : g.indices) h.add_word(i);
   for (uint16_t s : g.triangle_surface) h.add_word(s);
   for (const Surface& s : g.surfaces) {

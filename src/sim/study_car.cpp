@@ -9,12 +9,6 @@
 namespace apex {
 namespace {
 
-double ground_min_z(const GroundMesh& g) {
-  double z = 1e300;
-  for (size_t i = 2; i < g.vertices.size(); i += 3) z = std::min(z, g.vertices[i]);
-  return z;
-}
-
 class ApexCar final : public StudyCar {
  public:
   ApexCar(const CarParams& car, const GroundMesh& ground, const SimSettings& s) : sim_(car, ground, s) {}
@@ -41,7 +35,7 @@ class ApexCar final : public StudyCar {
 class BareCar final : public StudyCar {
  public:
   BareCar(const CarParams& car, const GroundMesh& ground, const SimSettings& s)
-      : settings_(s), car_(car), ground_min_z_(ground_min_z(ground)) {
+      : settings_(s), car_(car), ground_min_z_(ground_lowest_z(ground)) {
     const Simulation layout(car, ground, s);  // only for the same bodies, joints and pose
     bare_ = std::make_unique<BareOdeCar>(ground, layout.chassis_build(), layout.wheel_builds(), car.front.spring_rate,
                                          car.front.damper_bump, s.solver);

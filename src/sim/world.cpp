@@ -12,8 +12,7 @@ World::World(std::shared_ptr<const GroundMesh> ground, const SimSettings& settin
              std::unique_ptr<GroundIndex> index)
     : ground_(std::move(ground)), settings_(settings), index_(std::move(index)) {
   physics_ = std::make_unique<PhysicsWorld>(*ground_, settings_.solver, settings_.ground_in_background);
-  ground_min_z_ = 1e300;
-  for (size_t i = 2; i < ground_->vertices.size(); i += 3) ground_min_z_ = std::min(ground_min_z_, ground_->vertices[i]);
+  ground_min_z_ = ground_lowest_z(*ground_);
   if (index_) index_->rebind(*ground_);
   else index_ = std::make_unique<GroundIndex>(*ground_);
 }

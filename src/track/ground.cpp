@@ -8,6 +8,12 @@
 
 namespace apex {
 
+double ground_lowest_z(const GroundMesh& g) {
+  double z = g.terrain ? g.terrain->min_z : 1e300;
+  for (size_t i = 2; i < g.vertices.size(); i += 3) z = std::min(z, g.vertices[i]);
+  return z;
+}
+
 void tile_ground(GroundMesh& g, size_t per_tile) {
   g.tiles.clear();
   const size_t n = g.triangle_count();

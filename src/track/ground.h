@@ -4,10 +4,12 @@
 #pragma once
 #include <array>
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "core/math.h"
+#include "track/terrain.h"
 
 namespace apex {
 
@@ -50,6 +52,9 @@ struct GroundMesh {
   bool spawn_at_height = false;          ///< spawn_position.z is asked for (--spawn): start there, dropping
   /// The triangles stored tile by tile on a square grid over the ground (tile_ground); empty: one piece.
   std::vector<GroundTile> tiles;
+  /// A height-map terrain under (and around) the triangles, or none. Both collide; where a triangle lies above
+  /// the terrain it is the one a wheel stands on (the deepest contact wins).
+  std::shared_ptr<const Terrain> terrain;
   size_t triangle_count() const { return indices.size() / 3; }
 };
 
@@ -57,6 +62,9 @@ struct GroundMesh {
 /// hold its triangles whole) and fills `tiles`; a ground of at most 2 * per_tile triangles stays one piece.
 /// Triangle order within a tile is kept, and triangle_surface moves with its triangle.
 void tile_ground(GroundMesh& g, size_t per_tile = 16384);
+
+/// [m] the lowest point of the ground, triangles and terrain (1e300 for an empty one): below it a car has fallen off.
+double ground_lowest_z(const GroundMesh& g);
 
 /// Names accepted by make_ground.
 std::vector<std::string> ground_names();

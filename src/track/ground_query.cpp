@@ -86,11 +86,15 @@ GroundIndex::GroundIndex(const GroundMesh& ground) : g_(&ground), indexed_(groun
 }
 
 std::optional<GroundHit> GroundIndex::below(double x, double y, double z_from) const {
-  if (tris_.empty()) return std::nullopt;
-  const int i = static_cast<int>(std::floor((x - x0_) / cell_)), j = static_cast<int>(std::floor((y - y0_) / cell_));
-  if (i < 0 || j < 0 || i >= nx_ || j >= ny_) return std::nullopt;
-  const size_t c = static_cast<size_t>(j) * nx_ + i;
   std::optional<GroundHit> best;
+  if (g_->terrain) {  // the terrain competes with the triangles: the highest surface at or below z_from
+    if (const auto t = g_->terrain->at(x, y); t && t->z <= z_from + 1e-9)
+      best = GroundHit{t->z, t->normal, 0, g_->terrain->surface, true};
+  }
+  if (tris_.empty()) return best;
+  const int i = static_cast<int>(std::floor((x - x0_) / cell_)), j = static_cast<int>(std::floor((y - y0_) / cell_));
+  if (i < 0 || j < 0 || i >= nx_ || j >= ny_) return best;
+  const size_t c = static_cast<size_t>(j) * nx_ + i;
   for (uint32_t k = start_[c]; k < start_[c + 1]; ++k) {
     const uint32_t t = tris_[k];
     const Vec3 a = vertex(*g_, g_->indices[3 * t]), b = vertex(*g_, g_->indices[3 * t + 1]),
@@ -103,7 +107,7 @@ std::optional<GroundHit> GroundIndex::below(double x, double y, double z_from) c
     constexpr double eps = -1e-9;
     if (u < eps || v < eps || u + v > 1.0 - eps) continue;
     const double z = a.z() + u * (b.z() - a.z()) + v * (d.z() - a.z());
-    if (z > z_from + 1e-9 || (best && z <= best->z)) continue;
+    if (z > z_from + 1e-9 || (best && (best->terrain ? z < best->z : z <= best->z))) continue;  // a tie: the mesh
     best = GroundHit{z, triangle_normal(*g_, t), t, g_->triangle_surface.empty() ? 0 : g_->triangle_surface[t]};
   }
   return best;

@@ -16,6 +16,7 @@ struct GroundHit {
   Vec3 normal{0, 0, 1};       ///< world, unit, the triangle's drivable side (z > 0)
   uint32_t triangle = 0;
   int surface = 0;            ///< index into GroundMesh::surfaces
+  bool terrain = false;       ///< the ground here is the height-map terrain (`triangle` means nothing then)
 };
 
 class GroundIndex {
@@ -23,7 +24,8 @@ class GroundIndex {
   /// Indexes the upward-facing triangles of `ground` (normal z > 0.05; walls and overhangs are left out). The
   /// mesh must outlive the index.
   explicit GroundIndex(const GroundMesh& ground);
-  /// The highest upward-facing triangle at (x, y) whose height is at most z_from [m] (default: the topmost).
+  /// The highest upward-facing triangle, or the terrain, at (x, y) whose height is at most z_from [m] (default:
+  /// the topmost).
   std::optional<GroundHit> below(double x, double y, double z_from = 1e300) const;
   const GroundMesh& ground() const { return *g_; }
   /// Points the index at `moved`, the same mesh moved elsewhere (its arrays are the ones indexed: moving a

@@ -11,6 +11,7 @@
 
 #include "circuit.h"
 #include "gltf_writer.h"
+#include "tool_main.h"
 #include "layout.h"
 #include "sidecar.h"
 #include "terrain.h"
@@ -96,6 +97,8 @@ void summary(const Layout& l, const Circuit& c, const Scene& scene) {
     std::printf("  %-17s %7zu triangles %7zu vertices\n", m.material.c_str(), m.triangles(), m.pos.size());
 }
 
+}  // namespace
+
 int run(const std::string& out) {
   const Layout layout = Layout::apex_park();
   const Circuit circuit = build_circuit(layout);
@@ -140,31 +143,6 @@ int run(const std::string& out) {
   return 0;
 }
 
-}  // namespace
 }  // namespace trackgen
 
-int main(int argc, char** argv) {
-  std::string out;
-  for (int i = 1; i < argc; ++i) {
-    if (std::strcmp(argv[i], "--out") == 0 && i + 1 < argc) {
-      out = argv[++i];
-    } else if (std::strcmp(argv[i], "--help") == 0 || std::strcmp(argv[i], "-h") == 0) {
-      std::printf("usage: apex_trackgen --out DIR   (DIR's last component names the files: DIR/NAME.gltf ...)\n");
-      return 0;
-    } else {
-      std::fprintf(stderr, "apex_trackgen: unknown argument '%s' (try --help)\n", argv[i]);
-      return 2;
-    }
-  }
-  if (out.empty()) {
-    std::fprintf(stderr, "apex_trackgen: --out DIR is required\n");
-    return 2;
-  }
-  while (out.size() > 1 && out.back() == '/') out.pop_back();
-  try {
-    return trackgen::run(out);
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "apex_trackgen: %s\n", e.what());
-    return 1;
-  }
-}
+int main(int argc, char** argv) { return trackgen::tool_main(argc, argv, "apex_trackgen", trackgen::run); }
