@@ -6,6 +6,7 @@ APEX_PACKAGES=(build-essential cmake pkg-config git
   libgtest-dev libgmock-dev libbenchmark-dev
   libsqlite3-dev     # the lap database (store/: best laps, sessions, race results)
   zlib1g-dev         # CRC32 of replay file chunks (io/replay_file)
+  libpng-dev         # tools/terraingen writes the example terrain's 16-bit height map (stb writes 8 bits only)
   libhdf5-dev        # telemetry as HDF5 (io/telemetry: .h5 files that h5py, pandas, MATLAB open)
   gnuplot-nox        # apex plot draws its PNG and SVG files with gnuplot
   libassimp-dev libstb-dev

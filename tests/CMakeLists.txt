@@ -217,3 +217,6 @@ endforeach()
 # climb driven at 60 Hz, bad height maps and scales.
 apex_test(test_terrain track test_terrain.cpp)
 target_link_libraries(test_terrain PRIVATE PkgConfig::STB)
+add_test(NAME Terrain.SidecarIsATrackAndBadOnesExitTwo
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/terrain_cli_test.sh $<TARGET_FILE:apex> ${PROJECT_SOURCE_DIR})
+set_tests_properties(Terrain.SidecarIsATrackAndBadOnesExitTwo PROPERTIES LABELS track TIMEOUT 60)

@@ -169,12 +169,47 @@ RunGround run_ground(const RunOptions& o) {
   return r;
 }
 
+/// `apex run --driver lap` on an open centreline (a point-to-point road: a hill climb): the driver model drives it
+/// from the spawn to kOpenPathEnd before its end, timed from the start, one line `run: TIME s`.
+int run_point_to_point(const RunOptions& o, const CarParams& car, RunGround& rg) {
+  const LapSettings set = lap_settings(o.target_speed, car);
+  Simulation sim(car, rg.ground, o.sim.settings(), std::move(rg.index));
+  std::unique_ptr<TelemetryWriter> csv;
+  if (!o.out.empty()) csv = open_telemetry(o.out, o.telemetry);
+  std::printf("car %s on %s, %.0f Hz x %d substeps, %s: point to point along the open centreline, target speed %s\n",
+              car.name.c_str(), rg.where.c_str(), o.sim.hz, o.sim.substeps, o.sim.solver.c_str(),
+              o.target_speed.c_str());
+  std::fflush(stdout);
+  const InterruptScope interrupt;
+  const LapResult r = run_lap(sim, set, [&](const SimSnapshot& s) {
+    if (csv) csv->write(s);
+    return !InterruptScope::requested() && !(csv && csv->failed());
+  });
+  if (csv) csv->close();
+  if (r.completed)
+    std::printf("run: %.3f s over %.0f m, top %.0f km/h; path deviation max %.2f m, %ld steps with a tire off the "
+                "road%s%s\n", r.lap_time, r.distance, units::m_per_s_to_kmh(r.max_speed), r.max_deviation,
+                r.off_road_steps, r.off_road_steps ? ", first on " : "", r.off_road_surface.c_str());
+  if (csv) std::printf("telemetry: %s (%zu rows)\n", o.out.c_str(), csv->rows());
+  if (csv && csv->failed()) {
+    std::fprintf(stderr, "apex run: telemetry: %s\n", csv->error().c_str());
+    return 1;
+  }
+  if (InterruptScope::requested()) return InterruptScope::exit_code();
+  if (!r.completed) {
+    std::fprintf(stderr, "apex run: run not completed: %s\n", r.message.c_str());
+    return 1;
+  }
+  return 0;
+}
+
 /// `apex run --driver lap`: the driver model laps the track's centreline, timed at its start/finish gate (or, where
 /// it has none, a gate across the centreline at the point nearest the spawn), one line per lap.
 int run_laps(const RunOptions& o, const CarParams& car, RunGround& rg) {
   const GroundMesh& g = *rg.ground;
+  if (g.path.size() >= 3 && !g.path_closed) return run_point_to_point(o, car, rg);
   if (g.path.size() < 3 || !g.path_closed)
-    throw InputError(Error{"", 0, "--driver", "lap needs a closed centreline, and " + rg.where + " has none" +
+    throw InputError(Error{"", 0, "--driver", "lap needs a centreline, and " + rg.where + " has none" +
                                                   (o.track.file.empty() ? " (try --ground skidpad or --track)" : "")});
   const char* gate_from = nullptr;
   const Gate gate = start_finish_gate(rg.track, g, &gate_from);
@@ -363,7 +398,7 @@ Command add_run_command(CLI::App& app) {
       ->check(CLI::Range(-150.0, 600.0));
   cmd->add_option("--driver", o->driver,
                   "lap: the driver model laps the track's centreline (sidecar or extracted), timed at its "
-                  "start/finish gate")
+                  "start/finish gate; an open centreline (a hill climb) is driven once, start to end")
       ->check(CLI::IsMember({"lap"}));
   cmd->add_option("--laps", o->laps, "with --driver lap: timed laps to drive")->capture_default_str()
       ->check(CLI::Range(1, 1000));

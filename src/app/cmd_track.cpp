@@ -102,6 +102,13 @@ int info(const InfoOptions& io) {
   }
   std::printf("  bounds: x %.1f .. %.1f, y %.1f .. %.1f, z %.1f .. %.1f m\n", lo.x(), hi.x(), lo.y(), hi.y(), lo.z(),
               hi.z());
+  if (g.terrain) {
+    const Terrain& tr = *g.terrain;
+    std::printf("  terrain: %s, %d x %d samples %.2f m apart (%.0f x %.0f m), z %.1f .. %.1f m in steps of %.1f mm, "
+                "surface %s\n", tr.source.c_str(), tr.columns, tr.rows, tr.cell, tr.x_max() - tr.x_min,
+                tr.y_max - tr.y_min(), tr.min_z, tr.max_z, 1000.0 * tr.vertical_resolution,
+                g.surfaces[tr.surface].name.c_str());
+  }
   std::vector<size_t> count(g.surfaces.size(), 0);
   for (uint16_t s : g.triangle_surface) ++count[std::min<size_t>(s, count.size() - 1)];
   std::printf("  surfaces (index as in telemetry's surface_* channels):\n");

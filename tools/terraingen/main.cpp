@@ -93,9 +93,10 @@ int run(const std::string& out) {
   write_sidecar((fs::path(out) / (base + ".toml")).string(), base, road, offset, scale);
   std::printf("terrain %d x %d samples, %.1f m apart: %.0f m square, heights %.2f .. %.2f m, step %.2f mm\n",
               kSamples, kSamples, kCell, (kSamples - 1) * kCell, *lo, *hi, 1000.0 * scale / 65535.0);
-  std::printf("road %.0f m, %.2f .. %.2f m high (climbs %.1f m), max grade %.1f %%, min radius %.1f m\n",
-              road.length(), road.z.front(), *std::max_element(road.z.begin(), road.z.end()),
-              road.z.back() - road.z.front(), 100.0 * max_grade(road), min_radius(road));
+  std::printf("road %.0f m, %.2f .. %.2f m high (climbs %.1f m), max grade %.1f %%, min radius %.1f m, crests and "
+              "dips from %.0f m radius\n", road.length(), road.z.front(),
+              *std::max_element(road.z.begin(), road.z.end()), road.z.back() - road.z.front(),
+              100.0 * max_grade(road), min_radius(road), vertical_radius(road));
   for (const trackgen::Mesh& m : scene.meshes)
     if (m.triangles()) std::printf("  %-8s %6zu triangles\n", m.material.c_str(), m.triangles());
   return 0;

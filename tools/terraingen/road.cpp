@@ -59,15 +59,20 @@ Road plan_road() {
     since += seg;
     prev = p;
   }
-  // Elevation: the natural ground along the line, averaged over +-60 m twice, grades held within 12 %, then
-  // averaged over +-10 m to round the crests and dips the grade limit made.
+  // Elevation: the natural ground along the line, averaged over +-60 m twice; then three rounds of holding the
+  // grades within 12 % and averaging over +-30 m, which rounds the kinks the grade limit leaves (a kink of
+  // 7 % grade over a few metres threw the car off its wheels over a crest at 125 km/h). Crests and dips keep a
+  // radius of 400 m or more (vertical_radius).
   std::vector<double> z(r.c.size());
   for (std::size_t i = 0; i < z.size(); ++i) z[i] = natural_height(r.c[i].x, r.c[i].y);
   z = moving_average(moving_average(z, 60), 60);
   constexpr double kGrade = 0.12;
-  for (std::size_t i = 1; i < z.size(); ++i) z[i] = std::clamp(z[i], z[i - 1] - kGrade, z[i - 1] + kGrade);
-  for (std::size_t i = z.size() - 1; i-- > 0;) z[i] = std::clamp(z[i], z[i + 1] - kGrade, z[i + 1] + kGrade);
-  r.z = moving_average(z, 10);
+  for (int round = 0; round < 3; ++round) {
+    for (std::size_t i = 1; i < z.size(); ++i) z[i] = std::clamp(z[i], z[i - 1] - kGrade, z[i - 1] + kGrade);
+    for (std::size_t i = z.size() - 1; i-- > 0;) z[i] = std::clamp(z[i], z[i + 1] - kGrade, z[i + 1] + kGrade);
+    z = moving_average(z, 30);
+  }
+  r.z = z;
   return r;
 }
 
@@ -80,6 +85,13 @@ double min_radius(const Road& r) {
     best = std::min(best, trackgen::length(b - a) * trackgen::length(c - b) * trackgen::length(c - a) / (2 * area2));
   }
   return best;
+}
+
+double vertical_radius(const Road& r) {
+  double k = 0;  // largest |d(grade)/ds| over 10 m either side [1/m]
+  for (std::size_t i = 10; i + 10 < r.z.size(); ++i)
+    k = std::max(k, std::abs((r.z[i + 10] - r.z[i]) / 10.0 - (r.z[i] - r.z[i - 10]) / 10.0) / 10.0);
+  return k > 0 ? 1.0 / k : std::numeric_limits<double>::infinity();
 }
 
 double max_grade(const Road& r) {

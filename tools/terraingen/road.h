@@ -26,6 +26,8 @@ Road plan_road();
 // Smallest radius of curvature [m] over points 10 m apart, and the steepest grade [-].
 double min_radius(const Road& r);
 double max_grade(const Road& r);
+// Smallest radius [m] of the profile's crests and dips (grade change over 10 m either side).
+double vertical_radius(const Road& r);
 // The terrain under the road and its shoulders `below` under the surface, blended into the natural ground over
 // the next 16 m (cuttings and embankments).
 void carve(const Road& r, Grid& g);
