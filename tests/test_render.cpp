@@ -591,3 +591,61 @@ TEST(Shaders, MissingShaderFileIsAClearError) {
 
 }  // namespace
 }  // namespace apex
+
+namespace apex {
+namespace {
+
+TEST_F(Render, TerrainIsDrawnSplattedAndCoarserFarAway) {
+  // The hill climb's height map in a real frame: seen from the road's start it covers the lower part of the frame
+  // beside the road in the grass layer's green (splatting: flat, mid-height ground is grass), and the terrain's
+  // triangles are those of its levels, far fewer than every sample's; from 1.2 km above, the whole map in view is
+  // drawn at coarse levels: under a tenth of its 1.18 million full-detail triangles.
+  TrackLoadOptions to;
+  to.render_data = true;
+  to.surfaces_file = test::source_path("params/surfaces.toml");
+  const LoadedTrack hc = load_track(test::source_path("tracks/hill_climb/hill_climb.toml"), to);
+  ASSERT_TRUE(hc.track.ground.terrain);
+  const Terrain& t = *hc.track.ground.terrain;
+  const size_t full = 2u * (t.columns - 1) * (t.rows - 1);
+  const MeshData body = import_mesh(test::source_path("models/apex_car/apex_car.gltf"));
+  const MeshData wheel = import_mesh(test::source_path("models/apex_car/wheel.gltf"));
+  RenderSettings rs;
+  rs.anisotropy = 1;
+  rs.reflections = rs.mirror = rs.motion_blur = false;
+  Renderer r(rs, test::source_path("shaders"), hc.mesh, body, wheel, car_model_placement(*car_));
+  r.set_terrain(t);
+  FrameView v;
+  v.car = car_pose(Eigen::Vector3f(0, 0, -500));  // out of sight
+  v.time_of_day = 12.0f;
+  const Vec3 p = hc.track.ground.spawn_position;
+  const double h = hc.track.ground.spawn_heading;
+  v.camera.eye = Eigen::Vector3f(static_cast<float>(p.x()), static_cast<float>(p.y()), static_cast<float>(p.z()) + 3.0f);
+  v.camera.target = v.camera.eye + Eigen::Vector3f(static_cast<float>(std::cos(h)), static_cast<float>(std::sin(h)), -0.25f);
+  r.render(v, kW, kH);
+  Image img;
+  img.w = window_->width(), img.h = window_->height();
+  img.px = window_->read_back();
+  window_->swap();
+  int green = 0;
+  for (int y = img.h / 2; y < img.h; ++y)
+    for (int x = 0; x < img.w; ++x) {
+      const uint8_t* q = img.at(x, y);
+      green += q[1] > 1.15 * q[0] && q[1] > 1.15 * q[2];
+    }
+  const size_t near = r.stats().terrain_triangles;
+  std::printf("terrain from the road: %zu triangles (shadow + scene), %.0f %% of the lower half grass-green\n", near,
+              100.0 * green / (img.w * img.h / 2));
+  EXPECT_GT(green, img.w * img.h / 2 / 10);
+  EXPECT_GT(near, 10000u);
+  EXPECT_LT(near, full);
+  v.camera.eye = Eigen::Vector3f(0, 0, 1200);
+  v.camera.target = Eigen::Vector3f(0, 0.01f, 0);
+  r.render(v, kW, kH);
+  window_->swap();
+  std::printf("terrain from above: %zu triangles of %zu\n", r.stats().terrain_triangles, full);
+  EXPECT_GT(r.stats().terrain_triangles, 1000u);
+  EXPECT_LT(r.stats().terrain_triangles, full / 10);
+}
+
+}  // namespace
+}  // namespace apex
