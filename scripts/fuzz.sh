@@ -11,7 +11,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds="${1:-30}"
 shift || true
-all=(car tire tir inputs scenario surfaces keyboard wheel sidecar telemetry mesh udp rules replay)
+all=(car tire tir inputs scenario surfaces keyboard wheel sidecar telemetry mesh udp rules replay heightmap)
 targets=("$@")
 [ "${#targets[@]}" -gt 0 ] || targets=("${all[@]}")
 source scripts/deps.sh fuzz
@@ -41,6 +41,7 @@ seed() {
     udp) cp params/telemetry/udp.toml "$d/" ;;
     rules) cp params/rules/*.toml "$d/" ;;
     replay) ;;  # tests/corpus/replay holds the first 60 KB of a recorded race
+    heightmap) ;;  # tests/corpus/heightmap holds small 16- and 8-bit grey PNGs (the shipped map is 700 KB)
   esac
 }
 

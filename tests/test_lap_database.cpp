@@ -181,6 +181,24 @@ TEST(LapDatabase, ChangedSidecarIsAnotherTrack) {
   EXPECT_NE(skidpad().hash, track_record(TrackSource{"", "flat"}).hash);
 }
 
+// Contract: a terrain track (its sidecar given as the track) is also the road mesh and the height map the sidecar
+// names: a changed height map is another track, so its best laps are kept apart.
+TEST(LapDatabase, ChangedHeightMapIsAnotherTrack) {
+  TempDir d;
+  for (const char* f : {"hill_climb.toml", "hill_climb_height.png", "hill_climb_road.gltf", "hill_climb_road.bin"})
+    fs::copy_file(source_path(std::string("tracks/hill_climb/") + f), d.path / f);
+  const std::string side = (d.path / "hill_climb.toml").string();
+  const TrackRecord hill = track_record(TrackSource{side, "Hill Climb"});
+  EXPECT_EQ(hill.hash, track_record(TrackSource{source_path("tracks/hill_climb/hill_climb.toml"), "Hill Climb"}).hash);
+  std::ofstream(d.path / "hill_climb_height.png", std::ios::app) << "x";
+  EXPECT_NE(track_record(TrackSource{side, "Hill Climb"}).hash, hill.hash);
+  fs::copy_file(source_path("tracks/hill_climb/hill_climb_height.png"), d.path / "hill_climb_height.png",
+                fs::copy_options::overwrite_existing);
+  EXPECT_EQ(track_record(TrackSource{side, "Hill Climb"}).hash, hill.hash);
+  std::ofstream(d.path / "hill_climb_road.bin", std::ios::app) << "x";  // and so is a changed road
+  EXPECT_NE(track_record(TrackSource{side, "Hill Climb"}).hash, hill.hash);
+}
+
 // The version-1 layout exactly as the first apex lap database wrote it (a copy, on purpose: the test must fail if
 // the code's version-1 step were ever edited instead of a new step added).
 constexpr const char* kVersion1 = R"sql(

@@ -11,6 +11,7 @@
 #include <fstream>
 #include <limits>
 
+#include "assets/terrain_loader.h"
 #include "assets/track_loader.h"
 #include "error_of.h"
 #include "io/track_sidecar.h"
@@ -91,6 +92,35 @@ TEST(Terrain, CollisionHeightMatchesTheHeightMapAtItsSamples) {
     worst = std::max(worst, std::abs(z[i] - expected[i]));
   }
   EXPECT_LE(worst, step) << "largest difference between collision and height map [m]";
+}
+
+TEST(Terrain, EightBitMapsScaleBy255AndSixteenBitBy65535) {
+  // The sample value v of an 8-bit map is v / 255 of height_scale_m above height_offset_m (one step = scale / 255),
+  // of a 16-bit map v / 65535; the image's top row is the northern edge and its left column the western. The
+  // fixtures are the fuzz corpus's small maps: 8-bit v = (15 x + 7 y) mod 256, 16-bit from a sine.
+  TerrainSpec spec;
+  spec.file = "t.toml";
+  spec.cell_size = 2.0;
+  spec.height_scale = 51.0;
+  spec.height_offset = -3.0;
+  spec.center = Vec2(100.0, 50.0);
+  spec.heightmap = test::source_path("tests/corpus/heightmap/hill8.png");
+  const Terrain t8 = load_terrain(spec, 7);
+  ASSERT_EQ(t8.columns, 17);
+  ASSERT_EQ(t8.rows, 9);
+  EXPECT_DOUBLE_EQ(t8.vertical_resolution, 51.0 / 255.0);
+  EXPECT_DOUBLE_EQ(t8.x_min, 100.0 - 16.0);  // 16 cells of 2 m, centred on x = 100
+  EXPECT_DOUBLE_EQ(t8.y_max, 50.0 + 8.0);
+  EXPECT_EQ(t8.surface, 7);
+  for (int r = 0; r < t8.rows; ++r)
+    for (int c = 0; c < t8.columns; ++c)
+      EXPECT_NEAR(t8.sample(c, r), -3.0 + ((15 * c + 7 * r) % 256) * 51.0 / 255.0, 1e-12) << c << " " << r;
+  // The north-west sample is at the image's top-left; the heights there are the first row's.
+  EXPECT_NEAR(t8.at(t8.x_min, t8.y_max)->z, t8.sample(0, 0), 1e-12);
+  spec.heightmap = test::source_path("tests/corpus/heightmap/hill16.png");
+  const Terrain t16 = load_terrain(spec, 7);
+  EXPECT_DOUBLE_EQ(t16.vertical_resolution, 51.0 / 65535.0);
+  EXPECT_NEAR(t16.sample(0, 0), -3.0 + 32767 * 51.0 / 65535.0, 1e-9);  // sin(0) = 0: the middle value
 }
 
 TEST(Terrain, HeightQueriesFollowTheCollisionBetweenSamples) {

@@ -99,9 +99,19 @@ TrackRecord track_record(const TrackSource& t) {
     const std::string sidecar = sidecar_path(t.mesh_file);
     if (fs::is_regular_file(sidecar, ec)) h.add_file("sidecar", sidecar);
     // A .gltf keeps its geometry in a buffer file beside it (the shipped tracks' STEM.bin).
-    fs::path bin = fs::path(t.mesh_file);
-    if (bin.extension() == ".gltf" && fs::is_regular_file(bin.replace_extension(".bin"), ec))
-      h.add_file("buffer", bin.string());
+    const auto add_mesh_buffer = [&](const std::string& mesh) {
+      fs::path bin = fs::path(mesh);
+      if (bin.extension() == ".gltf" && fs::is_regular_file(bin.replace_extension(".bin"), ec))
+        h.add_file("buffer", bin.string());
+    };
+    add_mesh_buffer(t.mesh_file);
+    // What a sidecar names is part of the track: the road mesh of a sidecar given as the track, a terrain's height
+    // map (a changed height map is a different track).
+    if (fs::is_regular_file(sidecar, ec)) {
+      const TrackSidecar s = load_track_sidecar(sidecar);
+      if (!s.mesh.empty()) h.add_file("road mesh", s.mesh), add_mesh_buffer(s.mesh);
+      if (s.terrain) h.add_file("height map", s.terrain->heightmap);
+    }
     r.file = absolute_text(t.mesh_file);
   }
   r.hash = h.hex();

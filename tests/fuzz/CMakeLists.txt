@@ -1,6 +1,7 @@
 # libFuzzer targets, one per loader (fuzz_target.cpp): cmake --preset fuzz && cmake --build --preset fuzz;
 # scripts/fuzz.sh seeds and runs them.
-set(APEX_FUZZ_TARGETS car tire tir inputs scenario surfaces keyboard wheel sidecar telemetry mesh udp rules replay)
+set(APEX_FUZZ_TARGETS car tire tir inputs scenario surfaces keyboard wheel sidecar telemetry mesh udp rules replay
+    heightmap)
 add_custom_target(fuzz_all)
 foreach(t ${APEX_FUZZ_TARGETS})
   add_executable(fuzz_${t} fuzz_target.cpp ${PROJECT_SOURCE_DIR}/src/app/telemetry_file.cpp)

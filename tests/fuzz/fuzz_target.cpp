@@ -12,6 +12,7 @@
 #include <string>
 
 #include "app/telemetry_file.h"
+#include "assets/terrain_loader.h"
 #include "assets/track_loader.h"
 #include "core/error.h"
 #include "io/car_loader.h"
@@ -71,7 +72,14 @@ void run(const uint8_t* data, size_t size) {
   else if (t == "replay") apex::read_replay(write(data, size, "cars/race.apexreplay"));
   else if (t == "udp") apex::load_udp_telemetry(write(data, size, "cars/udp.toml"));
   else if (t == "telemetry") apex::read_telemetry(write(data, size, "cars/telemetry.csv"));
-  else if (t == "mesh") {
+  else if (t == "heightmap") {  // a terrain's PNG, as the [terrain] table names it
+    apex::TerrainSpec spec;
+    spec.file = (scratch() / "tracks/terrain.toml").string();
+    spec.heightmap = write(data, size, "tracks/height.png");
+    spec.cell_size = 1.0;
+    spec.height_scale = 100.0;
+    apex::load_terrain(spec, 0);
+  } else if (t == "mesh") {
     apex::TrackLoadOptions o;
     o.surfaces_file = std::string(APEX_SOURCE_DIR) + "/params/surfaces.toml";
     apex::load_track(write(data + (size ? 1 : 0), size ? size - 1 : 0, mesh_name(data, size)), o);
