@@ -59,6 +59,7 @@ void apply_slow_quality(RenderSettings& rs) {
   rs.reflection_interval = s.reflection_interval, rs.bloom_passes = s.bloom_passes;
   rs.motion_blur_samples = s.motion_blur_samples, rs.sky_samples = s.sky_samples, rs.render_scale = s.render_scale;
   rs.shadow_extent = s.shadow_extent, rs.anisotropy = s.anisotropy;  // llvmpipe pays 15-60x for anisotropic filtering
+  rs.terrain_detail_distance = s.terrain_detail_distance;
 }
 
 bool software_renderer(const std::string& gl_renderer) {

@@ -196,7 +196,7 @@ void Renderer::draw_shadow(const FrameView& v) {
   shadow_.set("u_view_proj", light_view_proj_);
   shadow_.set("u_albedo", 0);
   draw_mesh(*track_, Eigen::Matrix4f::Identity(), Eigen::Matrix4f::Identity(), false, &light_view_proj_);
-  if (terrain_) stats_.terrain_triangles += terrain_->draw(shadow_, false, v.camera.eye, light_view_proj_, terrain_lod_);
+  if (terrain_) stats_.terrain_triangles += terrain_->draw(shadow_, false, v.camera.eye, light_view_proj_, terrain_lod());
   const auto cm = car_matrices(v.car);
   draw_mesh(*body_, cm[0], cm[0], true);
   for (int i = 0; i < 4; ++i) draw_mesh(*wheel_, cm[1 + i], cm[1 + i], true);
@@ -239,7 +239,7 @@ void Renderer::draw_scene(const DrawCtx& ctx, bool with_car) {
   glEnable(GL_DEPTH_TEST);
   glDisable(GL_CULL_FACE);  // the track's verges and the wheel faces are seen from both sides
   draw_mesh(*track_, Eigen::Matrix4f::Identity(), Eigen::Matrix4f::Identity(), false, &ctx.view_proj);
-  if (terrain_) stats_.terrain_triangles += terrain_->draw(mesh_, true, ctx.eye, ctx.view_proj, terrain_lod_);
+  if (terrain_) stats_.terrain_triangles += terrain_->draw(mesh_, true, ctx.eye, ctx.view_proj, terrain_lod());
   if (with_car) {
     const auto cm = car_matrices(car);
     glEnable(GL_CULL_FACE);

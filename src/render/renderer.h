@@ -70,9 +70,9 @@ class Renderer {
   ~Renderer();
 
   RenderSettings& settings() { return settings_; }
-  /// Draws `t` too (a height-map terrain, level of detail by distance: render/terrain_lod.h), from now on.
+  /// Draws `t` too (a height-map terrain, level of detail by distance: render/terrain_lod.h, settings
+  /// terrain_detail_distance and terrain_view_distance), from now on.
   void set_terrain(const Terrain& t);
-  TerrainLodSettings& terrain_lod() { return terrain_lod_; }
   const SkyState& sky() const { return sky_; }
   /// Draws one frame into the default framebuffer of size w x h [px].
   void render(const FrameView& view, int w, int h);
@@ -115,7 +115,7 @@ class Renderer {
   TextureCache textures_{settings_.anisotropy};
   std::unique_ptr<GpuMesh> track_, body_, wheel_;
   std::unique_ptr<GpuTerrain> terrain_;
-  TerrainLodSettings terrain_lod_;
+  TerrainLodSettings terrain_lod() const { return {settings_.terrain_detail_distance, settings_.terrain_view_distance}; }
   Shader mesh_, shadow_, sky_shader_, bright_, blur_, composite_;
   RenderTarget hdr_, bloom_a_, bloom_b_, mirror_hdr_, mirror_ldr_;
   ShadowMap shadow_map_;

@@ -15,6 +15,7 @@ RenderSettings RenderSettings::slow_machine() {
   s.sky_samples = 3;
   s.render_scale = 0.75f;
   s.anisotropy = 1;
+  s.terrain_detail_distance = 60.0f;
   return s;
 }
 
@@ -61,6 +62,8 @@ RenderSettings load_render_settings(const std::string& path, const RenderSetting
   f("mirror_fov_deg", s.mirror_fov_deg, Range::closed(5, 60));
   f("render_scale", s.render_scale, Range::closed(0.25, 2));
   i("anisotropy", s.anisotropy, Range::closed(1, 16));
+  f("terrain_detail_distance_m", s.terrain_detail_distance, Range::closed(10, 2000));
+  f("terrain_view_distance_m", s.terrain_view_distance, Range::closed(100, 4000));  // the far plane: 4 km
   t.finish();
   return s;
 }

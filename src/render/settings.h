@@ -38,9 +38,13 @@ struct RenderSettings {
   float render_scale = 1.0f;         ///< scene resolution relative to the window
   int anisotropy = 8;                ///< texture anisotropic filtering (1 = off: trilinear with a sharpening
                                      ///< LOD bias; llvmpipe pays ~5x frame time for 8)
+  float terrain_detail_distance = 120.0f;  ///< [m] a height-map terrain is drawn at full detail this near, one
+                                          ///< level coarser each time the distance doubles (render/terrain_lod.h)
+  float terrain_view_distance = 3000.0f;   ///< [m] terrain chunks farther than this are not drawn
 
   /// The preset for slow machines (software rendering): small shadow map, reflections every 8 frames at 64 px,
-  /// bloom with one pass, fewer sky and blur samples, 75 % resolution, no anisotropic filtering.
+  /// bloom with one pass, fewer sky and blur samples, 75 % resolution, no anisotropic filtering, terrain detail
+  /// halved.
   static RenderSettings slow_machine();
 };
 
