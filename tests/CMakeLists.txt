@@ -183,6 +183,13 @@ if(APEX_BUILD_APP)
   # The terrain's level of detail on the CPU: bounded triangles as the view distance doubles, crack-free seams.
   apex_test(test_terrain_lod render test_terrain_lod.cpp)
   target_link_libraries(test_terrain_lod PRIVATE apex_render)
+  # The hill climb's terrain in real frames: drawn, splatted by slope and height, coarser far away.
+  add_executable(test_terrain_render test_terrain_render.cpp)
+  target_link_libraries(test_terrain_render PRIVATE apex_render apex_platform apex_assets apex_io GTest::gtest_main)
+  target_compile_definitions(test_terrain_render PRIVATE APEX_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  add_test(NAME Render.TerrainFrames COMMAND test_terrain_render)
+  set_tests_properties(Render.TerrainFrames PROPERTIES LABELS render TIMEOUT 120
+                       ENVIRONMENT "SDL_VIDEODRIVER=offscreen;LP_NUM_THREADS=2")
   add_executable(test_render test_render.cpp ac3d_track_fixture.cpp)
   target_link_libraries(test_render PRIVATE apex_render apex_platform apex_assets apex_io GTest::gtest_main
                         PkgConfig::OIIO)
