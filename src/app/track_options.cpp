@@ -18,9 +18,12 @@ namespace apex {
 
 void TrackOptions::add_to(CLI::App& cmd, bool positional) {
   if (positional) {
-    cmd.add_option("file", file, "track mesh (glTF, OBJ, FBX, DAE, AC3D, 3DS, ...)")->required();
+    cmd.add_option("file", file, "track mesh (glTF, OBJ, FBX, DAE, AC3D, 3DS, ...), or a terrain's sidecar NAME.toml")
+        ->required();
   } else {
-    cmd.add_option("--track", file, "track mesh (glTF, OBJ, FBX, DAE, AC3D, 3DS, ...); sidecar MESH.toml if present");
+    cmd.add_option("--track", file,
+                   "track mesh (glTF, OBJ, FBX, DAE, AC3D, 3DS, ...; sidecar MESH.toml if present), or a terrain's "
+                   "sidecar NAME.toml ([terrain] height map, optional [track] mesh)");
   }
   cmd.add_option("--up", up, "the mesh's up axis, overriding sidecar and format: x, y, z, -x, -y, -z")
       ->check(CLI::IsMember({"x", "y", "z", "-x", "-y", "-z"}));
