@@ -193,6 +193,16 @@ if(APEX_BUILD_APP)
   set_tests_properties(Drive.ReplayPlaybackKeysInARealWindow PROPERTIES LABELS render TIMEOUT 300 SKIP_RETURN_CODE 77
                        RUN_SERIAL TRUE)
 
+  # The terrain's level of detail on the CPU: bounded triangles as the view distance doubles, crack-free seams.
+  apex_test(test_terrain_lod render test_terrain_lod.cpp)
+  target_link_libraries(test_terrain_lod PRIVATE apex_render)
+  # The hill climb's terrain in real frames: drawn, splatted by slope and height, coarser far away.
+  add_executable(test_terrain_render test_terrain_render.cpp)
+  target_link_libraries(test_terrain_render PRIVATE apex_render apex_platform apex_assets apex_io GTest::gtest_main)
+  target_compile_definitions(test_terrain_render PRIVATE APEX_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  add_test(NAME Render.TerrainFrames COMMAND test_terrain_render)
+  set_tests_properties(Render.TerrainFrames PROPERTIES LABELS render TIMEOUT 120
+                       ENVIRONMENT "SDL_VIDEODRIVER=offscreen;LP_NUM_THREADS=2")
   add_executable(test_render test_render.cpp ac3d_track_fixture.cpp)
   target_link_libraries(test_render PRIVATE apex_render apex_platform apex_assets apex_io GTest::gtest_main
                         PkgConfig::OIIO)
@@ -228,3 +238,10 @@ set_property(TEST ${apex_all_tests} APPEND PROPERTY ENVIRONMENT "TMPDIR=${APEX_T
 foreach(t IN LISTS apex_all_tests)
   set_property(TEST ${t} APPEND PROPERTY ENVIRONMENT "XDG_DATA_HOME=${CMAKE_CURRENT_BINARY_DIR}/xdg_data")
 endforeach()
+# Height-map terrain (issue 16): heightfield collision against the PNG, the road mesh over it, the shipped hill
+# climb driven at 60 Hz, bad height maps and scales.
+apex_test(test_terrain track test_terrain.cpp)
+target_link_libraries(test_terrain PRIVATE PkgConfig::STB)
+add_test(NAME Terrain.SidecarIsATrackAndBadOnesExitTwo
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/terrain_cli_test.sh $<TARGET_FILE:apex> ${PROJECT_SOURCE_DIR})
+set_tests_properties(Terrain.SidecarIsATrackAndBadOnesExitTwo PROPERTIES LABELS track TIMEOUT 60)
