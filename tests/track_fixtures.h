@@ -7,10 +7,14 @@
 #include <string>
 #include <vector>
 
+#include <unistd.h>
+
 namespace apex::test {
 
+/// A scratch folder of this process's own (CTest runs each test in its own process, two at once with -j2: tests
+/// that write the same fixture must not share a folder).
 inline std::string temp_dir(const std::string& name) {
-  const auto d = std::filesystem::temp_directory_path() / ("apex_test_" + name);
+  const auto d = std::filesystem::temp_directory_path() / ("apex_test_" + name + "_" + std::to_string(::getpid()));
   std::filesystem::create_directories(d);
   return d.string();
 }
