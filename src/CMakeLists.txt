@@ -30,6 +30,7 @@ add_library(apex_sim STATIC
   sim/racing_line.cpp
   sim/ai_driver.cpp
   sim/race.cpp
+  sim/race_start.cpp
   sim/watchdog.cpp
   sim/driver_model.cpp
   sim/demo.cpp
@@ -207,12 +208,13 @@ if(APEX_BUILD_APP)
     ui/imgui_layer.cpp
     ui/hud.cpp
     ui/lap_panel.cpp
+    ui/race_screens.cpp
     ui/calibration_screen.cpp
   )
   target_include_directories(apex_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
   target_link_libraries(apex_ui PUBLIC apex_platform apex_input apex_sim imgui_backends)
 
-  target_sources(apex PRIVATE app/cmd_drive.cpp app/drive_support.cpp app/cmd_calibrate.cpp app/cmd_sound.cpp)
+  target_sources(apex PRIVATE app/cmd_drive.cpp app/drive_race.cpp app/drive_support.cpp app/cmd_calibrate.cpp app/cmd_sound.cpp)
   target_link_libraries(apex PRIVATE apex_ui apex_render apex_platform apex_input apex_audio SDL2::SDL2)
   target_compile_definitions(apex PRIVATE APEX_HAVE_DRIVE=1)
 endif()

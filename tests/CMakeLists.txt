@@ -78,13 +78,14 @@ add_test(NAME Lap.RunDriverLapPrintsOneLinePerLap
          COMMAND $<TARGET_FILE:apex> run --ground skidpad --driver lap --laps 2)
 set_tests_properties(Lap.RunDriverLapPrintsOneLinePerLap PROPERTIES LABELS scenario TIMEOUT 60
                      PASS_REGULAR_EXPRESSION "\nlap 1: [0-9]+\\.[0-9][0-9][0-9] s\nlap 2: [0-9]+\\.[0-9][0-9][0-9] s\n")
-# `apex race`: one `P<n> NAME TOTAL BEST LAPS` line per car in finishing order, and the results CSV with a header
-# and one row per car (issue 15's format).
+# `apex race`: one `P<n> NAME TOTAL BEST LAPS PENALTY` line per car in finishing order (issue 15's format, the
+# penalty added by issue 16's start procedure), and the results CSV with a header and one row per car.
 add_test(NAME Race.CliPrintsOneLinePerCarAndWritesTheResults
          COMMAND sh -c "d=$(mktemp -d) && \"$1\" race --opponents 2 --laps 1 --hz 60 --results \"$d/r.csv\" > \"$d/out\" &&
-                        grep -Eq '^P1 corvette_c5-[1-3] [0-9]+\\.[0-9]{3} [0-9]+\\.[0-9]{3} 1$' \"$d/out\" &&
+                        grep -Eq '^P1 corvette_c5-[1-3] [0-9]+\\.[0-9]{3} [0-9]+\\.[0-9]{3} 1 0\\.0$' \"$d/out\" &&
+                        grep -Eq '^start: five red lights one a second, out at [0-9.]+ s' \"$d/out\" &&
                         grep -Eq '^P3 corvette_c5-[1-3] ' \"$d/out\" && test $(wc -l < \"$d/r.csv\") -eq 4 &&
-                        head -1 \"$d/r.csv\" | grep -q '^position,name,finished,laps,total_time_s,best_lap_s' &&
+                        head -1 \"$d/r.csv\" | grep -q '^position,name,finished,laps,total_time_s,best_lap_s,.*,penalty_s,penalties$' &&
                         rm -r \"$d\"" sh $<TARGET_FILE:apex>)
 set_tests_properties(Race.CliPrintsOneLinePerCarAndWritesTheResults PROPERTIES LABELS scenario TIMEOUT 120)
 # Progress lines on a terminal only, --quiet, and Ctrl-C writing what finished (issue 17).
@@ -172,8 +173,11 @@ if(APEX_BUILD_APP)
   target_link_libraries(test_hud PRIVATE apex_ui GTest::gtest_main PkgConfig::STB SDL2::SDL2)
   target_compile_definitions(test_hud PRIVATE APEX_BINARY="$<TARGET_FILE:apex>")
   add_dependencies(test_hud apex)
-  add_test(NAME Hud.GaugesMirrorAndLapsInTheRenderedFrame COMMAND test_hud)
+  add_test(NAME Hud.GaugesMirrorAndLapsInTheRenderedFrame COMMAND test_hud --gtest_filter=-Hud.DriveRace*)
   set_tests_properties(Hud.GaugesMirrorAndLapsInTheRenderedFrame PROPERTIES LABELS render TIMEOUT 180)
+  # The race's start lights in apex drive's frame (200 frames) and a jump start: its own entry for its own time.
+  add_test(NAME Hud.DriveRaceStartLights COMMAND test_hud --gtest_filter=Hud.DriveRace*)
+  set_tests_properties(Hud.DriveRaceStartLights PROPERTIES LABELS render TIMEOUT 300)
   # apex drive in a real X window (Xvfb) driven by key events (xdotool); skipped without them. Serial: it runs in
   # real time, and other tests on the same cores would slow its frames.
   add_test(NAME Drive.RealWindowKeyboardPullsAway COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/drive_xvfb.sh $<TARGET_FILE:apex>)

@@ -7,6 +7,9 @@
 #include <stb_image.h>
 
 #include <cstdlib>
+#include <fstream>
+#include <iterator>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -14,6 +17,7 @@
 #include "track_fixtures.h"
 #include "ui/hud.h"
 #include "ui/imgui_layer.h"
+#include "ui/race_screens.h"
 
 namespace apex {
 namespace {
@@ -140,27 +144,32 @@ TEST(Hud, OpponentsAheadOnTheGridAndTheRacePanel) {
   EXPECT_EQ(count(alone, 8, 140, 8, 24, yellow), 0);
 }
 
-// The lap panel alone, drawn from `info` over a mid-grey backdrop in a 480 x 270 offscreen window: RGBA, top row
-// first. The frame is also written to `png` to look at.
-std::vector<uint8_t> panel_pixels(const HudInfo& info, const std::string& png) {
+// What `draw` draws over a mid-grey backdrop in a 480 x 270 offscreen window, its third frame (the first builds the
+// font atlas, an auto-sized window takes its size in the second): RGBA, top row first. Also written to `png`.
+std::vector<uint8_t> overlay_pixels(const std::function<void()>& draw, const std::string& png) {
   WindowOptions wo;
   wo.width = 480, wo.height = 270, wo.offscreen = true, wo.vsync = false;
   Window window(wo);
   ImGuiLayer ui(window);
   std::vector<uint8_t> px;
-  for (int frame = 0; frame < 2; ++frame) {  // the first frame builds the font atlas
+  for (int frame = 0; frame < 3; ++frame) {
     ui.begin_frame();
     ImGui::GetBackgroundDrawList()->AddRectFilled(ImVec2(0, 0), ImVec2(480, 270), IM_COL32(128, 128, 128, 255));
-    draw_lap_times(info, 480.0f, 270.0f);
+    draw();
     ui.end_frame();
     px = window.read_back();
     std::string err;
-    if (frame == 1) {
+    if (frame == 2) {
       EXPECT_TRUE(window.save_png(png, err)) << err;
     }
     window.swap();
   }
   return px;
+}
+
+// The lap panel alone, drawn from `info`.
+std::vector<uint8_t> panel_pixels(const HudInfo& info, const std::string& png) {
+  return overlay_pixels([&] { draw_lap_times(info, 480.0f, 270.0f); }, png);
 }
 
 // Pixels of row `row` of the panel (14 px text rows from y = 11.6 at 270 px high, hud layout: 0.045 h clamped to
@@ -214,6 +223,148 @@ TEST(Hud, LapTimeFormat) {
   EXPECT_EQ(format_lap_time(59.9996), "1:00.000");
   EXPECT_EQ(format_lap_time(0.0), "0:00.000");
   EXPECT_EQ(format_lap_time(-1.0), "-:--.---");  // no lap yet
+}
+
+// ---- The race's screens (ui/race_screens.h) ---------------------------------------------------------------------
+
+// Pixels of an RGBA frame (480 wide) in the box [x0, x1) x [y0, y1) that `pred` accepts.
+template <class Pred>
+int in_box(const std::vector<uint8_t>& px, int x0, int x1, int y0, int y1, Pred pred) {
+  int n = 0;
+  for (int y = y0; y < y1; ++y)
+    for (int x = x0; x < x1; ++x) n += pred(&px[4 * (static_cast<size_t>(y) * 480 + x)]);
+  return n;
+}
+bool lamp_red(const uint8_t* p) { return p[0] > 200 && p[1] < 60 && p[2] < 60; }
+bool lamp_off(const uint8_t* p) { return p[0] < 70 && p[1] < 70 && p[2] < 70; }
+
+// The start lights at 480 x 270: five lamps of radius 0.035 h (9.45 px), 0.9 radius apart, centred on the width,
+// their centres 9.45 px below the overlays' top (below the mirror: 6 + 0.1 w + 14 = 68 px; race_screens.cpp).
+// Three of five lit: the first three lamps (from the left) red, the last two dark; all out: none red, all five
+// dark lamps still shown on the gantry (the moment after the start).
+TEST(Hud, StartLightsShowTheLampsLitInOrder) {
+  const float r = 0.035f * 270.0f, step = 2.0f * r + 0.9f * r;
+  const float x0 = 240.0f - 0.5f * (5.0f * 2.0f * r + 4.0f * 0.9f * r), y = 68.0f + r;
+  auto lamp_box = [&](const std::vector<uint8_t>& px, int k, bool (*pred)(const uint8_t*)) {
+    const int cx = static_cast<int>(x0 + r + static_cast<float>(k) * step), cy = static_cast<int>(y);
+    return in_box(px, cx - 4, cx + 4, cy - 4, cy + 4, pred);  // 64 pixels inside the lamp
+  };
+  RaceView v;
+  v.lights = true, v.lights_lit = 3;
+  const std::vector<uint8_t> three = overlay_pixels([&] { draw_start_lights(v, 480.0f, 270.0f); },
+                                                    test::temp_dir("race_hud") + "/lights_3.png");
+  for (int k = 0; k < 5; ++k) {
+    if (k < 3) {
+      EXPECT_GT(lamp_box(three, k, lamp_red), 60) << "lamp " << k + 1 << " lit red";
+    } else {
+      EXPECT_EQ(lamp_box(three, k, lamp_red), 0) << "lamp " << k + 1 << " not lit yet";
+      EXPECT_GT(lamp_box(three, k, lamp_off), 60) << "lamp " << k + 1 << " dark";
+    }
+  }
+  v.lights_lit = 0;
+  const std::vector<uint8_t> out = overlay_pixels([&] { draw_start_lights(v, 480.0f, 270.0f); },
+                                                  test::temp_dir("race_hud") + "/lights_out.png");
+  EXPECT_EQ(in_box(out, 100, 380, 40, 120, lamp_red), 0) << "lights out: none red";
+  for (int k = 0; k < 5; ++k) EXPECT_GT(lamp_box(out, k, lamp_off), 60) << "lamp " << k + 1;
+  v.lights = false;
+  const std::vector<uint8_t> none = overlay_pixels([&] { draw_start_lights(v, 480.0f, 270.0f); },
+                                                   test::temp_dir("race_hud") + "/lights_none.png");
+  EXPECT_EQ(in_box(none, 100, 380, 40, 120, lamp_off), 0) << "no gantry once the start is over";
+}
+
+// JUMP START in red at the top centre (below the mirror), and the chequered flag: black and white squares in equal
+// numbers, with FINISHED under it once the driver is across the line.
+TEST(Hud, JumpStartBannerAndChequeredFlag) {
+  RaceView v;
+  v.jump_start = true, v.penalty = 10.0;
+  const std::vector<uint8_t> jump = overlay_pixels([&] { draw_race_banners(v, 480.0f, 270.0f); },
+                                                   test::temp_dir("race_hud") + "/jump.png");
+  auto red_text = [](const uint8_t* p) { return p[0] > 200 && p[1] < 110 && p[2] < 100; };
+  EXPECT_GT(in_box(jump, 120, 360, 60, 100, red_text), 60) << "JUMP START in red";
+  EXPECT_EQ(in_box(jump, 0, 480, 110, 270, red_text), 0) << "nothing else drawn";
+  v = RaceView{};
+  v.chequered = true, v.finished = true, v.position = 2;
+  const std::vector<uint8_t> flag = overlay_pixels([&] { draw_race_banners(v, 480.0f, 270.0f); },
+                                                   test::temp_dir("race_hud") + "/flag.png");
+  // The flag: 8 x 5 squares of 0.45 x 0.06 h (7.3 px) from y = 68 px, centred.
+  auto black = [](const uint8_t* p) { return p[0] < 20 && p[1] < 20 && p[2] < 20; };
+  auto white = [](const uint8_t* p) { return p[0] > 235 && p[1] > 235 && p[2] > 235; };
+  const int b = in_box(flag, 210, 270, 69, 103, black), w = in_box(flag, 210, 270, 69, 103, white);
+  EXPECT_GT(b, 600) << "black squares";
+  EXPECT_GT(w, 600) << "white squares";
+  EXPECT_NEAR(static_cast<double>(b) / w, 1.0, 0.25) << "as many black as white";
+  EXPECT_GT(in_box(flag, 150, 330, 106, 140, white), 40) << "FINISHED P2 under the flag";
+  EXPECT_EQ(in_box(flag, 0, 480, 0, 270, red_text), 0) << "no jump start";
+}
+
+// The results rows from standings: the winner's total time, a gap on the leader's lap, a lapped finisher as
+// "+1 lap", a penalty's text, a car not finished as DNF once the race is over (still "racing" before), and the
+// driver's own row marked.
+TEST(Hud, ResultRowsFormatTimesGapsLapsDownPenaltiesAndDnf) {
+  std::vector<RaceStanding> st(4);
+  st[0] = RaceStanding{1, 2, "ai-2", 3, true, 0, 312.3456, 0.0, false, 101.2345, 1.0, 0.0, 0, 0.0};
+  st[1] = RaceStanding{2, 3, "you", 3, true, 0, 325.0, 10.0, true, 102.5, 1.0, 12.6544, 0, 0.0};
+  st[2] = RaceStanding{3, 0, "ai-1", 2, true, 1, 300.0, 0.0, false, std::nullopt, 1.0, 0.0, 0, 0.0};
+  st[3] = RaceStanding{4, 1, "ai-3", 1, false, 2, 150.0, 0.0, false, 110.0, 1.0, 0.0, 0, 0.0};
+  const std::vector<ResultRow> over = result_rows(st, true, 3);
+  ASSERT_EQ(over.size(), 4u);
+  EXPECT_EQ(over[0].time, "5:12.346");
+  EXPECT_EQ(over[0].best, "1:41.235");
+  EXPECT_EQ(over[1].time, "+12.654");
+  EXPECT_EQ(over[1].penalty, "+10 s jump start");
+  EXPECT_TRUE(over[1].you);
+  EXPECT_FALSE(over[0].you);
+  EXPECT_EQ(over[2].time, "+1 lap");
+  EXPECT_EQ(over[2].best, "-");
+  EXPECT_EQ(over[3].time, "DNF");
+  EXPECT_EQ(over[3].penalty, "");
+  EXPECT_EQ(result_rows(st, false, 3)[3].time, "racing");
+}
+
+// The results screen: a window in the middle with the table; the driver's row in yellow, a penalty in red, the
+// buttons under it. Where it is not drawn the grey backdrop shows.
+TEST(Hud, ResultsScreenShowsTheTable) {
+  std::vector<ResultRow> rows = {{"1", "ai-2", "5:12.346", "3", "1:41.235", "", false},
+                                 {"2", "you", "+12.654", "3", "1:42.500", "+10 s jump start", true},
+                                 {"3", "ai-1", "+1 lap", "2", "-", "", false}};
+  const std::vector<uint8_t> px = overlay_pixels([&] { draw_results("Results", rows, 480.0f, 270.0f); },
+                                                 test::temp_dir("race_hud") + "/results.png");
+  auto dark = [](const uint8_t* p) { return p[0] < 60 && p[1] < 60 && p[2] < 70; };
+  auto yellow = [](const uint8_t* p) { return p[0] > 200 && p[1] > 160 && p[1] < 235 && p[2] < 120; };
+  auto red = [](const uint8_t* p) { return p[0] > 200 && p[1] < 110 && p[2] < 100; };
+  EXPECT_GT(in_box(px, 200, 280, 130, 170, dark), 0.5 * 80 * 40) << "the window's dark background in the middle";
+  EXPECT_GT(in_box(px, 0, 480, 0, 270, yellow), 40) << "the driver's row in yellow";
+  EXPECT_GT(in_box(px, 0, 480, 0, 270, red), 40) << "the penalty in red";
+  auto grey = [](const uint8_t* p) { return p[0] == 128 && p[1] == 128 && p[2] == 128; };
+  EXPECT_GT(in_box(px, 0, 20, 0, 270, grey), 0.95 * 20 * 270) << "the backdrop at the left edge";
+}
+
+// apex drive --opponents 3 offscreen, 200 frames at 60 Hz (3.3 s: the third light is on since 3 s), the driver's
+// foot off the throttle: the gantry shows three red lamps at the top centre, and no JUMP START. With the throttle
+// held at 0.5 from the first frame the driver's car leaves the grid before the lights: JUMP START is printed.
+TEST(Hud, DriveRaceShowsTheStartLightsAndAJumpStart) {
+  const std::string dir = test::temp_dir("drive_lights");
+  const std::string base = std::string("SDL_VIDEODRIVER=offscreen ") + APEX_BINARY +
+                           " drive --offscreen --slow --width 480 --height 270 --no-record --opponents 3 --laps 1 ";
+  const std::string cmd = base + "--frames 200 --screenshot " + dir + " > " + dir + "/log.txt 2>&1";
+  ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
+  const Rgb img = load(dir + "/frame_199.png");
+  ASSERT_EQ(img.w, 480);
+  int red_px = 0;
+  for (int y = 60; y < 100; ++y)
+    for (int x = 150; x < 330; ++x) red_px += lamp_red(img.at(x, y));
+  EXPECT_GT(red_px, 3 * 150) << "three lamps of ~280 px each lit";
+  EXPECT_LT(red_px, 4 * 300) << "not four or five";
+  const std::string log = [&] {
+    std::ifstream in(dir + "/log.txt");
+    return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  }();
+  EXPECT_EQ(log.find("JUMP START"), std::string::npos) << log;
+  const std::string jump = base + "--frames 120 --throttle 0.5 > " + dir + "/jump.txt 2>&1";
+  ASSERT_EQ(std::system(jump.c_str()), 0) << jump;
+  std::ifstream in(dir + "/jump.txt");
+  const std::string jlog((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_NE(jlog.find("apex drive: JUMP START"), std::string::npos) << jlog;
 }
 
 }  // namespace

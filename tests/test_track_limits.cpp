@@ -246,3 +246,33 @@ TEST(Rules, BadInputsNameFileLineAndKey) {
 
 }  // namespace
 }  // namespace apex
+
+namespace apex {
+namespace {
+
+// [race]'s start and finish keys: the shipped values (0.5 m, 10 s, a hold of 0.2 to 3 s, 120 s to finish after
+// the winner), each converted once at load; a bad value names the file, its line and the key; the hold's range
+// must not be upside down; [race] without one of them is an error (every key is required).
+TEST(Rules, RaceStartAndFinishKeys) {
+  const RaceRules r = load_rules(source_path("params/rules/default.toml")).race_procedure;
+  EXPECT_EQ(r.jump_start_distance, 0.5);
+  EXPECT_EQ(r.jump_start_penalty, 10.0);
+  EXPECT_EQ(r.lights_hold_min, 0.2);
+  EXPECT_EQ(r.lights_hold_max, 3.0);
+  EXPECT_EQ(r.finish_window, 120.0);
+  const std::string file = test::temp_dir("rules") + "/rules.toml";
+  std::string e = error_with("jump_start_penalty_s = 10.0", "jump_start_penalty_s = -1.0");
+  EXPECT_EQ(e.substr(e.find('|') + 1),
+            file + ":" + e.substr(0, e.find('|')) + ": race.jump_start_penalty_s: must be in [0, 600]");
+  e = error_with("jump_start_distance_m = 0.5", "jump_start_distance_m = 0.0");
+  EXPECT_EQ(e.substr(e.find('|') + 1),
+            file + ":" + e.substr(0, e.find('|')) + ": race.jump_start_distance_m: must be in (0, 10]");
+  e = error_with("lights_hold_max_s = 3.0", "lights_hold_max_s = 0.1");
+  EXPECT_EQ(e.substr(e.find('|') + 1),
+            file + ":" + e.substr(0, e.find('|')) + ": race.lights_hold_max_s: must be >= lights_hold_min_s");
+  e = error_with("finish_window_s = 120.0\n", "");
+  EXPECT_NE(e.find(": race.finish_window_s: missing required key"), std::string::npos) << e;
+}
+
+}  // namespace
+}  // namespace apex

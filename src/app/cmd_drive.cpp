@@ -15,6 +15,7 @@
 #include <optional>
 
 #include "app/commands.h"
+#include "app/drive_race.h"
 #include "app/drive_support.h"
 #include "app/lap_recorder.h"
 #include "app/live_options.h"
@@ -104,6 +105,9 @@ int drive(const DriveOptions& o) {
   // Simulation; with --opponents, a Race: the AI field on the grid, the driver at the back (checked before the
   // window opens: a race needs a closed centreline).
   const std::string track_name = track.track.ground.name;
+  const bool time_trial = !replay && o.opponents == 0 && o.session.type(SessionType::kPractice) == SessionType::kTimeTrial;
+  if (time_trial && topt.spawn.empty() && topt.area.empty() && time_trial_spawn(track.track))
+    std::printf("apex drive: time trial: out lap from 20 m past the line; laps timed from the first crossing\n");
   auto ground = std::make_shared<const GroundMesh>(std::move(track.track.ground));
   std::unique_ptr<Simulation> solo;
   std::unique_ptr<Race> race;
@@ -117,16 +121,8 @@ int drive(const DriveOptions& o) {
     me_id = o.replay_car;
     std::printf("apex drive: playing back %s (%.1f s)\n", o.replay.c_str(), replay->data.duration());
   } else if (o.opponents > 0) {
-    std::vector<RaceEntry> field = make_field(car, "ai", o.opponents, 1, GridOrder::kFastestFirst);
-    field.push_back(RaceEntry{"you", car, AiSkill{}, true});
+    race = make_drive_race(car, o.opponents, o.laps, o.session, topt.file, track, ground, o.sim.settings());
     me_id = o.opponents;
-    const double margin = racing_line_margin(car);
-    auto line = std::make_shared<const RacingLine>(cached_racing_line(topt.file, track_corridor(track.track), margin));
-    RaceSettings race_settings;
-    race_settings.laps = o.laps;
-    race_settings.rules = o.session.load(SessionType::kRace);
-    race = std::make_unique<Race>(ground, std::move(track.index), track.track, line, o.sim.settings(), field,
-                                  race_settings);
   } else {
     solo = std::make_unique<Simulation>(car, ground, o.sim.settings(), std::move(track.index));
   }
@@ -148,7 +144,7 @@ int drive(const DriveOptions& o) {
   std::unique_ptr<LapRecorder> laps_db;
   int laps_car = -1;
   if (timer && !playback) {  // a replay played back is not a session of laps
-    laps_db = std::make_unique<LapRecorder>(o.database, session_record(race ? "race" : "practice", o.sim),
+    laps_db = std::make_unique<LapRecorder>(o.database, session_record(race ? "race" : session_type_name(o.session.type(SessionType::kPractice)), o.sim),
                                              TrackSource{topt.file, track_name}, 250);
     laps_car = laps_db->car(car);
   }
@@ -208,6 +204,7 @@ int drive(const DriveOptions& o) {
   bool running = true, paused = false, want_shot = false, info = true, mouse_look = false, replay_over = false;
   int frame = 0, shots = 0, rc = 0;
   CameraControls cc;
+  DriveRaceScreens race_screens;  // lights, JUMP START, the flag, the results
   auto last = std::chrono::steady_clock::now();
   double frame_ms_avg = 0, bench_total_ms = 0;
   std::vector<double> bench_ms;
@@ -399,6 +396,8 @@ int drive(const DriveOptions& o) {
     if (hud) draw_gauges(cur, car, hi, static_cast<float>(window.width()), static_cast<float>(window.height()));
     if (hud) draw_lap_times(hi, static_cast<float>(window.width()), static_cast<float>(window.height()));
     if (telemetry) draw_telemetry_overlay(cur, car, hi);
+    if (race && race_screens.frame(*race, me_id, static_cast<float>(window.width()), static_cast<float>(window.height())))
+      running = false;  // Quit on the results screen
     if (paused) {
       ImGuiIO& io = ImGui::GetIO();
       ImGui::SetNextWindowPos(ImVec2(io.DisplaySize.x * 0.5f, io.DisplaySize.y * 0.5f), ImGuiCond_Always, ImVec2(0.5f, 0.5f));

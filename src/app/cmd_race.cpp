@@ -1,5 +1,5 @@
-// apex race: a headless race of AI cars on a track from a standing start; one line per car at the end
-// (`P1 NAME TOTAL BEST LAPS`) and a results CSV.
+// apex race: a headless race of AI cars on a track from a standing start on the lights; one line per car at the
+// end (`P1 NAME TOTAL BEST LAPS PENALTY`) and a results CSV, penalties applied.
 #include <CLI/CLI.hpp>
 
 #include <algorithm>
@@ -46,12 +46,13 @@ struct RaceOptions {
 
 /// The results table, one row per car in finishing order; written whole.
 void write_results(const std::string& path, const std::vector<RaceStanding>& st) {
-  std::string text = "position,name,finished,laps,total_time_s,best_lap_s,gap_s,distance_m,resets,longest_off_road_s\n";
+  std::string text = "position,name,finished,laps,total_time_s,best_lap_s,gap_s,distance_m,resets,longest_off_road_s,"
+                     "laps_down,penalty_s,penalties\n";
   char b[512];
   for (const RaceStanding& s : st) {
-    std::snprintf(b, sizeof b, "%d,%s,%d,%d,%.3f,%.3f,%.3f,%.1f,%d,%.3f\n", s.position, s.name.c_str(),
+    std::snprintf(b, sizeof b, "%d,%s,%d,%d,%.3f,%.3f,%.3f,%.1f,%d,%.3f,%d,%.3f,%s\n", s.position, s.name.c_str(),
                   s.finished ? 1 : 0, s.laps, s.total_time, s.best_lap.value_or(0.0), s.gap, s.distance, s.resets,
-                  s.longest_off);
+                  s.longest_off, s.laps_down, s.penalty, s.jump_start ? "jump start" : "");
     text += b;
   }
   write_file_atomically(path, text, "--results");
@@ -81,7 +82,10 @@ int race(const RaceOptions& o) {
   auto line = std::make_shared<const RacingLine>(cached_racing_line(to.file, track_corridor(track), margin, &cache));
   RaceSettings rs;
   rs.laps = o.laps;
-  rs.rules = o.session.load(SessionType::kRace);
+  const RulesBook rules = o.session.book();
+  rs.rules = rules.of(o.session.type(SessionType::kRace));
+  rs.procedure = rules.race_procedure;
+  rs.seed = o.seed;
   std::shared_ptr<const GroundMesh> ground = std::make_shared<const GroundMesh>(std::move(lt.track.ground));
   Race race(ground, std::move(lt.index), lt.track, line, o.sim.settings(), field, rs);
   std::printf("race: %d car%s (%s), %d lap%s of %s (%.0f m), %.0f Hz x %d substeps, %s; racing line %s\n",
@@ -89,6 +93,9 @@ int race(const RaceOptions& o) {
               o.laps == 1 ? "" : "s", ground->name.c_str(),
               line->path.length(), o.sim.hz, o.sim.substeps, o.sim.solver.c_str(),
               cache.empty() ? "computed (no folder to cache it in)" : cache.c_str());
+  std::printf("start: five red lights one a second, out at %.3f s (a hold of %.3f s); a jump start (more than "
+              "%.2f m before then) costs %.1f s\n", race.lights().out_time(), race.lights().hold(),
+              rs.procedure.jump_start_distance, rs.procedure.jump_start_penalty);
   std::vector<std::unique_ptr<TelemetryWriter>> telemetry;
   if (!o.out.empty()) {
     std::filesystem::create_directories(o.out);
@@ -130,14 +137,15 @@ int race(const RaceOptions& o) {
       const RaceStanding lead = race.standings().front();
       leader_laps = static_cast<int>(most);
       progress.clear();
-      std::printf("lap %d/%d: %s leads at %s\n", leader_laps, o.laps, lead.name.c_str(), clock_text(race.time()).c_str());
+      std::printf("lap %d/%d: %s leads at %s\n", leader_laps, o.laps, lead.name.c_str(),
+                  clock_text(race.race_time()).c_str());
       std::fflush(stdout);
     }
     if (progress.shown()) {
       double covered = 0.0;
       for (CarId k = 0; k < race.world().car_count(); ++k) covered += std::clamp(race.distance(k), 0.0, race_distance);
       progress.update(covered, "lap " + std::to_string(std::min(leader_laps + 1, o.laps)) + "/" + std::to_string(o.laps) +
-                                ", race time " + clock_text(race.time()));
+                                ", race time " + clock_text(std::max(race.race_time(), 0.0)));
     }
     if (InterruptScope::requested()) break;
   }
@@ -161,9 +169,13 @@ int race(const RaceOptions& o) {
   }
   const std::vector<RaceStanding> st = race.standings();
   std::printf("%s after %s\n", InterruptScope::requested() ? "interrupted" : race.end_reason().c_str(),
-              clock_text(race.time()).c_str());
+              clock_text(std::max(race.race_time(), 0.0)).c_str());
+  // TOTAL with the penalty in it, and the penalty last (0.0 for none): the order is the classification.
   for (const RaceStanding& s : st)
-    std::printf("P%d %s %.3f %.3f %d\n", s.position, s.name.c_str(), s.total_time, s.best_lap.value_or(0.0), s.laps);
+    std::printf("P%d %s %.3f %.3f %d %.1f\n", s.position, s.name.c_str(), s.total_time, s.best_lap.value_or(0.0),
+                s.laps, s.penalty);
+  for (const RaceStanding& s : st)
+    if (s.jump_start) std::printf("penalty: %s jump start +%.1f s\n", s.name.c_str(), s.penalty);
   write_results(o.results, st);
   laps_db.results(car_id, st);
   std::printf("results: %s%s\n", o.results.c_str(), o.out.empty() ? "" : (", telemetry: " + o.out + "/").c_str());
@@ -173,7 +185,7 @@ int race(const RaceOptions& o) {
   if (live) std::printf("%s", live->summary().c_str());
   for (const Race::Incident& i : race.incidents())
     std::printf("watchdog: %s at %s: %s (the car was reset)\n", race.entry(i.car).name.c_str(),
-                clock_text(i.time).c_str(), i.what.c_str());
+                clock_text(i.time - race.start_time()).c_str(), i.what.c_str());
   if (InterruptScope::requested()) return InterruptScope::exit_code();
   return telemetry_failed || replay_failed ? 1 : 0;
 }

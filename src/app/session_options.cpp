@@ -22,8 +22,10 @@ SessionType SessionOptions::type(SessionType fallback) const {
   throw InputError(Error{"", 0, "--session", "expected practice, time_trial or race, got \"" + session + "\""});
 }
 
-SessionRules SessionOptions::load(SessionType fallback) const {
-  return load_rules(rules.empty() ? data_path("params/rules/default.toml") : rules).of(type(fallback));
+RulesBook SessionOptions::book() const {
+  return load_rules(rules.empty() ? data_path("params/rules/default.toml") : rules);
 }
+
+SessionRules SessionOptions::load(SessionType fallback) const { return book().of(type(fallback)); }
 
 }  // namespace apex

@@ -21,6 +21,8 @@ struct SessionOptions {
   SessionType type(SessionType fallback) const;
   /// The rules of that type from the rules file. Throws InputError (exit 2) for a bad file.
   SessionRules load(SessionType fallback) const;
+  /// The whole rules file (every session type's track limits and the race's start and finish).
+  RulesBook book() const;
 };
 
 }  // namespace apex

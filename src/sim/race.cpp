@@ -23,6 +23,18 @@ double centre_height(const LoopPath& path, const std::vector<double>& z, double 
   return lerp(z[i % n], z[(i + 1) % n], s1 > s0 ? clamp((path.wrap(s) - s0) / (s1 - s0), 0.0, 1.0) : 0.0);
 }
 
+// An AI car on the grid before its start: held on the brakes with the clutch pedal down in first gear, the revs
+// held at the clutch's bite point (a proportional throttle), as a driver waits for the lights.
+DriverInputs grid_hold(const CarParams& car, const SimSnapshot& s) {
+  DriverInputs in;
+  in.brake = 1.0;
+  in.clutch = 1.0;
+  in.gear = 1;
+  const double target = car.clutch.launch_engage_start;  // [rad/s]
+  in.throttle = target > 0.0 ? clamp((target - s.engine_speed) / (0.25 * target), 0.0, 1.0) : 0.0;
+  return in;
+}
+
 }  // namespace
 
 Corridor track_corridor(const Track& track) {
@@ -40,24 +52,32 @@ Corridor track_corridor(const Track& track) {
   return c;
 }
 
-std::vector<SpawnPose> race_grid(const Track& track, const Gate& gate, int cars, const RaceSettings& set) {
+std::vector<SpawnPose> centreline_poses(const Track& track, const Gate& gate, const std::vector<Vec2>& spots) {
   const Corridor c = track_corridor(track);
   const LoopPath centre(c.centre);
   std::vector<double> z;
   for (const Vec3& p : track.centerline) z.push_back(p.z());
   const double gate_s = centre.locate(gate_mid(gate)).s;
-  std::vector<SpawnPose> grid;
+  std::vector<SpawnPose> poses;
+  for (const Vec2& spot : spots) {
+    const double s = gate_s + spot.x();
+    const Vec2 t = centre.tangent(s);
+    const Vec2 p = centre.point(s) + spot.y() * Vec2(-t.y(), t.x());
+    poses.push_back(SpawnPose{Vec3(p.x(), p.y(), centre_height(centre, z, s)), std::atan2(t.y(), t.x())});
+  }
+  return poses;
+}
+
+std::vector<SpawnPose> race_grid(const Track& track, const Gate& gate, int cars, const RaceSettings& set) {
+  std::vector<Vec2> spots;
   for (int k = 0; k < cars; ++k) {
     const int row = k / 2, column = k % 2;
     // Pole 6 m behind the line (its nose clear of it), each row `grid_row` back, the second column half a row
     // behind the first.
-    const double s = gate_s - 6.0 - set.grid_row * row - 0.5 * set.grid_row * column;
-    const Vec2 t = centre.tangent(s);
-    const double side = (column == 0 ? 1.0 : -1.0) * set.grid_offset;
-    const Vec2 p = centre.point(s) + side * Vec2(-t.y(), t.x());
-    grid.push_back(SpawnPose{Vec3(p.x(), p.y(), centre_height(centre, z, s)), std::atan2(t.y(), t.x())});
+    spots.emplace_back(-6.0 - set.grid_row * row - 0.5 * set.grid_row * column,
+                       (column == 0 ? 1.0 : -1.0) * set.grid_offset);
   }
-  return grid;
+  return centreline_poses(track, gate, spots);
 }
 
 PathShape road_shape(const LoopPath& line, const GroundIndex& ground, const std::vector<double>& heights) {
@@ -114,7 +134,8 @@ Race::Race(std::shared_ptr<const GroundMesh> ground, std::unique_ptr<GroundIndex
       entries_(std::move(entries)),
       line_(std::move(line)),
       centre_(track_corridor(track).centre),
-      set_(race) {
+      set_(race),
+      lights_(StartLights::draw_hold(race.seed, race.procedure.lights_hold_min, race.procedure.lights_hold_max)) {
   if (entries_.empty()) throw InputError(Error{"", 0, "race", "no cars"});
   if (set_.laps < 1) throw InputError(Error{"", 0, "--laps", "must be at least 1"});
   if (set_.time_limit <= 0.0) set_.time_limit = 600.0 * set_.laps;
@@ -129,13 +150,12 @@ Race::Race(std::shared_ptr<const GroundMesh> ground, std::unique_ptr<GroundIndex
   std::vector<double> heights;
   for (const Vec2& p : line_->path.points()) heights.push_back(centre_height(centre_, centre_z_, centre_.locate(p).s));
   const PathShape shape = road_shape(line_->path, world_.ground_index(), heights);
-  const double grid_depth = 10.0 + set_.grid_row * (static_cast<double>(entries_.size()) / 2.0 + 1.0);
+  grid_depth_ = 10.0 + set_.grid_row * (static_cast<double>(entries_.size()) / 2.0 + 1.0);
   for (size_t k = 0; k < entries_.size(); ++k) {
-    const CarId id = world_.add_car(entries_[k].car, grid[k]);
+    world_.add_car(entries_[k].car, grid[k]);
     Car c{entries_[k].human ? nullptr : std::make_unique<AiDriver>(line_, entries_[k].car, entries_[k].skill, shape),
           LapSession(gate, sectors, set_.rules, world_.ground().path)};
-    c.session.start(world_.car(id).snapshot(), grid_depth);
-    cars_.push_back(std::move(c));
+    cars_.push_back(std::move(c));  // its session starts with the race, at the lights going out
   }
   inputs_.resize(entries_.size());
   traffic_.resize(entries_.size());
@@ -181,8 +201,27 @@ void Race::reset_car(CarId id) {
   ++c.resets;
 }
 
+void Race::start_race() {
+  // Lap 1 of every car is timed from now (a standing start behind the line); the AI drivers go once they have
+  // seen the lights go out: a driver's visual reaction plus its own lag (kStartReaction).
+  started_ = true;
+  start_time_ = world_.time();
+  for (CarId k = 0; k < world_.car_count(); ++k) {
+    Car& c = cars_[static_cast<size_t>(k)];
+    c.session.start(world_.car(k).snapshot(), grid_depth_);
+    c.release = world_.time() + (c.driver ? kStartReaction + entries_[static_cast<size_t>(k)].skill.reaction : 0.0);
+  }
+}
+
 bool Race::step() {
   const int n = world_.car_count();
+  if (!spotted_) {  // the grid spots where the cars stand before the first step (a test may have moved one)
+    spotted_ = true;
+    for (CarId k = 0; k < n; ++k) cars_[static_cast<size_t>(k)].grid_spot = xy(world_.car(k).snapshot().chassis.position);
+  }
+  // The lights go out at the first step that begins at or after their time: the race starts with that step.
+  if (!started_ && lights_.out(world_.time())) start_race();
+  const bool racing = started_;
   for (CarId k = 0; k < n; ++k) {
     const SimSnapshot& s = world_.car(k).snapshot();
     const Car& c = cars_[static_cast<size_t>(k)];
@@ -203,6 +242,10 @@ bool Race::step() {
     for (CarId j = 0; j < n; ++j)
       if (j != k) others_.push_back(traffic_[static_cast<size_t>(j)]);
     if (!c.driver) continue;  // a human's inputs come from set_inputs
+    if (!racing || world_.time() < c.release) {  // on the grid: held until its driver reacts to the lights
+      inputs_[static_cast<size_t>(k)] = grid_hold(entries_[static_cast<size_t>(k)].car, world_.car(k).snapshot());
+      continue;
+    }
     inputs_[static_cast<size_t>(k)] =
         c.finished ? DriverInputs{} : c.driver->update(world_.car(k).snapshot(), others_, world_.dt());
     if (c.finished) inputs_[static_cast<size_t>(k)].brake = 0.3;  // slows down after the flag
@@ -224,6 +267,11 @@ bool Race::step() {
     c.off = any_on_road ? 0.0 : c.off + world_.dt();
     c.longest_off = std::max(c.longest_off, c.off);
     if (c.driver && c.driver->mode() == AiMode::kWantsReset && clear_behind(k)) reset_car(k);
+    if (!racing) {  // before the lights go out: a car that leaves its grid spot jumps the start
+      c.grid_motion = std::max(c.grid_motion, (xy(s.chassis.position) - c.grid_spot).norm());
+      c.jumped = c.jumped || c.grid_motion > set_.procedure.jump_start_distance;
+      continue;
+    }
     if (c.finished || over_) continue;
     if (const auto lap = c.session.update(s)) {
       if (static_cast<int>(c.session.timer().laps().size()) >= set_.laps || winner_time_ >= 0.0) {
@@ -239,11 +287,11 @@ bool Race::step() {
   if (all) {
     over_ = true;
     end_reason_ = "finished";
-  } else if (winner_time_ >= 0.0 && t > winner_time_ + set_.finish_window) {
+  } else if (winner_time_ >= 0.0 && t > winner_time_ + set_.procedure.finish_window) {
     over_ = true;
-    end_reason_ = "finished (the rest classified where they were " + std::to_string(static_cast<int>(set_.finish_window)) +
-                  " s after the winner)";
-  } else if (t > set_.time_limit) {
+    end_reason_ = "finished (the rest classified where they were " +
+                  std::to_string(static_cast<int>(set_.procedure.finish_window)) + " s after the winner)";
+  } else if (t > lights_.out_time() + set_.time_limit) {
     over_ = true;
     end_reason_ = "stopped at the time limit of " + std::to_string(static_cast<int>(set_.time_limit)) + " s";
   }
@@ -259,21 +307,27 @@ std::vector<RaceStanding> Race::standings() const {
     st.name = entries_[static_cast<size_t>(k)].name;
     st.laps = static_cast<int>(c.session.timer().laps().size());
     st.finished = c.finished;
-    st.total_time = c.finished ? c.finish_time : (st.laps > 0 ? c.session.timer().laps().back().end : 0.0);
+    const double end = c.finished ? c.finish_time : (st.laps > 0 ? c.session.timer().laps().back().end : 0.0);
+    st.jump_start = c.jumped;
+    st.penalty = c.jumped ? set_.procedure.jump_start_penalty : 0.0;
+    st.total_time = (end > 0.0 ? end - start_time() : 0.0) + st.penalty;
     st.best_lap = c.session.timer().best();
     st.distance = distance(k);
     st.resets = c.resets;
     st.longest_off = c.longest_off;
     r.push_back(st);
   }
+  // Finished cars by laps, then by time with the penalties (a lapped car takes the flag at its next crossing of
+  // the line, which can be before a car on the leader's lap gets there); then the others by laps and distance.
   std::stable_sort(r.begin(), r.end(), [](const RaceStanding& a, const RaceStanding& b) {
     if (a.finished != b.finished) return a.finished;
-    if (a.finished) return a.total_time < b.total_time;
     if (a.laps != b.laps) return a.laps > b.laps;
+    if (a.finished) return a.total_time < b.total_time;
     return a.distance > b.distance;
   });
   for (size_t i = 0; i < r.size(); ++i) {
     r[i].position = static_cast<int>(i) + 1;
+    r[i].laps_down = r[0].laps - r[i].laps;
     r[i].gap = r[i].finished && r[0].finished ? r[i].total_time - r[0].total_time : 0.0;
   }
   return r;

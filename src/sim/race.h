@@ -1,6 +1,8 @@
-// A race of AI cars on a track: a grid behind the start/finish gate, a standing start, every car's laps timed at
-// the gate (LapTimer), AI drivers (sim/ai_driver.h) that see each other, resets for a car that cannot get going
-// again, the finish once the leader has done the laps, and the classification.
+// A race of AI cars on a track: a grid behind the start/finish gate, a standing start on the lights (the AI cars
+// held on their brakes until the lights go out, then away after their own reaction time; a car that leaves its
+// grid spot before then jumped the start and is penalised: sim/race_start.h), every car's laps timed at the gate
+// (LapTimer), AI drivers (sim/ai_driver.h) that see each other, resets for a car that cannot get going again, the
+// chequered flag once the leader has done the laps, and the classification with the penalties applied.
 #pragma once
 #include <memory>
 #include <optional>
@@ -9,6 +11,7 @@
 
 #include "sim/ai_driver.h"
 #include "sim/lap_session.h"
+#include "sim/race_start.h"
 #include "sim/racing_line.h"
 #include "sim/world.h"
 #include "track/track.h"
@@ -24,10 +27,12 @@ struct RaceEntry {
 
 struct RaceSettings {
   int laps = 3;
-  /// [s] after the winner finishes, how long the others have to finish their lap; then the race is over and they
-  /// are classified where they are.
-  double finish_window = 120.0;
-  /// [s] a race not over by then stops (a car stuck for good, a track the field cannot lap); 0: 600 s a lap.
+  /// The start lights' hold, the jump start and its penalty, the finish window (params/rules/default.toml [race]).
+  RaceRules procedure = RulesBook{}.race_procedure;
+  /// Draws the lights' hold (StartLights::draw_hold): the field's seed (make_field), so a race repeats bit for bit.
+  uint64_t seed = 1;
+  /// [s] after the lights go out, a race not over by then stops (a car stuck for good, a track the field cannot
+  /// lap); 0: 600 s a lap.
   double time_limit = 0.0;
   double grid_row = 8.0;      ///< [m] between rows of the grid (two cars a row, the second 4 m further back)
   double grid_offset = 2.5;   ///< [m] each column's distance from the line's centre
@@ -42,14 +47,23 @@ struct RaceStanding {
   CarId car = 0;
   std::string name;
   int laps = 0;               ///< completed
-  bool finished = false;      ///< took the flag
-  double total_time = 0.0;    ///< [s] from the start to the flag (or to the last completed lap)
+  bool finished = false;      ///< took the flag (false once the race is over: not finished, DNF)
+  int laps_down = 0;          ///< laps fewer than the winner's (a lapped car finishes when it next crosses the line)
+  /// [s] from the lights going out to the flag (or to the last completed lap), the penalty included
+  double total_time = 0.0;
+  double penalty = 0.0;       ///< [s] time penalties in total_time
+  bool jump_start = false;    ///< left its grid spot before the lights went out (penalised)
   std::optional<double> best_lap;  ///< [s]
   double distance = 0.0;      ///< [m] race distance covered (for the order of cars not yet finished)
-  double gap = 0.0;           ///< [s] behind the leader at the line (finished cars), 0 for the leader
+  double gap = 0.0;           ///< [s] behind the leader at the line, penalties included (finished cars on the
+                              ///< leader's lap; see laps_down), 0 for the leader
   int resets = 0;
   double longest_off = 0.0;   ///< [s] the longest spell with no tire on a road surface
 };
+
+/// Poses on the track's centreline facing along it, at each spot (x: [m] along the centreline from the `gate`,
+/// positive ahead of it; y: [m] to the left of the centreline), at the centreline's height.
+std::vector<SpawnPose> centreline_poses(const Track& track, const Gate& gate, const std::vector<Vec2>& spots);
 
 /// The grid behind the start/finish `gate`: pole 6 m behind it on the left of the centreline, each slot half a row
 /// further back, alternating sides (RaceSettings::grid_row, grid_offset).
@@ -85,7 +99,24 @@ class Race {
 
   /// One step of every car (the field goes on driving, slowing down, after the race is over). False once it is.
   bool step();
-  /// The inputs of a human car for the next step.
+  /// The start lights (their hold drawn from RaceSettings::seed).
+  const StartLights& lights() const { return lights_; }
+  /// The lights are out: the race is under way (race_time() counts from then).
+  bool started() const { return started_; }
+  /// [s] world time the race started: the first step that began at or after the lights' out time (the lights'
+  /// out time itself until then).
+  double start_time() const { return started_ ? start_time_ : lights_.out_time(); }
+  /// [s] since the race started (negative before): what lap 1 and every race time count from.
+  double race_time() const { return world_.time() - start_time(); }
+  /// The leader has completed the race distance: the chequered flag is out.
+  bool chequered() const { return winner_time_ >= 0.0; }
+  /// The car left its grid spot before the lights went out (the penalty is in its standing).
+  bool jumped_start(CarId id) const { return cars_.at(static_cast<size_t>(id)).jumped; }
+  /// [m] the furthest the car's CG has been from its grid spot, on the ground's plane, before the lights went out.
+  double grid_motion(CarId id) const { return cars_.at(static_cast<size_t>(id)).grid_motion; }
+  /// The car has taken the flag.
+  bool finished(CarId id) const { return cars_.at(static_cast<size_t>(id)).finished; }
+  /// The inputs of a human car for the next step (a human's car is not held on the grid: his pedals are his own).
   void set_inputs(CarId id, const DriverInputs& in) { inputs_.at(static_cast<size_t>(id)) = in; }
   /// A human car was reset by its driver (SimCar::reset): its lap under way is abandoned (LapTimer::relocate).
   void relocated(CarId id);
@@ -126,7 +157,12 @@ class Race {
     double covered = 0.0;  // [m] race distance along the racing line from the line (negative on the grid)
     double last_s = 0.0;   // [m] the racing-line position it was last measured at
     bool measured = false;  // false until the first step, and after a relocation (the jump is not distance)
+    Vec2 grid_spot{0, 0};    // [m] where its CG stood at the first step
+    double grid_motion = 0.0;  // [m] the furthest from it before the lights went out
+    bool jumped = false;     // further than the rules' jump-start distance
+    double release = 0.0;    // [s] world time an AI driver reacts to the lights going out
   };
+  void start_race();
   void reset_car(CarId id);
   bool clear_behind(CarId id) const;
 
@@ -137,14 +173,18 @@ class Race {
   LoopPath centre_;
   std::vector<double> centre_z_;
   double gate_s_ = 0.0;     // [m] the gate on the racing line
+  double grid_depth_ = 0.0;  // [m] how far behind the line the grid reaches (LapSession::start)
   RaceSettings set_;
+  StartLights lights_;
+  bool started_ = false, spotted_ = false;
+  double start_time_ = 0.0;  // [s] world time of the start
   std::vector<DriverInputs> inputs_;
   std::vector<Incident> incidents_;
   std::vector<Traffic> traffic_;
   std::vector<Traffic> others_;  // the other cars as one driver sees them (reused every step)
   bool over_ = false;
   std::string end_reason_;
-  double winner_time_ = -1.0;
+  double winner_time_ = -1.0;  // [s] world time the winner took the flag
   uint32_t status_ = kStepOk;
 };
 

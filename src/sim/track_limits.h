@@ -8,6 +8,7 @@
 #include <optional>
 #include <string>
 
+#include "sim/race_start.h"
 #include "sim/snapshot.h"
 
 namespace apex {
@@ -38,6 +39,7 @@ struct RulesBook {
   std::string file;  ///< where they were read ("" for the built-in ones)
   SessionRules practice, time_trial;
   SessionRules race{true, false, 4, 0.0};  ///< a wall touched in a race is racing
+  RaceRules race_procedure;  ///< [race]'s start and finish: lights, jump start, the finish window
   const SessionRules& of(SessionType t) const {
     return t == SessionType::kRace ? race : t == SessionType::kTimeTrial ? time_trial : practice;
   }

@@ -92,7 +92,7 @@ void draw_lap_times(const HudInfo& info, float w, float h) {
                           (info.lap_valid ? "" : "  INVALID"),
                       info.lap_valid ? kWhite : kRed);
   else
-    rows.emplace_back("OUT LAP", kWhite);
+    rows.emplace_back(info.race_cars > 0 ? "ON THE GRID" : "OUT LAP", kWhite);  // a race: before the lights
   if (info.has_delta) rows.emplace_back("DELTA " + format_delta(info.delta), info.delta > 0.0 ? kRed : kGreen);
   if (info.sectors.size() > 1) {
     // Smaller, so that three sectors fit beside the mirror (it starts at 0.35 of the width) on a 16:9 display.
