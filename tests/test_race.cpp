@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 
 #include "assets/track_loader.h"
@@ -483,6 +484,49 @@ TEST(RaceFinish, ACarALapDownFinishesWhenItNextCrossesTheLine) {
       EXPECT_NEAR(race.time(), flag_at + 5.0, race.world().dt() + 1e-9);
     }
   }
+}
+
+}  // namespace
+}  // namespace apex
+
+namespace apex {
+namespace {
+
+// A time trial's flying start (apex drive --session time_trial): from 20 m past the line the out lap is not timed
+// (no lap under way until the first crossing), lap 1 starts at that crossing with the car at racing speed (above
+// 25 m/s: Apex Park's main straight is taken flat out), and that hot lap is faster than the same driver's lap from
+// a standing start (101-111 s here) by more than 3 s: the run-up to speed is no longer in it.
+TEST(TimeTrial, FlyingStartOutLapNotTimedHotLapFaster) {
+  const Track& t = park().track;
+  GroundMesh g = t.ground;
+  const SpawnPose pose = flying_start_pose(t, t.start_finish);
+  g.spawn_position = pose.position, g.spawn_heading = pose.heading;
+  Simulation sim(test::c5(), std::make_shared<const GroundMesh>(g), test::at_rate(60.0));
+  const RaceEntry driver = field(1).front();
+  Scripted hot(0, 0.0, driver.car, driver.skill);
+  LapSession session(t.start_finish, t.sectors, RulesBook{}.time_trial, g.path);
+  session.start(sim.snapshot());
+  EXPECT_FALSE(session.timer().timing()) << "the out lap is not timed";
+  double crossing_speed = -1.0;
+  while (session.timer().laps().empty() && sim.snapshot().time < 400.0) {
+    const DriverInputs in = hot.driver->update(sim.snapshot(), {}, sim.dt());
+    sim.step(in);
+    const bool was = session.timer().timing();
+    session.update(sim.snapshot());
+    if (!was && session.timer().timing()) crossing_speed = sim.snapshot().speed;
+    if (!was && !session.timer().timing()) {
+      ASSERT_EQ(session.timer().lap_number(), 0) << "nothing timed on the out lap";
+    }
+  }
+  ASSERT_EQ(session.timer().laps().size(), 1u) << "no hot lap in 400 s";
+  EXPECT_GT(crossing_speed, 25.0) << "lap 1 starts at speed";
+  Race standing = make_race({driver}, 60.0, 1);
+  while (standing.step()) {
+  }
+  const double from_rest = standing.timer(0).laps().front().time, flying = session.timer().laps().front().time;
+  EXPECT_LT(flying, from_rest - 3.0) << "flying " << flying << " s, standing " << from_rest << " s";
+  std::printf("time trial: lap 1 from %.1f m/s at the line %.3f s, from a standing start %.3f s\n", crossing_speed,
+              flying, from_rest);
 }
 
 }  // namespace

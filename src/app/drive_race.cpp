@@ -27,9 +27,9 @@ std::unique_ptr<Race> make_drive_race(const CarParams& car, int opponents, int l
 
 bool time_trial_spawn(Track& track) {
   if (!track.has_start_finish || !track.ground.path_closed || track.ground.path.size() < 3) return false;
-  const std::vector<SpawnPose> pose = centreline_poses(track, track.start_finish, {Vec2(20.0, 0.0)});
-  track.ground.spawn_position = pose[0].position;
-  track.ground.spawn_heading = pose[0].heading;
+  const SpawnPose pose = flying_start_pose(track, track.start_finish);
+  track.ground.spawn_position = pose.position;
+  track.ground.spawn_heading = pose.heading;
   track.ground.spawn_at_height = false;
   return true;
 }

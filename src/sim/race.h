@@ -65,6 +65,12 @@ struct RaceStanding {
 /// positive ahead of it; y: [m] to the left of the centreline), at the centreline's height.
 std::vector<SpawnPose> centreline_poses(const Track& track, const Gate& gate, const std::vector<Vec2>& spots);
 
+/// A time trial's flying start: on the centreline `past` [m] beyond the start/finish `gate`, facing along it, so
+/// that the out lap is nearly a whole lap (LapSession::start there gives an out lap: the car is past the line).
+inline SpawnPose flying_start_pose(const Track& track, const Gate& gate, double past = 20.0) {
+  return centreline_poses(track, gate, {Vec2(past, 0.0)}).front();
+}
+
 /// The grid behind the start/finish `gate`: pole 6 m behind it on the left of the centreline, each slot half a row
 /// further back, alternating sides (RaceSettings::grid_row, grid_offset).
 std::vector<SpawnPose> race_grid(const Track& track, const Gate& gate, int cars, const RaceSettings& settings);
