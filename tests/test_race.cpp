@@ -505,7 +505,7 @@ TEST(TimeTrial, FlyingStartOutLapNotTimedHotLapFaster) {
   const RaceEntry driver = field(1).front();
   Scripted hot(0, 0.0, driver.car, driver.skill);
   LapSession session(t.start_finish, t.sectors, RulesBook{}.time_trial, g.path);
-  session.start(sim.snapshot());
+  session.start_flying(sim.snapshot());
   EXPECT_FALSE(session.timer().timing()) << "the out lap is not timed";
   double crossing_speed = -1.0;
   while (session.timer().laps().empty() && sim.snapshot().time < 400.0) {

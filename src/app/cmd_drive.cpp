@@ -135,7 +135,8 @@ int drive(const DriveOptions& o) {
   if (!race && track.track.has_start_finish) {
     lap_session.emplace(track.track.start_finish, track.track.sectors, o.session.load(SessionType::kPractice),
                         ground->path);
-    lap_session->start(me.snapshot());
+    if (time_trial) lap_session->start_flying(me.snapshot());  // hot laps: the out lap is not timed
+    else lap_session->start(me.snapshot());
   }
   const LapSession* session = race ? &race->session(me_id) : lap_session ? &*lap_session : nullptr;
   const LapTimer* timer = session ? &session->timer() : nullptr;

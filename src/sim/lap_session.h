@@ -42,6 +42,9 @@ class LapSession {
 
   /// Before the first update: as LapTimer::start (a standing start on or behind the line, else an out-lap).
   void start(const SimSnapshot& s, double grid_depth = 50.0, double overlap = 5.0);
+  /// Before the first update, for a flying start (a time trial): an out lap wherever the car is, lap 1 timed from
+  /// its first crossing of the line (no span behind or past the line counts as a standing start).
+  void start_flying(const SimSnapshot& s) { start(s, -1.0, -1.0); }
   /// After each step: times the gates, applies the rules to the step's contacts, records the delta trace.
   /// Returns the lap this step completed, if any.
   std::optional<LapTime> update(const SimSnapshot& s);
