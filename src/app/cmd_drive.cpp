@@ -397,7 +397,8 @@ int drive(const DriveOptions& o) {
     if (hud) draw_gauges(cur, car, hi, static_cast<float>(window.width()), static_cast<float>(window.height()));
     if (hud) draw_lap_times(hi, static_cast<float>(window.width()), static_cast<float>(window.height()));
     if (telemetry) draw_telemetry_overlay(cur, car, hi);
-    if (race && race_screens.frame(*race, me_id, static_cast<float>(window.width()), static_cast<float>(window.height())))
+    if (race && race_screens.frame(*race, me_id, static_cast<float>(window.width()), static_cast<float>(window.height()),
+                                   laps_db.get(), laps_car))
       running = false;  // Quit on the results screen
     if (paused) {
       ImGuiIO& io = ImGui::GetIO();

@@ -34,7 +34,7 @@ bool time_trial_spawn(Track& track) {
   return true;
 }
 
-bool DriveRaceScreens::frame(const Race& race, CarId me, float w, float h) {
+bool DriveRaceScreens::frame(const Race& race, CarId me, float w, float h, LapRecorder* db, int db_car) {
   const double t = race.race_time();
   const std::vector<RaceStanding> st = race.standings();
   RaceView v;
@@ -46,8 +46,9 @@ bool DriveRaceScreens::frame(const Race& race, CarId me, float w, float h) {
     if (s.car == me) v.penalty = s.penalty, v.position = s.position;
   v.chequered = race.chequered();
   v.finished = race.finished(me);
+  const bool results = !results_closed_ && (race.over() || v.finished);
   draw_start_lights(v, w, h);
-  draw_race_banners(v, w, h);
+  if (!results) draw_race_banners(v, w, h);  // the results screen takes their place
   if (race.started() && !said_out_) {
     said_out_ = true;
     std::printf("apex drive: lights out at %.3f s\n", race.lights().out_time());
@@ -71,8 +72,9 @@ bool DriveRaceScreens::frame(const Race& race, CarId me, float w, float h) {
       std::printf("P%s %s %s %s %s%s%s\n", r.position.c_str(), r.name.c_str(), r.time.c_str(), r.laps.c_str(),
                   r.best.c_str(), r.penalty.empty() ? "" : " ", r.penalty.c_str());
     std::fflush(stdout);
+    if (db) db->results(db_car, st);
   }
-  if (results_closed_ || !(race.over() || v.finished)) return false;
+  if (!results) return false;
   const ResultsChoice c =
       draw_results(race.over() ? "Results" : "Provisional results", result_rows(st, race.over(), me), w, h);
   if (c == ResultsChoice::kKeepDriving) results_closed_ = true;

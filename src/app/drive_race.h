@@ -5,6 +5,7 @@
 #include <memory>
 #include <string>
 
+#include "app/lap_recorder.h"
 #include "app/session_options.h"
 #include "assets/track_loader.h"
 #include "sim/race.h"
@@ -27,8 +28,9 @@ bool time_trial_spawn(Track& track);
 /// "JUMP START", the flag, the driver's finish, the results as `P1 NAME TIME ...` lines).
 class DriveRaceScreens {
  public:
-  /// After the HUD, inside the frame's ImGui frame. Returns true when the driver chose Quit on the results.
-  bool frame(const Race& race, CarId me, float w, float h);
+  /// After the HUD, inside the frame's ImGui frame. Returns true when the driver chose Quit on the results. When
+  /// the race is over its classification goes into the lap database (`db`, its car `db_car`; null: none).
+  bool frame(const Race& race, CarId me, float w, float h, LapRecorder* db = nullptr, int db_car = -1);
 
  private:
   bool results_closed_ = false;
