@@ -6,6 +6,7 @@
 #include <imgui.h>
 #include <stb_image.h>
 
+#include <cmath>
 #include <cstdlib>
 #include <fstream>
 #include <iterator>
@@ -353,8 +354,10 @@ TEST(Hud, DriveRaceShowsTheStartLightsAndAJumpStart) {
   int red_px = 0;
   for (int y = 60; y < 100; ++y)
     for (int x = 150; x < 330; ++x) red_px += lamp_red(img.at(x, y));
-  EXPECT_GT(red_px, 3 * 150) << "three lamps of ~280 px each lit";
-  EXPECT_LT(red_px, 4 * 300) << "not four or five";
+  // Each lamp's red inside its 1.5 px grey rim is pi (0.035 h - 1.5)^2 = 199 px: three lit, not two or four.
+  const double lamp = M_PI * std::pow(0.035 * 270 - 1.5, 2);
+  EXPECT_GT(red_px, 2.5 * lamp) << "three lamps lit";
+  EXPECT_LT(red_px, 3.5 * lamp) << "not four or five";
   const std::string log = [&] {
     std::ifstream in(dir + "/log.txt");
     return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
