@@ -105,7 +105,7 @@ int drive(const DriveOptions& o) {
   // Simulation; with --opponents, a Race: the AI field on the grid, the driver at the back (checked before the
   // window opens: a race needs a closed centreline).
   const std::string track_name = track.track.ground.name;
-  const bool time_trial = !replay && o.opponents == 0 && o.session.type(SessionType::kPractice) == SessionType::kTimeTrial;
+  const bool time_trial = !playback && o.opponents == 0 && o.session.type(SessionType::kPractice) == SessionType::kTimeTrial;
   if (time_trial && topt.spawn.empty() && topt.area.empty() && time_trial_spawn(track.track))
     std::printf("apex drive: time trial: out lap from 20 m past the line; laps timed from the first crossing\n");
   auto ground = std::make_shared<const GroundMesh>(std::move(track.track.ground));
@@ -140,8 +140,9 @@ int drive(const DriveOptions& o) {
   std::unique_ptr<LapRecorder> laps_db;
   int laps_car = -1;
   if (timer && !playback) {  // a replay played back is not a session of laps
-    laps_db = std::make_unique<LapRecorder>(o.database, session_record(race ? "race" : session_type_name(o.session.type(SessionType::kPractice)), o.sim),
-                                             TrackSource{topt.file, track_name}, 250);
+    const char* kind = race ? "race" : session_type_name(o.session.type(SessionType::kPractice));
+    laps_db = std::make_unique<LapRecorder>(o.database, session_record(kind, o.sim), TrackSource{topt.file, track_name},
+                                             250);
     laps_car = laps_db->car(car);
   }
   // The best lap on this car and track as a ghost, in practice and time trial (app/drive_ghost.h).
