@@ -7,6 +7,15 @@ apex=$1
 d=$(mktemp -d)
 trap 'rm -rf "$d"' EXIT
 fail() { echo "FAIL: $*"; exit 1; }
+# Until process $1 catches SIGINT (its InterruptScope is up; bit 2 of SigCgt in /proc): a signal sent earlier would
+# kill it with the default action, which also reads exit 130 but writes nothing (seen on a loaded machine).
+wait_for_handler() {
+  while kill -0 "$1" 2>/dev/null; do
+    mask=$(awk '/^SigCgt:/ {print $2}' "/proc/$1/status" 2>/dev/null) || true
+    [ -n "$mask" ] && (( 0x$mask & 2 )) && return 0
+    sleep 0.05
+  done
+}
 
 # 1. On a terminal: the line with its count and elapsed time, then the results.
 script -qec "$apex race --laps 1 --opponents 1 --hz 60 --results $d/r.csv" /dev/null > "$d/tty.txt" 2>&1 ||
@@ -41,6 +50,7 @@ grep -q 'interrupted (SIGINT): 1 battery finished' "$d/stab.out" || fail "no int
 # 4. Ctrl-C in validate: exit 130, the report not written (it needs every maneuver).
 "$apex" validate --out "$d/validation.md" > "$d/val.out" 2>&1 &
 pid=$!
+wait_for_handler $pid
 sleep 1
 kill -INT $pid
 wait $pid
@@ -48,19 +58,20 @@ rc=$?
 [ $rc -eq 130 ] || fail "validate after SIGINT: exit $rc"
 grep -q 'not written' "$d/val.out" || fail "validate did not say the report was not written"
 [ -e "$d/validation.md" ] && fail "validate wrote a report it did not finish"
-# 5. Ctrl-C in a sweep once its first case is in: exit 130, every case a row of the table, the finished one with
+# 5. Ctrl-C in a sweep a second after it catches the signal: exit 130, every case a row of the table, the finished one with
 #    its result, the others "not run" (the one running when stopped says so) and nan.
 src=$(cd "$(dirname "$0")/.." && pwd)
-"$apex" sweep "$src/scenarios/steady_state_circle.toml" --set chassis.cg_height_m=0.40,0.41,0.42,0.43 --jobs 1 \
+"$apex" sweep "$src/scenarios/steady_state_circle.toml" --set chassis.cg_height_m=0.40,0.41,0.42,0.43,0.44,0.45,0.46,0.47 --jobs 1 \
   --out "$d/sweep.csv" > "$d/sweep.out" 2>&1 &
 pid=$!
-sleep 3
+wait_for_handler $pid
+sleep 1  # (a case takes about 0.9 s here: eight cannot all be done)
 kill -INT $pid
 wait $pid
 rc=$?
 [ $rc -eq 130 ] || fail "sweep after SIGINT: exit $rc: $(cat "$d/sweep.out")"
-grep -q 'interrupted (SIGINT): [0-3] of 4 cases finished' "$d/sweep.out" || fail "no sweep interruption summary"
-[ "$(wc -l < "$d/sweep.csv")" -eq 5 ] || fail "the sweep table should keep a row per case"
+grep -q 'interrupted (SIGINT): [0-7] of 8 cases finished' "$d/sweep.out" || fail "no sweep interruption summary"
+[ "$(wc -l < "$d/sweep.csv")" -eq 9 ] || fail "the sweep table should keep a row per case"
 grep -q 'not run' "$d/sweep.out" || fail "the cases not run are not listed"
 grep -q 'failed' "$d/sweep.out" && fail "a stopped case is not a failed one: $(cat "$d/sweep.out")"
 echo "progress and interruption: ok"
