@@ -220,6 +220,14 @@ if(APEX_BUILD_APP)
                        ENVIRONMENT "SDL_VIDEODRIVER=offscreen;LP_NUM_THREADS=2")
 endif()
 
+# Height-map terrain (issue 16): heightfield collision against the PNG, the road mesh over it, the shipped hill
+# climb driven at 60 Hz, bad height maps and scales.
+apex_test(test_terrain track test_terrain.cpp)
+target_link_libraries(test_terrain PRIVATE PkgConfig::STB)
+add_test(NAME Terrain.SidecarIsATrackAndBadOnesExitTwo
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/terrain_cli_test.sh $<TARGET_FILE:apex> ${PROJECT_SOURCE_DIR})
+set_tests_properties(Terrain.SidecarIsATrackAndBadOnesExitTwo PROPERTIES LABELS track TIMEOUT 60)
+
 # Time budgets scale under the sanitizers (the asan preset: ASan + UBSan at -O1 run the physics several times
 # slower); the checks themselves do not change. The TIMEOUT values above are for the optimised build.
 if(APEX_SANITIZE)
@@ -242,10 +250,3 @@ set_property(TEST ${apex_all_tests} APPEND PROPERTY ENVIRONMENT "TMPDIR=${APEX_T
 foreach(t IN LISTS apex_all_tests)
   set_property(TEST ${t} APPEND PROPERTY ENVIRONMENT "XDG_DATA_HOME=${CMAKE_CURRENT_BINARY_DIR}/xdg_data")
 endforeach()
-# Height-map terrain (issue 16): heightfield collision against the PNG, the road mesh over it, the shipped hill
-# climb driven at 60 Hz, bad height maps and scales.
-apex_test(test_terrain track test_terrain.cpp)
-target_link_libraries(test_terrain PRIVATE PkgConfig::STB)
-add_test(NAME Terrain.SidecarIsATrackAndBadOnesExitTwo
-         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/terrain_cli_test.sh $<TARGET_FILE:apex> ${PROJECT_SOURCE_DIR})
-set_tests_properties(Terrain.SidecarIsATrackAndBadOnesExitTwo PROPERTIES LABELS track TIMEOUT 60)

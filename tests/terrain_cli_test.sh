@@ -16,7 +16,7 @@ check() {  # sidecar text, expected stderr line
   [ $rc -eq 2 ] || fail "exit $rc (want 2) for: $(cat "$dir/err")"
   grep -qF "$2" "$dir/err" || fail "message '$(cat "$dir/err")' lacks '$2'"
 }
-check '[terrain]\nheightmap = "h.png"\ncell_size_m = 0\nheight_scale_m = 10\n' "$dir/t.toml:3: terrain.cell_size_m: must be > 0"
+check '[terrain]\nheightmap = "h.png"\ncell_size_m = 0\nheight_scale_m = 10\n' "$dir/t.toml:3: terrain.cell_size_m: must be in [0.01, 1000]"
 check '[terrain]\nheightmap = "h.png"\ncell_size_m = 1\nheight_scale_m = nan\n' "$dir/t.toml:4: terrain.height_scale_m:"
 check '[terrain]\nheightmap = "h.png"\ncell_size_m = 1\nheight_scale_m = 10\nscale_z = 2\n' "$dir/t.toml:5: terrain.scale_z: unknown key"
 check '[terrain]\nheightmap = "text.png"\ncell_size_m = 1\nheight_scale_m = 10\n' "$dir/t.toml:2: terrain.heightmap: $dir/text.png: not a PNG file"

@@ -237,11 +237,14 @@ TEST(Terrain, BadHeightMapsAndScalesAreErrorsWithFileLineAndKey) {
   EXPECT_EQ(load(side).rfind(side + ":2: terrain.heightmap: " + dir + "/cut.png: corrupt", 0), 0u) << load(side);
   // Zero, negative and NaN scales.
   write(dir + "/z.toml", "[terrain]\nheightmap = \"good.png\"\ncell_size_m = 0.0\nheight_scale_m = 100.0\n");
-  EXPECT_EQ(load(dir + "/z.toml"), dir + "/z.toml:3: terrain.cell_size_m: must be > 0");
+  EXPECT_EQ(load(dir + "/z.toml"), dir + "/z.toml:3: terrain.cell_size_m: must be in [0.01, 1000]");
+  // A cell so large that the map's extent is no longer finite (4097 samples of 1e305 m) is out of range too.
+  write(dir + "/h.toml", "[terrain]\nheightmap = \"good.png\"\ncell_size_m = 1e305\nheight_scale_m = 100.0\n");
+  EXPECT_EQ(load(dir + "/h.toml"), dir + "/h.toml:3: terrain.cell_size_m: must be in [0.01, 1000]");
   write(dir + "/n.toml", "[terrain]\nheightmap = \"good.png\"\ncell_size_m = 1.0\nheight_scale_m = nan\n");
   EXPECT_EQ(load(dir + "/n.toml").rfind(dir + "/n.toml:4: terrain.height_scale_m: ", 0), 0u) << load(dir + "/n.toml");
   write(dir + "/m.toml", "[terrain]\nheightmap = \"good.png\"\ncell_size_m = 1.0\nheight_scale_m = -5\n");
-  EXPECT_EQ(load(dir + "/m.toml"), dir + "/m.toml:4: terrain.height_scale_m: must be > 0");
+  EXPECT_EQ(load(dir + "/m.toml"), dir + "/m.toml:4: terrain.height_scale_m: must be in (0, 10000]");
   // Unknown key, unknown surface, and a sidecar that names nothing to drive on.
   side = terrain_sidecar(dir, "good.png", "cell_sise_m = 3.0\n");
   EXPECT_EQ(load(side), side + ":5: terrain.cell_sise_m: unknown key");

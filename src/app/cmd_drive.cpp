@@ -370,7 +370,8 @@ int drive(const DriveOptions& o) {
                           (prev.chassis.velocity + alpha * (cur.chassis.velocity - prev.chassis.velocity)).cast<float>()};
     if (playback) subject.velocity *= static_cast<float>(playback->motion_scale());  // paused, slow motion
     view.camera = rig.update(paused ? 0.0f : static_cast<float>(frame_dt), subject, cc);
-    if (rig.mode() != CameraRig::Mode::kTrackside) view.camera.fov_deg = renderer.settings().fov_deg;  // it zooms
+    if (rig.mode() != CameraRig::Mode::kTrackside || trackside.empty())  // a trackside camera zooms
+      view.camera.fov_deg = renderer.settings().fov_deg;
     {
       const Vec3 ear = view.camera.eye.cast<double>();
       const Vec3 fwd = (view.camera.target - view.camera.eye).cast<double>().normalized();

@@ -35,7 +35,7 @@ TrackOptions DrivePlayback::track_options() const { return replay_track_options(
 
 void DrivePlayback::start(std::shared_ptr<const GroundMesh> ground, std::unique_ptr<GroundIndex> index,
                           const Track& track) {
-  have_gate_ = track.has_start_finish || !ground->path.empty();
+  have_gate_ = track.has_start_finish || (ground->path_closed && ground->path.size() >= 3);  // laps need a loop
   if (have_gate_) gate_ = start_finish_gate(track, *ground);
   world_ = replay_world_on(read_.data.header, ground, std::move(index));
   player_ = std::make_unique<ReplayPlayer>(*world_, read_.data);

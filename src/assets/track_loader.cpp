@@ -187,7 +187,9 @@ LoadedTrack load_track(const std::string& mesh_path, const TrackLoadOptions& opt
   } else if (track.ground.triangle_count() == 0) {  // a terrain alone: its centre, facing +x
     const Terrain& t = *track.ground.terrain;
     const Vec2 c(0.5 * (t.x_min + t.x_max()), 0.5 * (t.y_min() + t.y_max));
-    track.ground.spawn_position = Vec3(c.x(), c.y(), t.at(c.x(), c.y())->z);
+    const auto centre = t.at(c.x(), c.y());
+    if (!centre) throw InputError(Error{t.source, 0, "terrain", "no height at the map's centre"});
+    track.ground.spawn_position = Vec3(c.x(), c.y(), centre->z);
     track.ground.spawn_heading = 0.0;
   } else {
     SpawnSearch search;

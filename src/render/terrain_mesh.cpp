@@ -126,6 +126,7 @@ size_t GpuTerrain::draw(const Shader& s, bool lit, const Eigen::Vector3f& eye, c
       glBindTexture(GL_TEXTURE_2D, layers_[i]);
       s.set(names[i], 4 + i);
     }
+    glActiveTexture(GL_TEXTURE0);  // the unit the rest of the renderer binds to without selecting one
   }
   glVertexAttrib2f(2, 0.0f, 0.0f);        // a_uv: the splat layers are sampled by world position
   glVertexAttrib4f(3, 1.0f, 0.0f, 0.0f, 1.0f);  // a_tangent: no normal map

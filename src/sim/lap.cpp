@@ -84,6 +84,10 @@ LapResult run_lap(Simulation& sim, const LapSettings& set, const LapObserver& ob
   }
   LapDriver driver(sim, set);
   const double lap = g.path_closed ? driver.path_length() : driver.path_length() - driver.start() - kOpenPathEnd;
+  if (lap <= 0.0) {  // spawned at (or past) the open path's end: nothing to drive, no time to report
+    r.message = "the car starts at the end of the track's open centreline";
+    return r;
+  }
   const double t0 = sim.snapshot().time;
   double sum_sq = 0.0, travelled = 0.0;
   long n = 0;

@@ -125,9 +125,13 @@ std::optional<double> LapTimer::last() const {
   return laps_.back().time;
 }
 
-Gate gate_across_path(const std::vector<Vec2>& path, size_t i, double width, double z) {
+Gate gate_across_path(const std::vector<Vec2>& path, size_t i, double width, double z, bool closed) {
   const size_t n = path.size();
-  const Vec2 d = (path[(i + 1) % n] - path[(i + n - 1) % n]).normalized();
+  // A closed path's neighbours wrap; an open one's ends take their one neighbour (a hill climb's foot is not
+  // aimed at its summit).
+  const Vec2 next = closed || i + 1 < n ? path[(i + 1) % n] : path[i];
+  const Vec2 prev = closed || i > 0 ? path[(i + n - 1) % n] : path[i];
+  const Vec2 d = (next - prev).normalized();
   const Vec2 left(-d.y(), d.x());
   const Vec2 a = path[i] + 0.5 * width * left, b = path[i] - 0.5 * width * left;
   return Gate{"start/finish", Vec3(a.x(), a.y(), z), Vec3(b.x(), b.y(), z)};
@@ -144,7 +148,8 @@ Gate start_finish_gate(const Track& track, const GroundMesh& g, const char** fro
         (g.path[nearest] - g.spawn_position.head<2>()).squaredNorm())
       nearest = i;
   if (from) *from = "across the centreline at the spawn";
-  return gate_across_path(g.path, nearest, track.road_width > 0.0 ? track.road_width : 12.0, g.spawn_position.z());
+  return gate_across_path(g.path, nearest, track.road_width > 0.0 ? track.road_width : 12.0, g.spawn_position.z(),
+                          g.path_closed);
 }
 
 }  // namespace apex

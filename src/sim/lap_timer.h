@@ -76,7 +76,7 @@ class LapTimer {
 };
 
 /// A gate across a path at its vertex i, `width` [m] wide, for a track whose sidecar has none.
-Gate gate_across_path(const std::vector<Vec2>& path, size_t i, double width, double z);
+Gate gate_across_path(const std::vector<Vec2>& path, size_t i, double width, double z, bool closed = true);
 
 /// The start/finish gate to time laps at: the track's own (its sidecar's, or across the extracted centreline's
 /// start), else one across `ground`'s path at the vertex nearest its spawn (the track's road width, or 12 m, wide).
