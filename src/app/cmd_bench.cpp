@@ -67,6 +67,8 @@ void print_cost(const char* who, const StepCost& c, double h) {
 void bench_ground(const BenchOptions& o, const CarParams& car, const GroundMesh& ground) {
   const SimSettings s = o.sim.settings();
   Simulation sim(car, ground, s);
+  sim.physics().finish_ground();  // the whole collision mesh before timing: no tile built on the step's thread or
+                                  // beside it by the background worker while steps are timed
   sim.set_initial_speed(20.0, 3);
   DriverInputs in;
   in.gear = 3;
@@ -112,6 +114,7 @@ void bench_race(const BenchOptions& o, const CarParams& car, const LoadedTrack& 
             make_field(car, "car", cars, 1, GridOrder::kFastestFirst), rs);
   while (race.time() < 10.0) race.step();
   PhysicsWorld& w = race.world().physics();
+  w.finish_ground();
   const auto c = time_steps([&] { race.step(); }, [&] { return w.timing(); }, [&] { w.reset_timing(); }, o.steps);
   const double other = c.total.median - c.collide.median - c.solve.median;
   std::printf("  %2d car%s: median %8.2f us a step (p95 %8.2f), %6.2f us a car-step: collide %6.2f, solver %6.2f, "

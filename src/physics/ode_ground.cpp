@@ -89,7 +89,11 @@ OdeGround::Tile& OdeGround::ready(size_t i) {
       done_.wait(lock, [&] { return t.state != 1; });
     }
   }
-  if (!t.geom) t.geom = dCreateTriMesh(nullptr, t.data, nullptr, nullptr, nullptr);
+  if (!t.geom) {
+    t.geom = dCreateTriMesh(nullptr, t.data, nullptr, nullptr, nullptr);
+    dGeomTriMeshEnableTC(t.geom, dSphereClass, 1);
+    dGeomTriMeshEnableTC(t.geom, dBoxClass, 1);
+  }
   return t;
 }
 

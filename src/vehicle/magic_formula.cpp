@@ -11,6 +11,9 @@ constexpr double kEps = 1e-6;  // keeps B = K / (C D) finite at zero load or zer
 double sgn(double x) { return (x > 0.0) - (x < 0.0); }
 double nonzero(double x) { return x + (x < 0.0 ? -kEps : kEps); }
 double limited(double v, double lo, double hi) { return hi > lo ? std::clamp(v, lo, hi) : v; }
+// cos(atan(x)), the formula's weighting by a slip, as the identity 1 / sqrt(1 + x^2): one square root instead of
+// two transcendental calls (the same function to rounding; the tire is evaluated some 40 times a car-step).
+double cos_atan(double x) { return 1.0 / std::sqrt(1.0 + x * x); }
 
 // sin(C atan(B x - E (B x - atan(B x)))): the magic formula's shape.
 double shape(double B, double C, double E, double x) {
@@ -144,7 +147,7 @@ double mf_fx(const MfFxCurve& q, double kappa_in, double* dfx_dkappa) {
     return 0.0;
   }
   const double kappa = limited(kappa_in, q.kpu_min, q.kpu_max);
-  const double cr = std::cos(std::atan(q.rbx2 * kappa));
+  const double cr = cos_atan(q.rbx2 * kappa);
   const double Bxa = q.bxa0 * cr * q.lxal;                                                           // (4.E54)
   if (!dfx_dkappa) {
     const double fx0 = fx0_at(q, kappa, nullptr);
@@ -207,10 +210,10 @@ struct WeightY {
 // Combined-slip weighting of Fy by the longitudinal slip, and the kappa-induced side force (4.E58-4.E67).
 WeightY weight_y(const MagicFormulaParams& p, const Common& c, double muy) {
   const double g = gamma_y(p, c);
-  const double DVyk = muy * c.fz * (p.RVY1 + p.RVY2 * c.dfz + p.RVY3 * g) * std::cos(std::atan(p.RVY4 * c.alpha_s));
+  const double DVyk = muy * c.fz * (p.RVY1 + p.RVY2 * c.dfz + p.RVY3 * g) * cos_atan(p.RVY4 * c.alpha_s);
   const double SVyk = DVyk * std::sin(p.RVY5 * std::atan(p.RVY6 * c.kappa)) * p.LVYKA;
   const double SHyk = p.RHY1 + p.RHY2 * c.dfz;
-  const double Byk = (p.RBY1 + p.RBY4 * g * g) * std::cos(std::atan(p.RBY2 * (c.alpha_s - p.RBY3))) * p.LYKA;
+  const double Byk = (p.RBY1 + p.RBY4 * g * g) * cos_atan(p.RBY2 * (c.alpha_s - p.RBY3)) * p.LYKA;
   const double Cyk = p.RCY1;
   const double Eyk = std::min(p.REY1 + p.REY2 * c.dfz, 1.0);
   return {cos_shape(Byk, Cyk, Eyk, c.kappa + SHyk) / cos_shape(Byk, Cyk, Eyk, SHyk), SVyk};
@@ -273,7 +276,7 @@ MfOutput magic_formula(const MagicFormulaParams& p, const MfInput& in, MfOutputs
   if (p.is_mf52()) fy_trail = out.fy - wy.svyk;
   else fy_trail = gy == 0.0 ? wy.gyk * py.fy0 : wy.gyk * pure_y(p, c, 0.0).fy0;
   const double t = Dt * cos_shape(Bt, Ct, Et, at_eq) * cos_a;                                        // (4.E73)
-  const double mzr = Dr * std::cos(std::atan(Br * ar_eq));                                           // (4.E75)
+  const double mzr = Dr * cos_atan(Br * ar_eq);                                     // (4.E75)
   const double s = R0 * (p.SSZ1 + p.SSZ2 * (out.fy / c.fz0) + (p.SSZ3 + p.SSZ4 * c.dfz) * gz) * p.LS;  // (4.E76)
   out.mz = -t * fy_trail + mzr + s * out.fx;                                                    // (4.E71)
 
@@ -329,36 +332,20 @@ double magic_formula_fy0(const MagicFormulaParams& p, double fz, double alpha, d
   return pure_y(p, c, gamma_y(p, c)).fy0;
 }
 
-double mf_slip_stiffness(const MagicFormulaParams& p, double fz) {
-  return slip_stiffness_at(p, common(p, {std::max(fz, 0.0), 0.0, 0.0, 0.0, 0.0}));
-}
+namespace {
 
-double mf_cornering_stiffness(const MagicFormulaParams& p, double fz) {
-  return pure_y(p, common(p, {std::max(fz, 0.0), 0.0, 0.0, 0.0, 0.0}), 0.0).kya;
-}
-
-double mf_peak_mu_x(const MagicFormulaParams& p, double fz) {
-  const Common c = common(p, {std::max(fz, 1.0), 0.0, 0.0, 0.0, 0.0});
-  return mu_x0(p, c, gamma_x(p, c)) * c.lmux;
-}
-
-double mf_peak_mu_y(const MagicFormulaParams& p, double fz) {
-  return mu_y(p, common(p, {std::max(fz, 1.0), 0.0, 0.0, 0.0, 0.0}), 0.0);
-}
-
-double mf_relaxation_length_x(const MagicFormulaParams& p, double fz) {
-  const Common c = common(p, {std::max(fz, 0.0), 0.0, 0.0, 0.0, 0.0});
+// The load-only functions at the load terms of c (common() at zero slip and inclination).
+double peak_mu_x_at(const MagicFormulaParams& p, const Common& c) { return mu_x0(p, c, gamma_x(p, c)) * c.lmux; }
+double relaxation_length_x_at(const MagicFormulaParams& p, const Common& c, double kxk) {
   if (p.PTX1 != 0.0) {  // MF 5.2 form (also in many 6.1 files)
     return std::max(c.fz * (p.PTX1 + p.PTX2 * c.dfz) * std::exp(-p.PTX3 * c.dfz) * (p.UNLOADED_RADIUS / c.fz0) *
                         p.LSGKP,
                     0.0);
   }
-  if (p.LONGITUDINAL_STIFFNESS > 0.0) return std::fabs(slip_stiffness_at(p, c)) / p.LONGITUDINAL_STIFFNESS;
+  if (p.LONGITUDINAL_STIFFNESS > 0.0) return std::fabs(kxk) / p.LONGITUDINAL_STIFFNESS;
   return 0.0;
 }
-
-double mf_relaxation_length_y(const MagicFormulaParams& p, double fz) {
-  const Common c = common(p, {std::max(fz, 0.0), 0.0, 0.0, 0.0, 0.0});
+double relaxation_length_y_at(const MagicFormulaParams& p, const Common& c) {
   if (p.PTY1 != 0.0 && p.PTY2 != 0.0) {
     return std::max(p.PTY1 * std::sin(2.0 * std::atan(c.fz / (p.PTY2 * c.fz0))) * p.UNLOADED_RADIUS * p.LFZO *
                         p.LSGAL,
@@ -366,6 +353,43 @@ double mf_relaxation_length_y(const MagicFormulaParams& p, double fz) {
   }
   if (p.LATERAL_STIFFNESS > 0.0) return std::fabs(pure_y(p, c, 0.0).kya) / p.LATERAL_STIFFNESS;
   return 0.0;
+}
+Common load_common(const MagicFormulaParams& p, double fz) { return common(p, {fz, 0.0, 0.0, 0.0, 0.0}); }
+
+}  // namespace
+
+double mf_slip_stiffness(const MagicFormulaParams& p, double fz) {
+  return slip_stiffness_at(p, load_common(p, std::max(fz, 0.0)));
+}
+
+double mf_cornering_stiffness(const MagicFormulaParams& p, double fz) {
+  return pure_y(p, load_common(p, std::max(fz, 0.0)), 0.0).kya;
+}
+
+// The peak coefficients floor the load at 1 N, the rest at 0.
+double mf_peak_mu_x(const MagicFormulaParams& p, double fz) { return peak_mu_x_at(p, load_common(p, std::max(fz, 1.0))); }
+
+double mf_peak_mu_y(const MagicFormulaParams& p, double fz) { return mu_y(p, load_common(p, std::max(fz, 1.0)), 0.0); }
+
+double mf_relaxation_length_x(const MagicFormulaParams& p, double fz) {
+  const Common c = load_common(p, std::max(fz, 0.0));
+  return relaxation_length_x_at(p, c, p.PTX1 != 0.0 ? 0.0 : slip_stiffness_at(p, c));
+}
+
+double mf_relaxation_length_y(const MagicFormulaParams& p, double fz) {
+  return relaxation_length_y_at(p, load_common(p, std::max(fz, 0.0)));
+}
+
+MfLoadTerms mf_load_terms(const MagicFormulaParams& p, double fz) {
+  const Common c = load_common(p, std::max(fz, 0.0));
+  const Common cp = fz >= 1.0 ? c : load_common(p, 1.0);  // the peaks' floor
+  MfLoadTerms t;
+  t.peak_mu_x = peak_mu_x_at(p, cp);
+  t.peak_mu_y = mu_y(p, cp, 0.0);
+  t.slip_stiffness = slip_stiffness_at(p, c);
+  t.relaxation_length_x = relaxation_length_x_at(p, c, t.slip_stiffness);
+  t.relaxation_length_y = relaxation_length_y_at(p, c);
+  return t;
 }
 
 }  // namespace apex

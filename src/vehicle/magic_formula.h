@@ -162,4 +162,14 @@ double mf_peak_mu_y(const MagicFormulaParams& p, double fz);
 double mf_relaxation_length_x(const MagicFormulaParams& p, double fz);
 double mf_relaxation_length_y(const MagicFormulaParams& p, double fz);
 
+/// The load-only quantities a step needs of a tire, together: each bit for bit what the function of its name gives,
+/// from one set of shared load terms (the tire's transient slip asks for all of them every step).
+struct MfLoadTerms {
+  double peak_mu_x = 0.0, peak_mu_y = 0.0;  ///< [-] mf_peak_mu_x, mf_peak_mu_y
+  double slip_stiffness = 0.0;               ///< [N] mf_slip_stiffness
+  double relaxation_length_x = 0.0;          ///< [m] mf_relaxation_length_x
+  double relaxation_length_y = 0.0;          ///< [m] mf_relaxation_length_y
+};
+MfLoadTerms mf_load_terms(const MagicFormulaParams& p, double fz);
+
 }  // namespace apex

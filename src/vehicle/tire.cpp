@@ -158,6 +158,11 @@ class MagicFormulaTire final : public TireModel {
   }
   double relaxation_length_x(double fz) const override { return mf_relaxation_length_x(params_.mf, fz); }
   double relaxation_length_y(double fz) const override { return mf_relaxation_length_y(params_.mf, fz); }
+  LoadTerms load_terms(double fz) const override {
+    const MfLoadTerms t = mf_load_terms(params_.mf, fz);
+    return {std::max(std::fabs(t.peak_mu_x) * fz, 1e-6), std::max(std::fabs(t.peak_mu_y) * fz, 1e-6),
+            t.slip_stiffness, t.relaxation_length_x, t.relaxation_length_y};
+  }
 
  private:
   bool mirror(const TireSlip& s) const { return s.mirrored != params_.mf.right_side; }
@@ -278,9 +283,10 @@ TireOutput patch_forces(const TireModel& model, const TireState& state, const Pa
 }  // namespace
 
 void set_relaxation(const TireModel& model, const TireState& state, PatchKinematics& k) {
-  k.peak_fx = k.fz > 0.0 ? model.peak_fx(k.fz) : 0.0;
-  k.peak_fy = k.fz > 0.0 ? model.peak_fy(k.fz) : 0.0;
-  const double sy = model.relaxation_length_y(k.fz);
+  const TireModel::LoadTerms load = model.load_terms(k.fz);
+  k.peak_fx = k.fz > 0.0 ? load.peak_fx : 0.0;
+  k.peak_fy = k.fz > 0.0 ? load.peak_fy : 0.0;
+  const double sy = load.relaxation_length_y;
   const double travel = std::fabs(k.vx) * k.dt;  // [m] rolled this step
   k.relax_y = sy > 0.0 ? std::exp(-travel / sy) : 0.0;
   // The slip ratio's lag (docs/tires.md, "Transient slip"): the contact point sits on a carcass spring
@@ -290,13 +296,18 @@ void set_relaxation(const TireModel& model, const TireState& state, PatchKinemat
   // towards the peak the lag shortens, and past it (the patch sliding) the force is the steady state's. A constant
   // sigma0 would instead keep a sliding tire's force for metres after the wheel spin changed.
   k.relax_x = 0.0;
-  const double s0 = model.relaxation_length_x(k.fz);
-  const double c0 = s0 > 0.0 && k.fz > 0.0 ? model.slip_stiffness(k.fz) : 0.0;
+  const double s0 = load.relaxation_length_x;
+  const double c0 = s0 > 0.0 && k.fz > 0.0 ? load.slip_stiffness : 0.0;
   if (c0 > 0.0) {
-    constexpr double d = 1e-3;
     const LongitudinalCurve fx = model.longitudinal_curve({k.fz, 0.0, state.slip_angle, k.camber, k.mirrored, k.vx});
-    const double ka = state.slip_ratio - d, kb = ka + 2.0 * d;
-    const double ct = (fx(kb) - fx(ka)) / (2.0 * d);
+    double ct = 0.0;
+    if (fx.has_slope()) {  // the Magic Formula's exact dFx/dkappa
+      fx(state.slip_ratio, &ct);
+    } else {               // central differences over +-1e-3 of slip
+      constexpr double d = 1e-3;
+      const double ka = state.slip_ratio - d, kb = ka + 2.0 * d;
+      ct = (fx(kb) - fx(ka)) / (2.0 * d);
+    }
     const double sigma = s0 * clamp(ct / c0, 0.0, 1.0);
     const double v = slip_reference_speed(model.params(), k.vx);
     k.relax_x = sigma > 0.0 ? std::exp(-v * k.dt / sigma) : 0.0;

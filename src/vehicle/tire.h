@@ -47,6 +47,8 @@ class LongitudinalCurve {
   /// model.longitudinal_force(s with slip_ratio kappa) [N], bit for bit; *dfx_dkappa [N] its exact derivative,
   /// or NaN where the model has none (then a caller differentiates numerically).
   double operator()(double kappa, double* dfx_dkappa = nullptr) const;
+  /// The curve gives its exact derivative (operator()'s *dfx_dkappa is not NaN).
+  bool has_slope() const { return prepared_; }
 
  private:
   const TireModel* model_;
@@ -78,6 +80,19 @@ class TireModel {
   /// Relaxation lengths [m] of the longitudinal and lateral slip at a load; 0 = steady state (no lag).
   virtual double relaxation_length_x(double /*fz*/) const { return 0.0; }
   virtual double relaxation_length_y(double /*fz*/) const { return 0.0; }
+  /// The load-only quantities a step needs, together (a model shares their load terms): peak_fx, peak_fy,
+  /// the relaxation lengths and (where the longitudinal one is > 0, the only use of it then) slip_stiffness at
+  /// fz > 0, each as its own function gives it.
+  struct LoadTerms {
+    double peak_fx = 0.0, peak_fy = 0.0;  ///< [N]
+    double slip_stiffness = 0.0;          ///< [N per unit slip]
+    double relaxation_length_x = 0.0, relaxation_length_y = 0.0;  ///< [m]
+  };
+  virtual LoadTerms load_terms(double fz) const {
+    LoadTerms t{peak_fx(fz), peak_fy(fz), 0.0, relaxation_length_x(fz), relaxation_length_y(fz)};
+    if (t.relaxation_length_x > 0.0) t.slip_stiffness = slip_stiffness(fz);
+    return t;
+  }
   const TireParams& params() const { return params_; }
 
  protected:
