@@ -314,8 +314,19 @@ void print(const char* what, double hz, const StopRun& r) {
 // four wheels lock (slip below -0.9 for more than 1 s). ABS stops shorter than the locked wheels, or at worst
 // equal within 3 %: it works the tires near their peak, a locked tire slides at less (89 % of the peak with the
 // '89 set, 72 % with the MF 6.1 set); the tolerance covers a tire whose sliding grip is close to its peak.
+// At 60 Hz the controller sees one slip sample per 16.7 ms step (its 200 Hz loop holds in between): on the first
+// cycle, from full pedal at once, the front wheels pass the threshold within a step and stay beyond -0.5 slip for
+// up to 5 steps (83 ms; about -0.6 at worst) while the modulator dumps, one a step longer than the other (the
+// .tir's asymmetric terms), which yaws the car by 0.6-0.7 deg and moves it 0.2 m sideways in the 36 m stop. The
+// 60 Hz limits are those: 0.1 s, -0.8 slip, 0.3 m, 1 deg (a locked wheel: 2.9 s at -1). Until 2026-12-18 the 60 Hz
+// case passed the 250 Hz limits only because the start set the ODE wheel bodies spinning and their lock to the
+// chassis then kicked it in pitch (400 N m s at 100 km/h); without that kick the old code gave these same figures.
 TEST(AbsInTheCar, BrakingFrom100KmhWithAndWithoutAbs) {
-  for (double hz : {250.0, 60.0}) {
+  struct Limits {
+    double hz, lock_s, min_slip, lateral_m, yaw_deg;
+  };
+  for (const Limits lim : {Limits{250.0, 0.05, -0.6, 0.05, 0.5}, Limits{60.0, 0.1, -0.8, 0.3, 1.0}}) {
+    const double hz = lim.hz;
     const StopRun on = stop_from(c5(), hz, 100.0 / 3.6), off = stop_from(without_abs(), hz, 100.0 / 3.6);
     print("ABS on ", hz, on);
     print("ABS off", hz, off);
@@ -323,16 +334,16 @@ TEST(AbsInTheCar, BrakingFrom100KmhWithAndWithoutAbs) {
     ASSERT_TRUE(off.stopped) << hz;
     for (int i = 0; i < kNumWheels; ++i) {
       EXPECT_TRUE(on.abs_seen[i]) << kWheelSuffix[i] << " at " << hz << " Hz";
-      EXPECT_LE(on.longest_lock[i], 0.05) << kWheelSuffix[i] << " at " << hz << " Hz";
-      EXPECT_GT(on.min_slip[i], -0.6) << kWheelSuffix[i] << " at " << hz << " Hz";
+      EXPECT_LE(on.longest_lock[i], lim.lock_s) << kWheelSuffix[i] << " at " << hz << " Hz";
+      EXPECT_GT(on.min_slip[i], lim.min_slip) << kWheelSuffix[i] << " at " << hz << " Hz";
       EXPECT_FALSE(off.abs_seen[i]);
       EXPECT_LT(off.min_slip[i], -0.9) << kWheelSuffix[i] << " at " << hz << " Hz";
       EXPECT_GT(off.longest_lock[i], 1.0) << kWheelSuffix[i] << " at " << hz << " Hz";
     }
     EXPECT_TRUE(on.held) << hz;
     EXPECT_TRUE(on.reset_clears) << hz;
-    EXPECT_LT(on.max_lateral, 0.05) << hz;
-    EXPECT_LT(on.max_yaw, units::deg_to_rad(0.5)) << hz;
+    EXPECT_LT(on.max_lateral, lim.lateral_m) << hz;
+    EXPECT_LT(on.max_yaw, units::deg_to_rad(lim.yaw_deg)) << hz;
     EXPECT_LT(on.distance, 1.03 * off.distance) << hz << " Hz: ABS " << on.distance << " m, locked " << off.distance;
   }
 }

@@ -44,6 +44,34 @@ struct PhysicsCar::Impl {
   bool chassis_barrier = false;     // ... one of them on a barrier-kind surface
 
   physics::OdeCar ode() const { return {chassis, wheel, joint}; }
+
+  // The wheel bodies turn with the chassis about their axles (world.h, PhysicsCar): the torques applied to them
+  // about the axle go to the chassis before the solver ...
+  void carry_spin_torque() {
+    const dReal* tc = dBodyGetTorque(chassis);
+    Vec3 to_chassis = v3(tc);
+    for (int i = 0; i < kNumWheels; ++i) {
+      dVector3 a;
+      dJointGetHinge2Axis2(joint[i], a);
+      const Vec3 axis = v3(a), t = v3(dBodyGetTorque(wheel[i]));
+      const Vec3 spin = t.dot(axis) * axis;
+      const Vec3 kept = t - spin;
+      dBodySetTorque(wheel[i], kept.x(), kept.y(), kept.z());
+      to_chassis += spin;
+    }
+    dBodySetTorque(chassis, to_chassis.x(), to_chassis.y(), to_chassis.z());
+  }
+  // ... and their spin relative to the chassis is zero after it.
+  void lock_wheel_spin() {
+    const Vec3 wc = v3(dBodyGetAngularVel(chassis));
+    for (int i = 0; i < kNumWheels; ++i) {
+      dVector3 a;
+      dJointGetHinge2Axis2(joint[i], a);
+      const Vec3 axis = v3(a), w = v3(dBodyGetAngularVel(wheel[i]));
+      const Vec3 locked = w - (w - wc).dot(axis) * axis;
+      dBodySetAngularVel(wheel[i], locked.x(), locked.y(), locked.z());
+    }
+  }
 };
 
 namespace {
@@ -166,6 +194,7 @@ void PhysicsCar::place(const ChassisBuild& c, const std::array<WheelBuild, kNumW
 
 void PhysicsCar::set_rolling_speed(double v, const std::array<double, kNumWheels>& radius) {
   physics::set_rolling_speed(impl_->ode(), v, radius);
+  impl_->lock_wheel_spin();
 }
 
 void PhysicsCar::set_tire_contact(const std::array<TireContact, kNumWheels>& tires) { impl_->tire = tires; }
@@ -177,10 +206,6 @@ void PhysicsCar::set_suspension(int i, double erp, double cfm) {
 
 void PhysicsCar::set_steer_target(int i, double angle, double max_torque, double dt) {
   physics::drive_steer_angle(impl_->joint[i], angle, max_torque, dt);
-}
-
-void PhysicsCar::set_spin_rate(int i, double rate, double max_torque) {
-  physics::drive_spin_rate(impl_->joint[i], rate, max_torque);
 }
 
 void PhysicsCar::add_wheel_force(int i, const Vec3& f, const Vec3& p) {
@@ -326,6 +351,7 @@ void PhysicsWorld::collide(double dt) {
 
 void PhysicsWorld::step(double dt) {
   Impl& m = *impl_;
+  for (const auto& car : m.cars) car->impl_->carry_spin_torque();
   {
     physics::ScopedTimer timer(m.timing.solve);
     if (m.solver.solver == Solver::kWorldStep) dWorldStep(m.world, dt);
@@ -333,6 +359,7 @@ void PhysicsWorld::step(double dt) {
   }
   for (const auto& car : m.cars) {
     PhysicsCar::Impl& c = *car->impl_;
+    c.lock_wheel_spin();
     for (int i = 0; i < kNumWheels; ++i)
       c.patch[i].normal_force = c.n_fb[i] > 0 ? std::max(v3(c.contact_fb[i].f1).dot(c.patch[i].normal), 0.0) : 0.0;
   }

@@ -102,6 +102,13 @@ struct PhysicsCarState {
 
 /// One car's five bodies and four Hinge-2 joints in a PhysicsWorld: its per-step commands and queries. Owned by
 /// the world (PhysicsWorld::car); commands are given before the world's collide/step.
+///
+/// The wheel bodies do not spin: the driveline integrates each wheel's spin (vehicle/driveline.h), and the
+/// world holds each wheel body turning with the chassis about its axle, as a spin-locking motor would but without
+/// its constraint row (four rows fewer for the solver, about a fifth of its work): before the solver, every torque
+/// applied to a wheel body about its spin axis (the tire's force at the patch, its moments) is carried over to
+/// the chassis, which is what that motor transmitted; after it, the wheel's spin relative to the chassis (left
+/// by contact with another car, or the chassis' own pitch acceleration) is set back to zero.
 class PhysicsCar {
  public:
   ~PhysicsCar();
@@ -111,8 +118,8 @@ class PhysicsCar {
   CarId id() const;
   /// Moves the car to a new build configuration (same car, another place): bodies at rest, steering centred.
   void place(const ChassisBuild& chassis, const std::array<WheelBuild, kNumWheels>& wheels);
-  /// Chassis and wheel velocities for a car rolling straight at v [m/s] along its heading, wheels spinning to
-  /// match (used by --speed-kmh).
+  /// Chassis and wheel velocities for a car rolling straight at v [m/s] along its heading (used by --speed-kmh;
+  /// the driveline holds the wheels' spin).
   void set_rolling_speed(double v, const std::array<double, kNumWheels>& radius);
 
   // --- per-step commands, before the world's collide/step ---
@@ -120,7 +127,6 @@ class PhysicsCar {
   void set_tire_contact(const std::array<TireContact, kNumWheels>& tires);
   void set_suspension(int wheel, double erp, double cfm);
   void set_steer_target(int wheel, double angle, double max_torque, double dt);
-  void set_spin_rate(int wheel, double rate, double max_torque);
   void add_wheel_force(int wheel, const Vec3& force, const Vec3& point);
   void add_wheel_torque(int wheel, const Vec3& torque);
   void add_chassis_force(const Vec3& force, const Vec3& point);

@@ -16,7 +16,6 @@ namespace apex {
 namespace {
 
 constexpr double g0 = units::kStandardGravity;
-constexpr double kSpinMotorTorque = 1e5;  // [N m] enough to impose the driveline's spin on the wheel body
 
 // Static load [N] on one wheel from the CG position.
 double static_wheel_load(const CarParams& c, int i) {
@@ -330,11 +329,9 @@ void SimCar::apply_forces(const DriverInputs& in, double h) {
     W.add_chassis_force(-car_.aero.downforce_rear * vx * vx * ch_up, ch.position - car_.cg_to_rear_axle() * fwd);
   }
 
-  // Actuators: steering rack and the driveline's wheel spins.
-  for (int i = 0; i < kNumWheels; ++i) {
+  // Actuators: the steering rack (the rear wheels held straight). The wheel bodies do not spin (PhysicsCar).
+  for (int i = 0; i < kNumWheels; ++i)
     W.set_steer_target(i, steer[i], is_front(i) ? car_.steering.max_steer_torque : 1e5, h);
-    W.set_spin_rate(i, 0.0, kSpinMotorTorque);
-  }
 }
 
 void fill_chassis_snapshot(SimSnapshot& snap, const BodyKinematics& chassis, Vec3& prev_velocity, double dt) {
