@@ -5,26 +5,12 @@
 # Skipped (exit 77) when Xvfb or xdotool is not installed or the X server does not start.
 set -u
 apex="$1"
-command -v Xvfb >/dev/null && command -v xdotool >/dev/null || { echo "Xvfb or xdotool not installed: skipped"; exit 77; }
-dir=$(mktemp -d)
-xpid="" apid=""
-cleanup() {
-  [ -n "$apid" ] && kill "$apid" 2>/dev/null
-  [ -n "$xpid" ] && kill "$xpid" 2>/dev/null && wait "$xpid" 2>/dev/null
-  rm -rf "$dir"
-}
-trap cleanup EXIT
+# shellcheck source=tests/xvfb_session.sh
+. "$(dirname "$0")/xvfb_session.sh"
 fail() { echo "FAIL: $*"; grep -v "^ALSA\|^AL lib" "$dir/log.txt"; exit 1; }
 "$apex" race --opponents 1 --laps 1 --hz 60 --record "$dir/r.apexreplay" --results "$dir/results.csv" \
   --database "$dir/laps.sqlite" >"$dir/log.txt" 2>&1 || fail "apex race --record exited $?"
-disp=""
-for n in $(seq 120 149); do [ -e "/tmp/.X$n-lock" ] || { disp=":$n"; break; }; done
-[ -n "$disp" ] || { echo "no free X display number: skipped"; exit 77; }
-Xvfb "$disp" -screen 0 1024x600x24 -nolisten tcp >/dev/null 2>&1 &
-xpid=$!
-sleep 1
-kill -0 "$xpid" 2>/dev/null || { echo "Xvfb did not start: skipped"; exit 77; }
-export DISPLAY="$disp"
+start_xvfb 120 149
 "$apex" drive --slow --width 640 --height 360 --screenshot "$dir" --replay "$dir/r.apexreplay" > "$dir/log.txt" 2>&1 &
 apid=$!
 win=$(timeout 90 xdotool search --sync --name "apex:" 2>/dev/null | head -n 1)

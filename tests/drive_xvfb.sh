@@ -5,23 +5,9 @@
 # line. Skipped (exit 77) when Xvfb or xdotool is not installed or the X server does not start.
 set -u
 apex="$1"
-command -v Xvfb >/dev/null && command -v xdotool >/dev/null || { echo "Xvfb or xdotool not installed: skipped"; exit 77; }
-dir=$(mktemp -d)
-xpid="" apid=""
-cleanup() {
-  [ -n "$apid" ] && kill "$apid" 2>/dev/null
-  [ -n "$xpid" ] && kill "$xpid" 2>/dev/null && wait "$xpid" 2>/dev/null
-  rm -rf "$dir"
-}
-trap cleanup EXIT
-disp=""
-for n in $(seq 90 119); do [ -e "/tmp/.X$n-lock" ] || { disp=":$n"; break; }; done
-[ -n "$disp" ] || { echo "no free X display number: skipped"; exit 77; }
-Xvfb "$disp" -screen 0 1024x600x24 -nolisten tcp >/dev/null 2>&1 &
-xpid=$!
-sleep 1
-kill -0 "$xpid" 2>/dev/null || { echo "Xvfb did not start: skipped"; exit 77; }
-export DISPLAY="$disp"
+# shellcheck source=tests/xvfb_session.sh
+. "$(dirname "$0")/xvfb_session.sh"
+start_xvfb 90 119
 "$apex" drive --slow --width 640 --height 360 --screenshot "$dir" > "$dir/log.txt" 2>&1 &
 apid=$!
 win=$(timeout 90 xdotool search --sync --name "apex:" 2>/dev/null | head -n 1)
