@@ -12,6 +12,8 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <initializer_list>
+#include <optional>
 #include <sstream>
 
 #include "app/lap_recorder.h"
@@ -60,6 +62,15 @@ struct RawDb {
     sqlite3_stmt* s = nullptr;
     EXPECT_EQ(sqlite3_prepare_v2(db, sql.c_str(), -1, &s, nullptr), SQLITE_OK) << sql;
     const int v = sqlite3_step(s) == SQLITE_ROW ? sqlite3_column_int(s, 0) : -1;
+    sqlite3_finalize(s);
+    return v;
+  }
+  /// The first column of the first row; nullopt for NULL or no row.
+  std::optional<double> real(const std::string& sql) {
+    sqlite3_stmt* s = nullptr;
+    EXPECT_EQ(sqlite3_prepare_v2(db, sql.c_str(), -1, &s, nullptr), SQLITE_OK) << sql;
+    std::optional<double> v;
+    if (sqlite3_step(s) == SQLITE_ROW && sqlite3_column_type(s, 0) != SQLITE_NULL) v = sqlite3_column_double(s, 0);
     sqlite3_finalize(s);
     return v;
   }
@@ -220,12 +231,19 @@ PRAGMA application_id = 1634760812;
 PRAGMA user_version = 1;
 )sql";
 
+// A file of an older schema, as that apex left it: `steps` (kVersion1, then the released steps' copies) in order.
+fs::path older_database(const TempDir& d, const char* name, std::initializer_list<const char*> steps) {
+  const fs::path path = d.path / name;
+  RawDb raw(path);
+  for (const char* sql : steps) raw.exec(sql);
+  return path;
+}
+
 // Contract: a database of schema version 1 is migrated on open, in one transaction, to the current version; its
 // rows survive (and read as valid laps), user_version is current, and the new tables take rows.
 TEST(LapDatabase, Version1DatabaseMigratesWithItsRows) {
   TempDir d;
-  const fs::path path = d.path / "old.sqlite";
-  RawDb(path).exec(kVersion1);
+  const fs::path path = older_database(d, "old.sqlite", {kVersion1});
   {
     LapDatabase db(path.string());
     EXPECT_EQ(db.schema_version(), LapDatabase::kSchemaVersion);
@@ -268,18 +286,13 @@ INSERT INTO laps VALUES (2, 1, 1, 'you', 2, 87.25, '2026-01-02T03:07:00Z', 0);
 PRAGMA user_version = 2;
 )sql";
 
-// Contract: a database of schema version 2 migrates to version 3 with its rows (an invalid lap stays invalid), and
-// the new ghosts table takes the ghost of its valid lap and refuses its invalid one.
+// Contract: a database of schema version 2 migrates to the current version with its rows (an invalid lap stays
+// invalid), and the ghosts table version 3 added takes the ghost of its valid lap and refuses its invalid one.
 TEST(LapDatabase, Version2DatabaseMigratesToGhosts) {
   TempDir d;
-  const fs::path path = d.path / "v2.sqlite";
-  {
-    RawDb raw(path);
-    raw.exec(kVersion1);
-    raw.exec(kVersion2Step);
-  }
+  const fs::path path = older_database(d, "v2.sqlite", {kVersion1, kVersion2Step});
   LapDatabase db(path.string());
-  EXPECT_EQ(db.schema_version(), 3);
+  EXPECT_EQ(db.schema_version(), LapDatabase::kSchemaVersion);
   const std::vector<LapRow> laps = db.laps({});
   ASSERT_EQ(laps.size(), 2u);
   EXPECT_TRUE(laps[0].valid);
@@ -292,6 +305,39 @@ TEST(LapDatabase, Version2DatabaseMigratesToGhosts) {
   EXPECT_DOUBLE_EQ(g->lap_time_s, 88.125);
   EXPECT_EQ(g->samples, "abcd");
   EXPECT_EQ(RawDb(path).integer("PRAGMA user_version"), LapDatabase::kSchemaVersion);
+}
+
+// The version 3 step as released (its own copy), and a race result of that version (a penalty only in its total
+// and gap: no column of its own).
+constexpr const char* kVersion3Step = R"sql(
+CREATE TABLE ghosts (car_id INTEGER NOT NULL REFERENCES cars(id), track_id INTEGER NOT NULL REFERENCES tracks(id),
+                     lap_id INTEGER NOT NULL UNIQUE REFERENCES laps(id), sample_hz REAL NOT NULL CHECK (sample_hz > 0),
+                     samples BLOB NOT NULL, PRIMARY KEY (car_id, track_id));
+INSERT INTO results VALUES (1, 1, 1, 'you', 1, 2, 180.625, 87.25, 0.0, 7400.0, 0);
+PRAGMA user_version = 3;
+)sql";
+
+// Contract: a database of schema version 3 migrates to version 4 with its results, whose penalty reads as unknown
+// (NULL, not 0: it was not kept), and the results of a race after the migration keep their penalties.
+TEST(LapDatabase, Version3DatabaseMigratesToResultPenalties) {
+  TempDir d;
+  const fs::path path = older_database(d, "v3.sqlite", {kVersion1, kVersion2Step, kVersion3Step});
+  {
+    LapDatabase db(path.string());
+    EXPECT_EQ(db.schema_version(), 4);
+    const int64_t race = db.begin_session(session("race"), 1);
+    ResultRecord clean{1, "corvette_c5-2", true, 2, 176.5, 87.75, 0.0, 7400.0, 0};
+    ResultRecord jumped{2, "you", true, 2, 181.25, 87.25, 4.75, 7400.0, 0};
+    jumped.penalty_s = 5.0;
+    db.add_results(race, 1, {clean, jumped});
+  }
+  RawDb raw(path);
+  EXPECT_EQ(raw.integer("PRAGMA user_version"), LapDatabase::kSchemaVersion);
+  EXPECT_EQ(raw.integer("SELECT count(*) FROM results WHERE session_id = 1 AND total_time_s = 180.625"), 1);
+  EXPECT_FALSE(raw.real("SELECT penalty_s FROM results WHERE session_id = 1").has_value()) << "unknown, not 0";
+  // Written and read as the same double: exact.
+  EXPECT_EQ(raw.real("SELECT penalty_s FROM results WHERE session_id = 2 AND position = 1"), 0.0);
+  EXPECT_EQ(raw.real("SELECT penalty_s FROM results WHERE session_id = 2 AND position = 2"), 5.0);
 }
 
 // Contract: a database from a newer apex (user_version above ours) is refused with a message that says so, and its
@@ -403,6 +449,32 @@ TEST(LapRecorder, InvalidLapIsKeptMarkedAndNeverTheBest) {
   ASSERT_TRUE(best[0].best_s.has_value());
   EXPECT_DOUBLE_EQ(*best[0].best_s, 31.0);  // the valid lap, not the faster invalid one
   EXPECT_EQ(best[0].laps, 2);
+}
+
+// Contract: a race's classification from the recorder (apex race, apex drive --opponents) keeps each car's time
+// penalty: a jump start's 10 s (the default rules') reads back in penalty_s beside the total and gap that have it in
+// them, and a clean car's is 0.
+TEST(LapRecorder, JumpStartPenaltyIsStoredWithTheResult) {
+  TempDir d;
+  DatabaseOptions o;
+  o.file = (d.path / "laps.sqlite").string();
+  const CarParams car = load_car(source_path("params/cars/corvette_c5.toml"));
+  {
+    LapRecorder r(o, session("race"), TrackSource{"", "skidpad"});
+    RaceStanding winner, jumped;
+    winner.position = 1, winner.name = "corvette_c5-2", winner.finished = true, winner.laps = 2;
+    winner.total_time = 61.5, winner.best_lap = 30.5, winner.distance = 800.0;
+    jumped.position = 2, jumped.name = "you", jumped.finished = true, jumped.laps = 2;
+    jumped.total_time = 71.0, jumped.penalty = 10.0, jumped.jump_start = true, jumped.best_lap = 30.25;
+    jumped.gap = 9.5, jumped.distance = 800.0;
+    r.results(r.car(car), {winner, jumped});
+  }
+  RawDb raw(o.file);
+  // Written and read as the same doubles: exact.
+  EXPECT_EQ(raw.real("SELECT penalty_s FROM results WHERE driver = 'you'"), 10.0);
+  EXPECT_EQ(raw.real("SELECT total_time_s FROM results WHERE driver = 'you'"), 71.0);
+  EXPECT_EQ(raw.real("SELECT gap_s FROM results WHERE driver = 'you'"), 9.5);
+  EXPECT_EQ(raw.real("SELECT penalty_s FROM results WHERE driver = 'corvette_c5-2'"), 0.0);
 }
 
 struct CliRun {

@@ -231,6 +231,7 @@ void LapRecorder::results(int car, const std::vector<RaceStanding>& standings) {
     r.gap_s = s.gap;
     r.distance_m = s.distance;
     r.resets = s.resets;
+    r.penalty_s = s.penalty;
     rows.push_back(r);
   }
   try {

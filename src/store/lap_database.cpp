@@ -90,6 +90,11 @@ CREATE TABLE ghosts (
   PRIMARY KEY (car_id, track_id)
 );
 )sql"},
+    // Version 4: each result's time penalties (a jump start, docs/racing.md), which total_time_s and gap_s already
+    // have in them. NULL in the rows of an older file: their penalty was not kept.
+    {4, R"sql(
+ALTER TABLE results ADD COLUMN penalty_s REAL CHECK (penalty_s >= 0);
+)sql"},
 };
 static_assert(sizeof kMigrations / sizeof kMigrations[0] == LapDatabase::kSchemaVersion,
               "one migration step per schema version");
@@ -259,12 +264,12 @@ void LapDatabase::add_results(int64_t session, int64_t car_id, const std::vector
   sqlite::Transaction tx(*db_);
   sqlite::Statement s = db_->prepare(
       "INSERT INTO results (session_id, car_id, position, driver, finished, laps, total_time_s, best_lap_s, gap_s, "
-      "distance_m, resets) VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10, ?11)");
+      "distance_m, resets, penalty_s) VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10, ?11, ?12)");
   for (const ResultRecord& r : results) {
     s.reset();
     s.bind(1, session).bind(2, car_id).bind(3, r.position).bind(4, r.driver).bind(5, r.finished ? 1 : 0)
         .bind(6, r.laps).bind(7, r.total_time_s).bind(8, r.best_lap_s).bind(9, r.gap_s).bind(10, r.distance_m)
-        .bind(11, r.resets);
+        .bind(11, r.resets).bind(12, r.penalty_s);
     s.run();
   }
   tx.commit();

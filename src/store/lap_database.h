@@ -56,6 +56,7 @@ struct ResultRecord {
   double gap_s = 0.0;
   double distance_m = 0.0;
   int resets = 0;
+  double penalty_s = 0.0;  ///< [s] time penalties (a jump start), already in total_time_s and gap_s
 };
 
 /// A ghost: the trajectory of a valid lap, kept for its car and track (one per pair: the fastest stored).
@@ -102,7 +103,7 @@ struct LapRow {
 class LapDatabase {
  public:
   /// The version this apex writes; user_version of a file it has opened for writing.
-  static constexpr int kSchemaVersion = 3;
+  static constexpr int kSchemaVersion = 4;
   /// PRAGMA application_id of an apex lap database ("apxl"): another program's SQLite file is refused.
   static constexpr int kApplicationId = 0x6170786c;
   /// Opens (creating when absent) and migrates to kSchemaVersion. `read_only`: never writes; the file must exist
