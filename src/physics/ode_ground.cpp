@@ -59,7 +59,10 @@ OdeGround::~OdeGround() {
   if (terrain_geom_) dGeomDestroy(terrain_geom_);
   if (terrain_data_) dGeomHeightfieldDataDestroy(terrain_data_);
   for (auto& t : tiles_) {
-    if (t->geom) dGeomDestroy(t->geom);
+    if (t->geom) {
+      dGeomTriMeshClearTCCache(t->geom);  // ODE's trimesh destructor leaves its temporal-coherence caches allocated
+      dGeomDestroy(t->geom);
+    }
     if (t->data) dGeomTriMeshDataDestroy(t->data);
   }
 }
@@ -91,6 +94,8 @@ OdeGround::Tile& OdeGround::ready(size_t i) {
   }
   if (!t.geom) {
     t.geom = dCreateTriMesh(nullptr, t.data, nullptr, nullptr, nullptr);
+    // Temporal coherence: a wheel's or a chassis' query reuses the triangles found near it the step before while
+    // it stays within them (same contacts in the same order, less tree traversal).
     dGeomTriMeshEnableTC(t.geom, dSphereClass, 1);
     dGeomTriMeshEnableTC(t.geom, dBoxClass, 1);
   }
