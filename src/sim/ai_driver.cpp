@@ -37,8 +37,7 @@ AiDriver::AiDriver(std::shared_ptr<const RacingLine> line, const CarParams& car,
       feet_({}, false, car.wheelbase, feet_settings()) {}
 
 Traffic AiDriver::traffic_of(const RacingLine& line, const SimSnapshot& s, const size_t* hint) {
-  const PathPosition p = line.path.locate(xy(s), hint);
-  return Traffic{p.s, p.lateral, s.velocity_body.x()};
+  return traffic_of(line.path.locate(xy(s), hint), s);
 }
 
 void AiDriver::was_reset() {
@@ -50,9 +49,10 @@ void AiDriver::was_reset() {
   delayed_.clear();
 }
 
-DriverInputs AiDriver::update(const SimSnapshot& self, std::span<const Traffic> others, double dt) {
+DriverInputs AiDriver::update(const SimSnapshot& self, std::span<const Traffic> others, double dt,
+                              const PathPosition* located) {
   clock_ += dt;
-  pos_ = line_->path.locate(xy(self), located_ ? &pos_.segment : nullptr);
+  pos_ = located ? *located : line_->path.locate(xy(self), locate_hint());
   located_ = true;
   if (mode_ != AiMode::kRacing) return recover(self, dt);
   const double v = target_ = target_speed(self, others, dt);

@@ -43,9 +43,15 @@ class AiDriver {
            const PathShape& shape = {});
 
   /// Inputs for the next step from the car's snapshot and the other cars (any order; this car not among them).
-  DriverInputs update(const SimSnapshot& self, std::span<const Traffic> others, double dt);
+  /// `located`: the car's place on the line this step, found with locate_hint() (a race locates every car once a
+  /// step for the whole field); without it the driver locates the car itself.
+  DriverInputs update(const SimSnapshot& self, std::span<const Traffic> others, double dt,
+                      const PathPosition* located = nullptr);
   /// Where the car is on the line (after update).
   const PathPosition& position() const { return pos_; }
+  /// The hint this driver locates its car with (LoopPath::locate): its last segment, none before the first
+  /// update or after a reset.
+  const size_t* locate_hint() const { return located_ ? &pos_.segment : nullptr; }
   AiMode mode() const { return mode_; }
   /// The car was reset onto the line: forget the recovery in progress.
   void was_reset();
@@ -55,6 +61,7 @@ class AiDriver {
   const SpeedProfile& profile() const { return profile_; }
   /// A car's position on a line, as Traffic.
   static Traffic traffic_of(const RacingLine& line, const SimSnapshot& s, const size_t* hint = nullptr);
+  static Traffic traffic_of(const PathPosition& p, const SimSnapshot& s) { return {p.s, p.lateral, s.velocity_body.x()}; }
 
  private:
   double target_speed(const SimSnapshot& self, std::span<const Traffic> others, double dt);

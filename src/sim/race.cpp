@@ -159,6 +159,7 @@ Race::Race(std::shared_ptr<const GroundMesh> ground, std::unique_ptr<GroundIndex
   }
   inputs_.resize(entries_.size());
   traffic_.resize(entries_.size());
+  located_.resize(entries_.size());
   for (size_t k = 0; k < cars_.size(); ++k) {  // on the grid: behind the line
     Car& c = cars_[k];
     const SimSnapshot& snap = world_.car(static_cast<CarId>(k)).snapshot();
@@ -222,10 +223,12 @@ bool Race::step() {
   // The lights go out at the first step that begins at or after their time: the race starts with that step.
   if (!started_ && lights_.out(world_.time())) start_race();
   const bool racing = started_;
-  for (CarId k = 0; k < n; ++k) {
+  for (CarId k = 0; k < n; ++k) {  // each car located once a step: for the field's traffic and for its own driver
     const SimSnapshot& s = world_.car(k).snapshot();
     const Car& c = cars_[static_cast<size_t>(k)];
-    traffic_[static_cast<size_t>(k)] = AiDriver::traffic_of(*line_, s, c.driver ? &c.driver->position().segment : nullptr);
+    PathPosition& p = located_[static_cast<size_t>(k)];
+    p = line_->path.locate(xy(s.chassis.position), c.driver ? c.driver->locate_hint() : nullptr);
+    traffic_[static_cast<size_t>(k)] = AiDriver::traffic_of(p, s);
   }
   // Race distance by integrating the position along the racing line step by step: a lap count read off a timer
   // and a position read off the line disagree for a step at the line (the car counted a lap ahead, or behind).
@@ -247,7 +250,8 @@ bool Race::step() {
       continue;
     }
     inputs_[static_cast<size_t>(k)] =
-        c.finished ? DriverInputs{} : c.driver->update(world_.car(k).snapshot(), others_, world_.dt());
+        c.finished ? DriverInputs{}
+                   : c.driver->update(world_.car(k).snapshot(), others_, world_.dt(), &located_[static_cast<size_t>(k)]);
     if (c.finished) inputs_[static_cast<size_t>(k)].brake = 0.3;  // slows down after the flag
   }
   world_.step(inputs_);

@@ -186,6 +186,7 @@ class Race {
   double start_time_ = 0.0;  // [s] world time of the start
   std::vector<DriverInputs> inputs_;
   std::vector<Incident> incidents_;
+  std::vector<PathPosition> located_;  // every car's place on the line this step (its driver's hint)
   std::vector<Traffic> traffic_;
   std::vector<Traffic> others_;  // the other cars as one driver sees them (reused every step)
   bool over_ = false;
