@@ -392,13 +392,20 @@ TEST(LapDatabase, LockedDatabaseFailsAfterTheBusyTimeout) {
   holder.exec("ROLLBACK");
 }
 
+// A scratch database file and the C5, for the recorder's tests.
+struct RecorderSetup {
+  TempDir dir;
+  DatabaseOptions options;
+  CarParams car = load_car(source_path("params/cars/corvette_c5.toml"));
+  RecorderSetup() { options.file = (dir.path / "laps.sqlite").string(); }
+};
+
 // Contract: the recorder writes a session's rows with its first lap, so a session that completes no lap leaves
 // none, and each lap is in the file, for any other connection, as soon as lap() returns (a crash loses nothing).
 TEST(LapRecorder, SessionRowsComeWithTheFirstLapAndEachLapIsCommitted) {
-  TempDir d;
-  DatabaseOptions o;
-  o.file = (d.path / "laps.sqlite").string();
-  const CarParams car = load_car(source_path("params/cars/corvette_c5.toml"));
+  const RecorderSetup setup;
+  const DatabaseOptions& o = setup.options;
+  const CarParams& car = setup.car;
   {
     LapRecorder r(o, session("practice"), TrackSource{"", "skidpad"});
     EXPECT_TRUE(r.recording());
@@ -425,10 +432,9 @@ TEST(LapRecorder, SessionRowsComeWithTheFirstLapAndEachLapIsCommitted) {
 // Contract: a lap the session's track limits invalidated (LapTime::valid false) is kept in the database, marked
 // invalid, and never the best lap, however fast.
 TEST(LapRecorder, InvalidLapIsKeptMarkedAndNeverTheBest) {
-  TempDir d;
-  DatabaseOptions o;
-  o.file = (d.path / "laps.sqlite").string();
-  const CarParams car = load_car(source_path("params/cars/corvette_c5.toml"));
+  const RecorderSetup setup;
+  const DatabaseOptions& o = setup.options;
+  const CarParams& car = setup.car;
   {
     LapRecorder r(o, session("practice"), TrackSource{"", "skidpad"});
     const int c = r.car(car);
@@ -455,10 +461,9 @@ TEST(LapRecorder, InvalidLapIsKeptMarkedAndNeverTheBest) {
 // penalty: a jump start's 10 s (the default rules') reads back in penalty_s beside the total and gap that have it in
 // them, and a clean car's is 0.
 TEST(LapRecorder, JumpStartPenaltyIsStoredWithTheResult) {
-  TempDir d;
-  DatabaseOptions o;
-  o.file = (d.path / "laps.sqlite").string();
-  const CarParams car = load_car(source_path("params/cars/corvette_c5.toml"));
+  const RecorderSetup setup;
+  const DatabaseOptions& o = setup.options;
+  const CarParams& car = setup.car;
   {
     LapRecorder r(o, session("race"), TrackSource{"", "skidpad"});
     RaceStanding winner, jumped;
