@@ -105,7 +105,7 @@ struct PhysicsCarState {
 ///
 /// The wheel bodies do not spin: the driveline integrates each wheel's spin (vehicle/driveline.h), and the
 /// world holds each wheel body turning with the chassis about its axle, as a spin-locking motor would but without
-/// its constraint row (four rows fewer for the solver, about a fifth of its work): before the solver, every torque
+/// its constraint row (four rows fewer for the solver, a quarter of its work): before the solver, every torque
 /// applied to a wheel body about its spin axis (the tire's force at the patch, its moments) is carried over to
 /// the chassis, which is what that motor transmitted; after it, the wheel's spin relative to the chassis (left
 /// by contact with another car, or the chassis' own pitch acceleration) is set back to zero.

@@ -61,7 +61,9 @@ class AiDriver {
   const SpeedProfile& profile() const { return profile_; }
   /// A car's position on a line, as Traffic.
   static Traffic traffic_of(const RacingLine& line, const SimSnapshot& s, const size_t* hint = nullptr);
-  static Traffic traffic_of(const PathPosition& p, const SimSnapshot& s) { return {p.s, p.lateral, s.velocity_body.x()}; }
+  static Traffic traffic_of(const PathPosition& p, const SimSnapshot& s) {
+    return {p.s, p.lateral, s.velocity_body.x()};
+  }
 
  private:
   double target_speed(const SimSnapshot& self, std::span<const Traffic> others, double dt);

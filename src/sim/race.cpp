@@ -249,9 +249,9 @@ bool Race::step() {
       inputs_[static_cast<size_t>(k)] = grid_hold(entries_[static_cast<size_t>(k)].car, world_.car(k).snapshot());
       continue;
     }
+    const PathPosition& here = located_[static_cast<size_t>(k)];
     inputs_[static_cast<size_t>(k)] =
-        c.finished ? DriverInputs{}
-                   : c.driver->update(world_.car(k).snapshot(), others_, world_.dt(), &located_[static_cast<size_t>(k)]);
+        c.finished ? DriverInputs{} : c.driver->update(world_.car(k).snapshot(), others_, world_.dt(), &here);
     if (c.finished) inputs_[static_cast<size_t>(k)].brake = 0.3;  // slows down after the flag
   }
   world_.step(inputs_);

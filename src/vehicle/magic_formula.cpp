@@ -276,7 +276,7 @@ MfOutput magic_formula(const MagicFormulaParams& p, const MfInput& in, MfOutputs
   if (p.is_mf52()) fy_trail = out.fy - wy.svyk;
   else fy_trail = gy == 0.0 ? wy.gyk * py.fy0 : wy.gyk * pure_y(p, c, 0.0).fy0;
   const double t = Dt * cos_shape(Bt, Ct, Et, at_eq) * cos_a;                                        // (4.E73)
-  const double mzr = Dr * cos_atan(Br * ar_eq);                                     // (4.E75)
+  const double mzr = Dr * cos_atan(Br * ar_eq);                                                     // (4.E75)
   const double s = R0 * (p.SSZ1 + p.SSZ2 * (out.fy / c.fz0) + (p.SSZ3 + p.SSZ4 * c.dfz) * gz) * p.LS;  // (4.E76)
   out.mz = -t * fy_trail + mzr + s * out.fx;                                                    // (4.E71)
 
@@ -367,7 +367,9 @@ double mf_cornering_stiffness(const MagicFormulaParams& p, double fz) {
 }
 
 // The peak coefficients floor the load at 1 N, the rest at 0.
-double mf_peak_mu_x(const MagicFormulaParams& p, double fz) { return peak_mu_x_at(p, load_common(p, std::max(fz, 1.0))); }
+double mf_peak_mu_x(const MagicFormulaParams& p, double fz) {
+  return peak_mu_x_at(p, load_common(p, std::max(fz, 1.0)));
+}
 
 double mf_peak_mu_y(const MagicFormulaParams& p, double fz) { return mu_y(p, load_common(p, std::max(fz, 1.0)), 0.0); }
 
