@@ -21,6 +21,9 @@ out=build/fuzz
 mkdir -p "$out/findings"
 # Leaks inside third-party libraries only (each one explained in the file).
 export LSAN_OPTIONS="suppressions=$PWD/tests/sanitizer/lsan.supp:print_suppressions=0"
+# Undefined behaviour is a finding like a crash: without this UBSan prints its report and the run goes on (three
+# float-to-int conversions of NaN or 6e105 went unnoticed through a whole campaign that way).
+export UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1"
 
 # seed TARGET: the shipped files of the target's kind (the mesh target's first byte picks the format).
 seed() {

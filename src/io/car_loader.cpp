@@ -123,7 +123,7 @@ EngineParams read_engine(const TomlTable& t) {
   e.stall_speed = rpm(t, "stall_rpm", kRpm);
   const double cyl = t.number("cylinders", Range::closed(1, 16));
   if (t.has("cylinders") && cyl != std::floor(cyl)) t.fail("cylinders", "must be a whole number");
-  e.cylinders = static_cast<int>(cyl);
+  e.cylinders = std::isfinite(cyl) ? static_cast<int>(cyl) : 0;  // NaN: the key is missing, finish() says so
   return e;
 }
 

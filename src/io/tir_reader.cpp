@@ -254,12 +254,13 @@ MagicFormulaParams load_tir(const std::string& path, TirReport* report_out) {
     } else if (e.name == "FITTYP") {
       const double v = number_of(path, e);
       if (v != std::floor(v)) fail(path, e.line, key, "must be a whole number");
-      fittyp = static_cast<int>(v);
-      if (*fittyp != 6 && *fittyp != 21 && *fittyp != 52 && *fittyp != 61 && *fittyp != 62) {
+      // Compared as a double: a huge whole number has no int (its conversion would be undefined).
+      if (v != 6 && v != 21 && v != 52 && v != 61 && v != 62) {
         fail(path, e.line, key,
              "unsupported Magic Formula version " + e.text +
                  " (apex reads MF 5.2: 6, 21, 52; MF 6.1: 61; MF 6.2: 62, steady state as 6.1)");
       }
+      fittyp = static_cast<int>(v);
     } else if (e.name == "PROPERTY_FILE_FORMAT") {
       format = upper(e.text);
     } else if (e.name == "TYRESIDE") {

@@ -1,5 +1,6 @@
 #include "io/wheel_loader.h"
 
+#include <cmath>
 #include <fstream>
 #include <sstream>
 
@@ -13,7 +14,8 @@ constexpr double kRawMin = -32768.0, kRawMax = 32767.0;  // SDL joystick axis ra
 
 int device_index(const TomlTable& t, size_t devices) {
   const double d = t.number("device", Range::closed(0, 63));
-  if (d >= static_cast<double>(devices) || d != static_cast<int>(d)) {
+  if (!std::isfinite(d)) return 0;  // the key is missing: finish() says so
+  if (d >= static_cast<double>(devices) || d != std::floor(d)) {
     t.fail("device", "must be the index of a [[device]] entry (0.." + std::to_string(devices - 1) + ")");
   }
   return static_cast<int>(d);
@@ -21,7 +23,8 @@ int device_index(const TomlTable& t, size_t devices) {
 
 int index_key(const TomlTable& t, std::string_view key) {
   const double v = t.number(key, Range::closed(0, 255));
-  if (v != static_cast<int>(v)) t.fail(key, "must be a whole number");
+  if (!std::isfinite(v)) return 0;  // the key is missing: finish() says so
+  if (v != std::floor(v)) t.fail(key, "must be a whole number");
   return static_cast<int>(v);
 }
 
