@@ -463,4 +463,22 @@ TEST(MagicFormula, SplitLongitudinalForceEqualsTheFullModelAndItsSlope) {
 }
 
 }  // namespace
+// Contract: mf_load_terms gives, for every load, each of the load-only functions' values bit for bit (it only
+// shares their load terms), including below the peaks' 1 N floor and at no load; for the C5 tyres (6.1, PTX form)
+// and the sample 6.1 file (Kxk / LONGITUDINAL_STIFFNESS form where it has no PTX).
+TEST(MagicFormula, LoadTermsAreEachFunctionsValue) {
+  std::vector<MagicFormulaParams> tyres = {sample(), load_tire(src("params/tires/c5_front.toml")).mf,
+                                           load_tire(src("params/tires/c5_rear.toml")).mf};
+  for (const MagicFormulaParams& p : tyres) {
+    for (double fz : {0.0, 0.5, 1.0, 250.0, 2000.0, 4000.0, 6500.0, 12000.0}) {
+      const MfLoadTerms t = mf_load_terms(p, fz);
+      EXPECT_EQ(t.peak_mu_x, mf_peak_mu_x(p, fz)) << fz;
+      EXPECT_EQ(t.peak_mu_y, mf_peak_mu_y(p, fz)) << fz;
+      EXPECT_EQ(t.slip_stiffness, mf_slip_stiffness(p, fz)) << fz;
+      EXPECT_EQ(t.relaxation_length_x, mf_relaxation_length_x(p, fz)) << fz;
+      EXPECT_EQ(t.relaxation_length_y, mf_relaxation_length_y(p, fz)) << fz;
+    }
+  }
+}
+
 }  // namespace apex

@@ -150,8 +150,8 @@ class MagicFormulaTire final : public TireModel {
     if (pure_only_) return {*this, s};  // the friction ellipse couples Fx to Fy: no curve of its own
     return {*this, s, mf_fx_curve(params_.mf, input(s, mirror(s) ? -1.0 : 1.0))};
   }
-  double peak_fx(double fz) const override { return std::max(std::fabs(mf_peak_mu_x(params_.mf, fz)) * fz, 1e-6); }
-  double peak_fy(double fz) const override { return std::max(std::fabs(mf_peak_mu_y(params_.mf, fz)) * fz, 1e-6); }
+  double peak_fx(double fz) const override { return peak_force(mf_peak_mu_x(params_.mf, fz), fz); }
+  double peak_fy(double fz) const override { return peak_force(mf_peak_mu_y(params_.mf, fz), fz); }
   double slip_stiffness(double fz) const override { return mf_slip_stiffness(params_.mf, fz); }
   double rolling_resistance_moment(double fz, double vx, double camber) const override {
     return std::fabs(mf_rolling_moment(params_.mf, fz, vx, camber_in_file(camber)));
@@ -160,11 +160,13 @@ class MagicFormulaTire final : public TireModel {
   double relaxation_length_y(double fz) const override { return mf_relaxation_length_y(params_.mf, fz); }
   LoadTerms load_terms(double fz) const override {
     const MfLoadTerms t = mf_load_terms(params_.mf, fz);
-    return {std::max(std::fabs(t.peak_mu_x) * fz, 1e-6), std::max(std::fabs(t.peak_mu_y) * fz, 1e-6),
-            t.slip_stiffness, t.relaxation_length_x, t.relaxation_length_y};
+    return {peak_force(t.peak_mu_x, fz), peak_force(t.peak_mu_y, fz), t.slip_stiffness, t.relaxation_length_x,
+            t.relaxation_length_y};
   }
 
  private:
+  // [N] a friction ellipse axis: |mu| Fz, never zero
+  static double peak_force(double mu, double fz) { return std::max(std::fabs(mu) * fz, 1e-6); }
   bool mirror(const TireSlip& s) const { return s.mirrored != params_.mf.right_side; }
   double camber_in_file(double camber) const { return params_.mf.right_side ? camber : -camber; }
   MfInput input(const TireSlip& s, double m) const {
