@@ -37,11 +37,11 @@ include(${CMAKE_CURRENT_SOURCE_DIR}/params.cmake)
 add_test(NAME Telemetry.InterruptedRunLeavesCompleteCsv COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/interrupt_test.sh $<TARGET_FILE:apex>)
 set_tests_properties(Telemetry.InterruptedRunLeavesCompleteCsv PROPERTIES LABELS scenario TIMEOUT 90)
 # Two minutes of driving at 1 kHz on the default circuit (the one-hour soak's CI version, issue 13): no NaN and
-# flat memory (apex bench soak's verdicts). Its step-time verdict is a speed target, for the bench command alone:
-# here other tests share the cores.
+# flat memory (apex bench soak's verdicts; the growth reads -0.0 MB when the resident set shrank a little). Its
+# step-time verdict is a speed target, for the bench command alone: here other tests share the cores.
 add_test(NAME Soak.TwoMinutesAt1kHz COMMAND $<TARGET_FILE:apex> bench soak --duration-s 120)
 set_tests_properties(Soak.TwoMinutesAt1kHz PROPERTIES LABELS scenario TIMEOUT 300
-                     PASS_REGULAR_EXPRESSION "NaN steps: 0 \\(must be 0\\): ok.*memory growth after the first window: [0-9.]+ MB \\(must be <= 8\\): ok")
+                     PASS_REGULAR_EXPRESSION "NaN steps: 0 \\(must be 0\\): ok.*memory growth after the first window: -?[0-9.]+ MB \\(must be <= 8\\): ok")
 if(APEX_SANITIZE)
   # AddressSanitizer keeps freed memory in quarantine (256 MB by default), which reads as growth to the soak's
   # memory verdict: this test runs without it (the rest of the sanitizer checks stay on).
