@@ -16,6 +16,7 @@ add_library(apex_sim STATIC
   vehicle/suspension.cpp
   track/ground.cpp
   track/ground_query.cpp
+  track/triangle_grid.cpp
   track/terrain.cpp
   track/track_build.cpp
   track/centerline.cpp
@@ -23,6 +24,7 @@ add_library(apex_sim STATIC
   physics/ode_world.cpp
   physics/ground_probe.cpp
   physics/ode_ground.cpp
+  physics/wheel_ground.cpp
   physics/quarter_car_rig.cpp
   physics/bare_ode_car.cpp
   physics/ode_car_build.cpp

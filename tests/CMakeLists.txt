@@ -52,6 +52,7 @@ endif()
 add_test(NAME Hardening.CommandLineAndFullDisk COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/hardening_cli_test.sh $<TARGET_FILE:apex> ${PROJECT_SOURCE_DIR})
 set_tests_properties(Hardening.CommandLineAndFullDisk PROPERTIES LABELS scenario TIMEOUT 120)
 apex_test(test_track track test_track.cpp)
+apex_test(test_wheel_ground track test_wheel_ground.cpp)
 apex_test(test_mesh_hardening track test_mesh_hardening.cpp)
 # Tracks from the wild: a TORCS-style AC3D track with SGI textures written by the test (OpenImageIO).
 apex_test(test_track_library track test_track_library.cpp ac3d_track_fixture.cpp)

@@ -94,9 +94,9 @@ OdeGround::Tile& OdeGround::ready(size_t i) {
   }
   if (!t.geom) {
     t.geom = dCreateTriMesh(nullptr, t.data, nullptr, nullptr, nullptr);
-    // Temporal coherence: a wheel's or a chassis' query reuses the triangles found near it the step before while
-    // it stays within them (same contacts in the same order, less tree traversal).
-    dGeomTriMeshEnableTC(t.geom, dSphereClass, 1);
+    // Temporal coherence: a chassis' query reuses the triangles found near it the step before while it stays
+    // within them (same contacts in the same order, less tree traversal). The wheels' contacts come from
+    // physics/wheel_ground, not from the tiles.
     dGeomTriMeshEnableTC(t.geom, dBoxClass, 1);
   }
   return t;
@@ -150,15 +150,20 @@ void OdeGround::collide(dGeomID geom, int per_tile, std::vector<dContactGeom>& o
       out.push_back(cg[k]);
     }
   }
-  if (terrain_geom_) {  // after the tiles, so the order of the contacts is fixed
-    dReal t[6];
-    dGeomGetAABB(terrain_geom_, t);
-    if (box[0] > t[1] || box[1] < t[0] || box[2] > t[3] || box[3] < t[2] || box[4] > t[5] || box[5] < t[4]) return;
-    const int n = dCollide(geom, terrain_geom_, per_tile, cg, sizeof(dContactGeom));
-    for (int k = 0; k < n; ++k) {
-      cg[k].side2 = kTerrainContact;
-      out.push_back(cg[k]);
-    }
+  collide_terrain(geom, per_tile, out);  // after the tiles, so the order of the contacts is fixed
+}
+
+void OdeGround::collide_terrain(dGeomID geom, int per_tile, std::vector<dContactGeom>& out) {
+  if (!terrain_geom_) return;
+  dReal box[6], t[6];
+  dGeomGetAABB(geom, box);
+  dGeomGetAABB(terrain_geom_, t);
+  if (box[0] > t[1] || box[1] < t[0] || box[2] > t[3] || box[3] < t[2] || box[4] > t[5] || box[5] < t[4]) return;
+  dContactGeom cg[16];
+  const int n = dCollide(geom, terrain_geom_, std::min(per_tile, 16), cg, sizeof(dContactGeom));
+  for (int k = 0; k < n; ++k) {
+    cg[k].side2 = kTerrainContact;
+    out.push_back(cg[k]);
   }
 }
 

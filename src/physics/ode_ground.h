@@ -33,6 +33,8 @@ class OdeGround {
   /// Contacts of `geom` with every tile its bounding box overlaps, up to `per_tile` from each, appended to `out`
   /// in tile order; each contact's side2 is the triangle's index in the GroundMesh.
   void collide(dGeomID geom, int per_tile, std::vector<dContactGeom>& out);
+  /// Contacts of `geom` with the terrain's heightfield (none without a terrain), up to `per_tile`, appended.
+  void collide_terrain(dGeomID geom, int per_tile, std::vector<dContactGeom>& out);
   /// Builds (or waits for) every tile.
   void finish();
   size_t tiles() const { return tiles_.size(); }

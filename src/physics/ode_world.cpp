@@ -11,6 +11,7 @@
 #include "physics/ode_car_build.h"
 #include "physics/ode_ground.h"
 #include "physics/ode_library.h"
+#include "physics/wheel_ground.h"
 #include "physics/world.h"
 
 namespace apex {
@@ -93,7 +94,9 @@ struct PhysicsWorld::Impl {
   dJointGroupID contacts = nullptr;
   const GroundMesh* ground_mesh = nullptr;
   std::unique_ptr<physics::OdeGround> ground;  // over the GroundMesh's arrays
+  std::unique_ptr<physics::WheelGround> wheel_ground;  // the wheels' contacts with the triangles
   std::vector<dContactGeom> hits;              // collide()'s contacts, reused every step
+  std::vector<physics::SphereContact> wheel_hits;
   std::vector<std::unique_ptr<PhysicsCar>> cars;
   SolverSettings solver;
   PhysicsTiming timing;
@@ -143,6 +146,7 @@ PhysicsWorld::PhysicsWorld(const GroundMesh& ground, const SolverSettings& solve
   if (ground.triangle_count() == 0 && !ground.terrain) throw std::invalid_argument("ground has no triangles");
   m.ground_mesh = &ground;
   m.ground = std::make_unique<physics::OdeGround>(ground, ground.spawn_position, kNearGround, background_ground);
+  m.wheel_ground = std::make_unique<physics::WheelGround>(ground);
 }
 
 void PhysicsWorld::finish_ground() { impl_->ground->finish(); }
@@ -232,8 +236,23 @@ void PhysicsWorld::Impl::collide_with_ground(PhysicsCar::Impl& car, double dt) {
   // Wheels: normal-only contacts (mu = 0: ODE adds no friction rows); the tire model supplies the tangential
   // forces. The contact softness is the tire's radial spring.
   for (int i = 0; i < kNumWheels; ++i) {
+    // The triangles' contacts from the wheels' own grid (physics/wheel_ground.h: the contacts ODE's sphere-trimesh
+    // collider makes, without its tree), then the terrain's from ODE's heightfield.
+    const dGeomID sphere = dBodyGetFirstGeom(car.wheel[i]);
+    wheel_hits.clear();
+    wheel_ground->sphere(v3(dGeomGetPosition(sphere)), dGeomSphereGetRadius(sphere), wheel_hits);
     hits.clear();
-    ground->collide(dBodyGetFirstGeom(car.wheel[i]), kMaxWheelContacts, hits);
+    for (const physics::SphereContact& w : wheel_hits) {
+      dContactGeom g;
+      std::memset(&g, 0, sizeof g);
+      for (int a = 0; a < 3; ++a) g.pos[a] = w.point[a], g.normal[a] = w.normal[a];
+      g.depth = w.depth;
+      g.g1 = sphere;
+      g.side1 = -1;
+      g.side2 = static_cast<int>(w.triangle);
+      hits.push_back(g);
+    }
+    ground->collide_terrain(sphere, kMaxWheelContacts, hits);
     const dContactGeom* cg = hits.data();
     const int n = static_cast<int>(hits.size());
     ContactPatch& p = car.patch[i];

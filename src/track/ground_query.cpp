@@ -36,53 +36,9 @@ GroundIndex::GroundIndex(const GroundMesh& ground) : g_(&ground), indexed_(groun
   const size_t n = ground.triangle_count();
   std::vector<uint32_t> up;
   up.reserve(n);
-  double x_min = 1e300, x_max = -1e300, y_min = 1e300, y_max = -1e300;
-  for (size_t t = 0; t < n; ++t) {
-    if (triangle_normal(ground, t).z() <= kMinUpNormal) continue;
-    up.push_back(static_cast<uint32_t>(t));
-    for (int k = 0; k < 3; ++k) {
-      const Vec3 v = vertex(ground, ground.indices[3 * t + k]);
-      x_min = std::min(x_min, v.x()), x_max = std::max(x_max, v.x());
-      y_min = std::min(y_min, v.y()), y_max = std::max(y_max, v.y());
-    }
-  }
-  if (up.empty()) {
-    start_.assign(2, 0);
-    return;
-  }
-  // About two triangles per cell on average, and at most ~4 million cells.
-  const double w = std::max(x_max - x_min, 1e-3), h = std::max(y_max - y_min, 1e-3);
-  cell_ = std::max({std::sqrt(w * h / (0.5 * up.size())), 0.25, std::sqrt(w * h / 4e6)});
-  x0_ = x_min, y0_ = y_min;
-  nx_ = std::max(1, static_cast<int>(std::ceil(w / cell_)));
-  ny_ = std::max(1, static_cast<int>(std::ceil(h / cell_)));
-  const auto cell_range = [&](uint32_t t, int& i0, int& i1, int& j0, int& j1) {
-    double a = 1e300, b = -1e300, c = 1e300, d = -1e300;
-    for (int k = 0; k < 3; ++k) {
-      const Vec3 v = vertex(ground, ground.indices[3 * t + k]);
-      a = std::min(a, v.x()), b = std::max(b, v.x()), c = std::min(c, v.y()), d = std::max(d, v.y());
-    }
-    i0 = std::clamp(static_cast<int>((a - x0_) / cell_), 0, nx_ - 1);
-    i1 = std::clamp(static_cast<int>((b - x0_) / cell_), 0, nx_ - 1);
-    j0 = std::clamp(static_cast<int>((c - y0_) / cell_), 0, ny_ - 1);
-    j1 = std::clamp(static_cast<int>((d - y0_) / cell_), 0, ny_ - 1);
-  };
-  // Counting pass, then fill (compressed rows: start_[cell] .. start_[cell + 1]).
-  start_.assign(static_cast<size_t>(nx_) * ny_ + 1, 0);
-  int i0, i1, j0, j1;
-  for (uint32_t t : up) {
-    cell_range(t, i0, i1, j0, j1);
-    for (int j = j0; j <= j1; ++j)
-      for (int i = i0; i <= i1; ++i) ++start_[static_cast<size_t>(j) * nx_ + i + 1];
-  }
-  for (size_t c = 1; c < start_.size(); ++c) start_[c] += start_[c - 1];
-  tris_.resize(start_.back());
-  std::vector<uint32_t> fill(start_.begin(), start_.end() - 1);
-  for (uint32_t t : up) {
-    cell_range(t, i0, i1, j0, j1);
-    for (int j = j0; j <= j1; ++j)
-      for (int i = i0; i <= i1; ++i) tris_[fill[static_cast<size_t>(j) * nx_ + i]++] = t;
-  }
+  for (size_t t = 0; t < n; ++t)
+    if (triangle_normal(ground, t).z() > kMinUpNormal) up.push_back(static_cast<uint32_t>(t));
+  grid_ = TriangleGrid(ground, up, 0.0);  // about two triangles a cell
 }
 
 std::optional<GroundHit> GroundIndex::below(double x, double y, double z_from) const {
@@ -91,12 +47,8 @@ std::optional<GroundHit> GroundIndex::below(double x, double y, double z_from) c
     if (const auto t = g_->terrain->at(x, y); t && t->z <= z_from + 1e-9)
       best = GroundHit{t->z, t->normal, 0, g_->terrain->surface, true};
   }
-  if (tris_.empty()) return best;
-  const int i = static_cast<int>(std::floor((x - x0_) / cell_)), j = static_cast<int>(std::floor((y - y0_) / cell_));
-  if (i < 0 || j < 0 || i >= nx_ || j >= ny_) return best;
-  const size_t c = static_cast<size_t>(j) * nx_ + i;
-  for (uint32_t k = start_[c]; k < start_[c + 1]; ++k) {
-    const uint32_t t = tris_[k];
+  if (grid_.empty() || !grid_.contains(x, y)) return best;
+  for (const uint32_t t : grid_.at(grid_.column(x), grid_.row(y))) {
     const Vec3 a = vertex(*g_, g_->indices[3 * t]), b = vertex(*g_, g_->indices[3 * t + 1]),
                d = vertex(*g_, g_->indices[3 * t + 2]);
     // Barycentric coordinates of (x, y) in the triangle's footprint (counter-clockwise seen from above).

@@ -8,6 +8,7 @@
 
 #include "core/math.h"
 #include "track/ground.h"
+#include "track/triangle_grid.h"
 
 namespace apex {
 
@@ -35,10 +36,7 @@ class GroundIndex {
  private:
   const GroundMesh* g_;
   const uint32_t* indexed_ = nullptr;  // g_->indices.data() when built: what rebind() checks
-  double x0_ = 0, y0_ = 0, cell_ = 1;  // grid origin and cell size [m]
-  int nx_ = 1, ny_ = 1;
-  std::vector<uint32_t> start_;        // per cell: first entry in tris_ (CSR), nx*ny + 1 entries
-  std::vector<uint32_t> tris_;
+  TriangleGrid grid_;                  // of the upward-facing triangles
 };
 
 struct SpawnPose {
