@@ -16,6 +16,7 @@
 #include "physics/wheel_ground.h"
 #include "support.h"
 #include "track/ground.h"
+#include "track/ground_query.h"
 
 namespace apex {
 namespace {
@@ -105,6 +106,24 @@ TEST(WheelGround, ATriangleInManyCellsGivesOneContact) {
   ASSERT_EQ(hits.size(), 1u);
   EXPECT_EQ(hits[0].triangle, g.triangle_count() - 1);
   EXPECT_NEAR(hits[0].depth, 0.23, 1e-12);
+}
+
+// A vertex near the end of the double range (a broken file) makes the grids' extent infinite: they fall back to one
+// cell and still answer, with no NaN turned into an index (UBSan checks that in the sanitizer suite).
+TEST(WheelGround, CoordinatesNearTheDoubleRangeEndStillAnswer) {
+  GroundMesh g = make_flat_grid(4.0, 2);
+  const size_t v0 = g.vertices.size() / 3;
+  for (double v : {1e300, 0.0, 0.0, 1e300, 10.0, 0.0, -1e300, 10.0, 0.0}) g.vertices.push_back(v);
+  g.indices.insert(g.indices.end(), {uint32_t(v0), uint32_t(v0 + 1), uint32_t(v0 + 2)});
+  g.triangle_surface.push_back(0);
+  const WheelGround w(g);
+  const auto hits = contacts(w, Vec3(0.5, 0.5, 0.3), 0.33);
+  ASSERT_FALSE(hits.empty());
+  EXPECT_NEAR(deepest(hits).depth, 0.03, 1e-12);
+  const GroundIndex index(g);
+  const auto below = index.below(0.5, 0.5);
+  ASSERT_TRUE(below.has_value());
+  EXPECT_NEAR(below->z, 0.0, 1e-12);
 }
 
 // The contract the wheels rely on: on the shipped tracks (a circuit of 110k triangles; the hill climb's road on a

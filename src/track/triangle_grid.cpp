@@ -33,8 +33,13 @@ TriangleGrid::TriangleGrid(const GroundMesh& g, const std::vector<uint32_t>& tri
   };
   int i0, i1, j0, j1;
   for (;;) {  // counting pass (compressed rows: start_[cell] .. start_[cell + 1]); too many entries: coarser cells
-    nx_ = std::max(1, static_cast<int>(std::ceil(width_ / cell_)));
-    ny_ = std::max(1, static_cast<int>(std::ceil(height_ / cell_)));
+    // (A coordinate near the double range's end makes the extent infinite: one cell then, never a NaN cast.)
+    const auto count = [&](double extent) {
+      const double n = std::ceil(extent / cell_);
+      return n >= 1.0 ? static_cast<int>(std::min(n, 4e6)) : 1;
+    };
+    nx_ = count(width_);
+    ny_ = count(height_);
     start_.assign(static_cast<size_t>(nx_) * ny_ + 1, 0);
     size_t entries = 0;
     for (uint32_t t : tris) {

@@ -29,9 +29,9 @@ class TriangleGrid {
   double cell() const { return cell_; }
   int nx() const { return nx_; }
   int ny() const { return ny_; }
-  /// The column (row) of x (y) [m], clamped into the grid; `floor` when the point is within it. Not for NaN.
-  int column(double x) const { return static_cast<int>(std::clamp(std::floor((x - x0_) / cell_), 0.0, nx_ - 1.0)); }
-  int row(double y) const { return static_cast<int>(std::clamp(std::floor((y - y0_) / cell_), 0.0, ny_ - 1.0)); }
+  /// The column (row) of x (y) [m], clamped into the grid (0 for NaN); `floor` when the point is within it.
+  int column(double x) const { return index(std::floor((x - x0_) / cell_), nx_); }
+  int row(double y) const { return index(std::floor((y - y0_) / cell_), ny_); }
   /// The point lies on the grid (false for NaN).
   bool contains(double x, double y) const { return overlaps(x, x, y, y); }
   /// The box [x_min, x_max] x [y_min, y_max] [m] overlaps the grid (false for NaN).
@@ -46,6 +46,8 @@ class TriangleGrid {
   }
 
  private:
+  static int index(double f, int n) { return f >= 1.0 ? static_cast<int>(std::min(f, n - 1.0)) : 0; }
+
   double x0_ = 0, y0_ = 0, cell_ = 1;  // grid origin and cell size [m]
   double width_ = 0, height_ = 0;      // [m] the triangles' plan-view extent
   int nx_ = 1, ny_ = 1;
