@@ -32,5 +32,4 @@ awk 'NR == 1 && ($1 < 5 || $1 > 12) { exit 1 } NR == 2 && ($1 < 10 || $1 > 17) {
      NR == 3 && ($1 < 60 || $2 != 2) { exit 1 }' "$dir/seeks.txt" || fail "the seeks went elsewhere: $(cat "$dir/seeks.txt")"
 grep -q "^apex drive: replay at .* following car 1 " "$dir/log.txt" || fail "\".\" did not follow car 1"
 ls "$dir"/apex_*.png >/dev/null 2>&1 || fail "F12 wrote no screenshot"
-cp "$dir"/apex_*.png /tmp/ 2>/dev/null || true
 grep "^apex drive: replay at" "$dir/log.txt"
