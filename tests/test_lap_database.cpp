@@ -340,6 +340,43 @@ TEST(LapDatabase, Version3DatabaseMigratesToResultPenalties) {
   EXPECT_EQ(raw.real("SELECT penalty_s FROM results WHERE session_id = 2 AND position = 2"), 5.0);
 }
 
+// Contract: results() reads a race's classification back by position, every column as it was written (the same
+// doubles: exact), the car's name from its record, and a penalty kept before version 4 as unknown; a session
+// without results gives none.
+TEST(LapDatabase, RaceResultsReadBackByPosition) {
+  TempDir d;
+  const fs::path path = older_database(d, "v3.sqlite", {kVersion1, kVersion2Step, kVersion3Step});
+  LapDatabase db(path.string());
+  const int64_t race = db.begin_session(session("race"), 1);
+  ResultRecord second{2, "you", true, 2, 181.25, 87.25, 4.75, 7400.0, 1};
+  second.penalty_s = 5.0;
+  ResultRecord third{3, "corvette_c5-3", false, 1, 95.5, std::nullopt, 85.75, 5100.0, 0};
+  ResultRecord first{1, "corvette_c5-2", true, 2, 176.5, 87.75, 0.0, 7400.5, 0};
+  db.add_results(race, 1, {second, third, first});
+  const std::vector<RaceResultRow> r = db.results(race);
+  ASSERT_EQ(r.size(), 3u);
+  EXPECT_EQ(r[0].position, 1);
+  EXPECT_EQ(r[0].driver, "corvette_c5-2");
+  EXPECT_EQ(r[0].total_time_s, 176.5);
+  EXPECT_EQ(r[0].best_lap_s, 87.75);
+  EXPECT_EQ(r[0].distance_m, 7400.5);
+  EXPECT_EQ(r[0].penalty_s, 0.0);
+  EXPECT_EQ(r[1].driver, "you");
+  EXPECT_EQ(r[1].gap_s, 4.75);
+  EXPECT_EQ(r[1].resets, 1);
+  EXPECT_EQ(r[1].penalty_s, 5.0);
+  EXPECT_FALSE(r[2].finished);
+  EXPECT_EQ(r[2].laps, 1);
+  EXPECT_FALSE(r[2].best_lap_s.has_value());
+  const std::vector<RaceResultRow> before = db.results(1);  // the version-3 race
+  ASSERT_EQ(before.size(), 1u);
+  EXPECT_EQ(before[0].driver, "you");
+  EXPECT_EQ(before[0].total_time_s, 180.625);
+  EXPECT_FALSE(before[0].penalty_s.has_value()) << "not kept before version 4: unknown, not 0";
+  EXPECT_FALSE(before[0].car_name.empty());
+  EXPECT_TRUE(db.results(race + 1).empty());
+}
+
 // Contract: a database from a newer apex (user_version above ours) is refused with a message that says so, and its
 // bytes are not changed; so is a SQLite file of another program.
 TEST(LapDatabase, NewerVersionAndForeignFilesAreRefusedUntouched) {

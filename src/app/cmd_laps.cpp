@@ -1,11 +1,12 @@
 // apex laps: what the lap database holds. The best lap of each car (with its tyres) on each track and the newest
-// sessions, or with --all every lap; --car and --track narrow it to one car file or track as they are now (by
-// content hash: a changed file is another car). docs/database.md.
+// sessions, with --all every lap, with --session N a race's classification; --car and --track narrow the lists to
+// one car file or track as they are now (by content hash: a changed file is another car). docs/database.md.
 #include <CLI/CLI.hpp>
 
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
+#include <limits>
 #include <memory>
 #include <system_error>
 
@@ -23,6 +24,7 @@ struct LapsOptions {
   std::string car, track;
   bool all = false;
   int sessions = 10;
+  int64_t session = 0;  ///< --session: this session's race classification
   DatabaseOptions database;
 };
 
@@ -76,6 +78,27 @@ std::string track_hash(const std::string& track) {
   }
 }
 
+// --session N: the race's classification as the race printed it, and where its cars were when it ended.
+int print_results(const LapDatabase& db, int64_t session) {
+  const std::vector<RaceResultRow> rows = db.results(session);
+  if (rows.empty()) {
+    std::printf("session %lld has no race results (`apex laps` lists the sessions)\n", static_cast<long long>(session));
+    return 0;
+  }
+  Table t{{"POS", "DRIVER", "CAR", "LAPS", "TIME [s]", "GAP [s]", "BEST [s]", "PENALTY [s]", "RESETS", "DISTANCE [m]",
+           "STATUS"}};
+  for (const RaceResultRow& r : rows) {
+    char distance[32];
+    std::snprintf(distance, sizeof distance, "%.0f", r.distance_m);
+    t.push_back({"P" + std::to_string(r.position), r.driver, r.car_name, std::to_string(r.laps),
+                 seconds(r.total_time_s), r.position == 1 ? "-" : seconds(r.gap_s), seconds(r.best_lap_s),
+                 seconds(r.penalty_s), std::to_string(r.resets), distance, r.finished ? "finished" : "running"});
+  }
+  std::printf("\nrace results of session %lld:\n", static_cast<long long>(session));
+  print_table(t);
+  return 0;
+}
+
 int laps(const LapsOptions& o) {
   LapFilter f;
   std::string narrowed;
@@ -107,6 +130,7 @@ int laps(const LapsOptions& o) {
   try {
     const LapDatabase db(path);
     std::printf("lap database %s (schema version %d)\n", path.c_str(), db.schema_version());
+    if (o.session > 0) return print_results(db, o.session);
     if (o.all) {
       const std::vector<LapRow> rows = db.laps(f);
       if (rows.empty()) {
@@ -147,7 +171,7 @@ int laps(const LapsOptions& o) {
                      std::to_string(r.laps), std::to_string(r.cars), seconds(r.best_s),
                      r.results > 0 ? std::to_string(r.results) + " cars" : "-", step, r.solver, r.apex_version});
       }
-      std::printf("\nnewest sessions%s:\n", narrowed.c_str());
+      std::printf("\nnewest sessions%s (a race's results: apex laps --session N):\n", narrowed.c_str());
       print_table(t);
     }
   } catch (const DatabaseError& e) {
@@ -165,6 +189,8 @@ Command add_laps_command(CLI::App& app) {
   cmd->add_option("--car", o->car, "only this car file (as it is now, with its tyre files)");
   cmd->add_option("--track", o->track, "only this track (mesh file as it is now, or a built-in ground's name)");
   cmd->add_flag("--all", o->all, "every lap, oldest first, instead of the best laps and sessions");
+  cmd->add_option("--session", o->session, "the race classification of this session (its number in the list)")
+      ->check(CLI::Range(int64_t{1}, std::numeric_limits<int64_t>::max()));
   cmd->add_option("--sessions", o->sessions, "how many of the newest sessions to list")->capture_default_str()
       ->check(CLI::Range(0, 1000000));
   o->database.add_to(*cmd);

@@ -337,6 +337,31 @@ ORDER BY sessions.id DESC LIMIT ?3)sql");
   return rows;
 }
 
+std::vector<RaceResultRow> LapDatabase::results(int64_t session) const {
+  sqlite::Statement s = db_->prepare(R"sql(
+SELECT results.position, results.driver, cars.name, results.finished, results.laps, results.total_time_s,
+       results.best_lap_s, results.gap_s, results.distance_m, results.resets, results.penalty_s
+FROM results JOIN cars ON cars.id = results.car_id
+WHERE results.session_id = ?1 ORDER BY results.position)sql");
+  s.bind(1, session);
+  std::vector<RaceResultRow> rows;
+  while (s.step()) {
+    RaceResultRow r;
+    r.position = static_cast<int>(s.integer(0));
+    r.driver = s.text(1), r.car_name = s.text(2);
+    r.finished = s.integer(3) != 0;
+    r.laps = static_cast<int>(s.integer(4));
+    r.total_time_s = s.real(5);
+    r.best_lap_s = s.maybe_real(6);
+    r.gap_s = s.real(7);
+    r.distance_m = s.real(8);
+    r.resets = static_cast<int>(s.integer(9));
+    r.penalty_s = s.maybe_real(10);
+    rows.push_back(std::move(r));
+  }
+  return rows;
+}
+
 std::vector<LapRow> LapDatabase::laps(const LapFilter& f) const {
   sqlite::Statement s = db_->prepare(std::string(R"sql(
 SELECT laps.session_id, sessions.kind, laps.recorded_at, cars.name, cars.hash, tracks.name, tracks.hash, laps.driver,

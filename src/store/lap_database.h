@@ -91,6 +91,20 @@ struct SessionRow {
   std::optional<double> best_s;  ///< the session's fastest valid lap
 };
 
+/// One car's line of a race's classification.
+struct RaceResultRow {
+  int position = 0;
+  std::string driver, car_name;
+  bool finished = false;
+  int laps = 0;
+  double total_time_s = 0.0;      ///< [s] penalties included
+  std::optional<double> best_lap_s;
+  double gap_s = 0.0;             ///< [s] to the winner
+  double distance_m = 0.0;
+  int resets = 0;
+  std::optional<double> penalty_s;  ///< [s]; nullopt for results kept before penalties were (schema version < 4)
+};
+
 struct LapRow {
   int64_t session = 0;
   std::string kind, recorded_at, car_name, car_hash, track_name, track_hash, driver;
@@ -140,6 +154,8 @@ class LapDatabase {
   std::vector<SessionRow> sessions(const LapFilter& f, int limit) const;
   /// Every lap, oldest first.
   std::vector<LapRow> laps(const LapFilter& f) const;
+  /// A race session's classification, by position (empty for a session without results).
+  std::vector<RaceResultRow> results(int64_t session) const;
 
  private:
   void migrate();
