@@ -95,7 +95,7 @@ TEST(WheelGround, WallFacesTheRoad) {
 // A big triangle beside many small ones spans many of the grid's cells; a sphere over several of them still gets
 // its one contact once.
 TEST(WheelGround, ATriangleInManyCellsGivesOneContact) {
-  GroundMesh g = make_flat_grid(4.0, 40);  // 0.1 m cells: a fine grid
+  GroundMesh g = make_flat_grid(4.0, 40);  // 0.1 m triangles: the finest cells (0.25 m)
   const size_t v0 = g.vertices.size() / 3;
   for (double v : {10.0, -20.0, -1.0, 60.0, -20.0, -1.0, 10.0, 20.0, -1.0}) g.vertices.push_back(v);
   g.indices.insert(g.indices.end(), {uint32_t(v0), uint32_t(v0 + 1), uint32_t(v0 + 2)});
