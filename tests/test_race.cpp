@@ -441,6 +441,37 @@ TEST(RaceStart, APenaltyPutsTheJumpStarterBehindOnTime) {
   EXPECT_NEAR(road, race.timer(jump.car).laps().back().time, 1e-9);
 }
 
+// A jump start far past the line: the pole car goes 4 s before the lights and is tens of metres past the line when
+// they go out (more than the 5 m a standing start may overlap it). Its lap 1 is still timed from the lights and
+// ends at its next crossing, one lap later: a jump start costs the penalty, not a lap (it did, before lap 1 was
+// started by the race for every car wherever it stood).
+TEST(RaceStart, AJumpStartFarPastTheLineStillTimesLapOneFromTheLights) {
+  std::vector<RaceEntry> f = field(2);
+  f[0].human = true;
+  f[0].name = "jumper";
+  Race race = make_race(f, 60.0, 1);
+  Scripted jumper(0, race.lights().out_time() - 4.0, f[0].car, f[0].skill);
+  double past_at_lights = -1.0, at_flag = -1.0;
+  do {
+    jumper.drive(race);
+    if (past_at_lights < 0.0 && race.started()) past_at_lights = race.distance(0);
+    if (at_flag < 0.0 && !race.timer(0).laps().empty()) at_flag = race.distance(0);
+  } while (race.step());
+  ASSERT_GT(past_at_lights, 10.0) << "the jumper was not far past the line when the lights went out";
+  ASSERT_EQ(race.end_reason(), "finished");
+  const std::vector<LapTime>& laps = race.timer(0).laps();
+  ASSERT_EQ(laps.size(), 1u) << "one lap: the race's one lap from the lights to the first crossing after them";
+  EXPECT_NEAR(laps[0].end - laps[0].time, race.start_time(), 1e-9) << "lap 1 timed from the lights";
+  // The lap is a lap less the head start: the race distance at the flag is one lap from the line within 1 %.
+  const double lap_length = park_line()->path.length();
+  EXPECT_NEAR(at_flag, lap_length, 0.01 * lap_length);
+  for (const RaceStanding& s : race.standings()) {
+    if (s.name == "jumper") {
+      EXPECT_TRUE(s.finished && s.jump_start && s.laps == 1);
+    }
+  }
+}
+
 // The finish: a car a lap down (it waits on the grid for 110 s of a two-lap race, about a lap) takes the flag when
 // it next crosses the line after the winner, with one lap, and is classified behind it as +1 lap; the race is over
 // when it has finished (all cars have), not at the finish window. With a 5 s window it is not classified as

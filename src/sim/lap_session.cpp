@@ -18,6 +18,15 @@ LapSession::LapSession(const Gate& start_finish, std::vector<Gate> sectors, cons
 
 void LapSession::start(const SimSnapshot& s, double grid_depth, double overlap) {
   timer_.start(s.time, s.chassis.position, grid_depth, overlap);
+  begin(s);
+}
+
+void LapSession::start_race(const SimSnapshot& s, double covered) {
+  timer_.start_race(s.time, s.chassis.position, covered);
+  begin(s);
+}
+
+void LapSession::begin(const SimSnapshot& s) {
   prev_t_ = s.time;
   started_ = true;
   distance_.start(s.chassis.position.head<2>());

@@ -45,6 +45,8 @@ class LapSession {
   /// Before the first update, for a flying start (a time trial): an out lap wherever the car is, lap 1 timed from
   /// its first crossing of the line (no span behind or past the line counts as a standing start).
   void start_flying(const SimSnapshot& s) { start(s, -1.0, -1.0); }
+  /// Before the first update, at a race's start: as LapTimer::start_race (lap 1 from now, wherever the car is).
+  void start_race(const SimSnapshot& s, double covered);
   /// After each step: times the gates, applies the rules to the step's contacts, records the delta trace.
   /// Returns the lap this step completed, if any.
   std::optional<LapTime> update(const SimSnapshot& s);
@@ -64,6 +66,7 @@ class LapSession {
   std::vector<double> best_sectors() const;
 
  private:
+  void begin(const SimSnapshot& s);  // what every start shares after the timer's
   SplitMark mark(double time, size_t sector, bool valid, const std::vector<double>& best) const;
   LapTimer timer_;
   TrackLimits limits_;

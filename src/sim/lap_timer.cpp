@@ -41,6 +41,16 @@ void LapTimer::start(double t, const Vec3& p, double grid_depth, double overlap)
   }
 }
 
+void LapTimer::start_race(double t, const Vec3& p, double covered) {
+  have_prev_ = true;
+  prev_ = p.head<2>();
+  prev_t_ = t;
+  timing_ = true;
+  lap_start_ = sector_start_ = t;
+  const double behind = -(prev_ - finish_.a).dot(finish_.fwd);
+  skip_next_ = std::fabs(covered) > 5.0 ? covered < 0.0 : behind > 0.0;
+}
+
 std::optional<LapTime> LapTimer::update(double t, const Vec3& p3) {
   const Vec2 p = p3.head<2>();
   if (!have_prev_) {

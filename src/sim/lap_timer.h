@@ -29,6 +29,12 @@ class LapTimer {
   /// is timed from t, and the crossing of the line just ahead of a grid slot does not end it (a race start);
   /// otherwise timing starts at the first crossing (an out-lap).
   void start(double t, const Vec3& p, double grid_depth = 50.0, double overlap = 5.0);
+  /// Before the first update, at a race's start (the lights went out at t): lap 1 is timed from t wherever the car
+  /// is. `covered` [m] is its distance along the track from the line (negative behind it); a car behind the line
+  /// does not end lap 1 at its crossing of the line ahead, and one that jumped the start and is already past the
+  /// line, however far, ends lap 1 at its next crossing: it does not lose a lap to an out-lap. Within 5 m of the
+  /// line the gate itself says which side the car is on (a distance along a path and a gate can differ by that).
+  void start_race(double t, const Vec3& p, double covered);
   /// After each step: the reference point moved to p at time t. Returns the lap this step completed, if any.
   std::optional<LapTime> update(double t, const Vec3& p);
   /// The car was put somewhere else (a reset): the lap under way is abandoned, no crossing is counted for the

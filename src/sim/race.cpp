@@ -150,7 +150,6 @@ Race::Race(std::shared_ptr<const GroundMesh> ground, std::unique_ptr<GroundIndex
   std::vector<double> heights;
   for (const Vec2& p : line_->path.points()) heights.push_back(centre_height(centre_, centre_z_, centre_.locate(p).s));
   const PathShape shape = road_shape(line_->path, world_.ground_index(), heights);
-  grid_depth_ = 10.0 + set_.grid_row * (static_cast<double>(entries_.size()) / 2.0 + 1.0);
   for (size_t k = 0; k < entries_.size(); ++k) {
     world_.add_car(entries_[k].car, grid[k]);
     Car c{entries_[k].human ? nullptr : std::make_unique<AiDriver>(line_, entries_[k].car, entries_[k].skill, shape),
@@ -209,7 +208,7 @@ void Race::start_race() {
   start_time_ = world_.time();
   for (CarId k = 0; k < world_.car_count(); ++k) {
     Car& c = cars_[static_cast<size_t>(k)];
-    c.session.start(world_.car(k).snapshot(), grid_depth_);
+    c.session.start_race(world_.car(k).snapshot(), c.covered);  // a car that jumped may be anywhere past the line
     c.release = world_.time() + (c.driver ? kStartReaction + entries_[static_cast<size_t>(k)].skill.reaction : 0.0);
   }
 }

@@ -179,7 +179,6 @@ class Race {
   LoopPath centre_;
   std::vector<double> centre_z_;
   double gate_s_ = 0.0;     // [m] the gate on the racing line
-  double grid_depth_ = 0.0;  // [m] how far behind the line the grid reaches (LapSession::start)
   RaceSettings set_;
   StartLights lights_;
   bool started_ = false, spotted_ = false;
