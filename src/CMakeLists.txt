@@ -20,6 +20,7 @@ add_library(apex_sim STATIC
   track/terrain.cpp
   track/track_build.cpp
   track/centerline.cpp
+  track/stage.cpp
   physics/ode_library.cpp
   physics/ode_world.cpp
   physics/ground_probe.cpp

@@ -50,9 +50,11 @@ SimSnapshot on_circle(double theta, double t, double v) {
 // standing start that times lap 1 from the grid), lap k (1, 2, ...) at speeds[k - 1], until
 // every lap in `speeds` is done; `each(prev, cur, timer, completed lap)` after every step, `invalid[k - 1]` set:
 // lap k is invalidated half way round.
+// `finish`: point to point, a finish line of its own (each "lap" a run from the start line to it).
 template <class F>
-void drive_laps(const std::vector<double>& speeds, const std::vector<bool>& invalid, F&& each, double from = -2.0) {
-  LapTimer timer(gate());
+void drive_laps(const std::vector<double>& speeds, const std::vector<bool>& invalid, F&& each, double from = -2.0,
+                const std::optional<Gate>& finish = {}) {
+  LapTimer timer(gate(), {}, finish);
   double theta = from, t = 0.0;
   SimSnapshot cur = on_circle(theta, t, speeds[0]);
   timer.start(t, cur.chassis.position);
@@ -262,6 +264,26 @@ TEST(Ghost, StandingStartLapIsNoGhostAndTheGhostStartsAtTheLineAhead) {
   }, -0.2);
   EXPECT_EQ(before, 0) << "no ghost on the grid before the line";
   EXPECT_EQ(after, 1);
+}
+
+// Point to point (a hill climb): a run is sampled from the start line to the finish line, a quarter of the circle
+// on, and is a ghost like a lap: its time the quarter's at its speed, its last pose on the finish line, no samples
+// from the way back round to the start; the next run, faster, is one too.
+TEST(Ghost, APointToPointRunIsSampledFromTheStartLineToTheFinish) {
+  const Gate finish{"finish", Vec3(0, kR - 6.0, 0), Vec3(0, kR + 6.0, 0)};  // at angle pi / 2, inner end on the left
+  GhostRecorder rec;
+  std::vector<GhostLap> runs;
+  drive_laps({20.0, 25.0}, {}, [&](const SimSnapshot& p, const SimSnapshot& c, const LapTimer& timer, const auto&) {
+    if (auto g = rec.update(p, c, timer)) runs.push_back(std::move(*g));
+  }, -0.2, finish);
+  ASSERT_EQ(runs.size(), 2u);
+  for (size_t k = 0; k < 2; ++k) {
+    const double v = k == 0 ? 20.0 : 25.0, quarter = 0.5 * M_PI * kR / v;
+    EXPECT_NEAR(runs[k].lap_time, quarter, 1e-3) << "run " << k + 1;
+    EXPECT_NEAR(static_cast<double>(runs[k].samples.size()), quarter * runs[k].sample_hz + 2.0, 1.5);
+    EXPECT_NEAR((runs[k].at(0.0)->position.cast<double>() - Vec3(kR, 0, 0.5)).norm(), 0.0, 0.5 * v / kHz);
+    EXPECT_NEAR((runs[k].at(runs[k].lap_time)->position.cast<double>() - Vec3(0, kR, 0.5)).norm(), 0.0, 0.05);
+  }
 }
 
 // Contract: the store itself refuses an invalid lap as a ghost, keeps the faster of two, and keys it by car and track.

@@ -213,6 +213,26 @@ TEST(Hud, LapPanelShowsTheDeltaAndColouredSectors) {
   EXPECT_EQ(in_row(faster, 2, green) + in_row(faster, 2, yellow), 0) << "an invalid lap's sectors are grey";
 }
 
+// The lap row's words: a lap or, point to point (a hill climb), a run; INVALID once it no longer counts; with none
+// under way the grid, the out-lap, or a stage's start before the first run and the finish after one.
+TEST(Hud, LapRowSaysLapOrRunAndWhatStandsBeforeIt) {
+  HudInfo info;
+  info.lap = 2, info.lap_time = 61.2;
+  EXPECT_EQ(lap_row_text(info), "LAP 2  1:01.200");
+  info.lap_valid = false;
+  EXPECT_EQ(lap_row_text(info), "LAP 2  1:01.200  INVALID");
+  info.point_to_point = true, info.lap_valid = true;
+  EXPECT_EQ(lap_row_text(info), "RUN 2  1:01.200");
+  info.lap = 0;
+  EXPECT_EQ(lap_row_text(info), "TO THE START");
+  info.last_lap = 93.2;
+  EXPECT_EQ(lap_row_text(info), "FINISHED");
+  info.point_to_point = false;
+  EXPECT_EQ(lap_row_text(info), "OUT LAP");
+  info.race_cars = 6;
+  EXPECT_EQ(lap_row_text(info), "ON THE GRID");
+}
+
 TEST(Hud, DeltaFormat) {
   EXPECT_EQ(format_delta(0.1234), "+0.123");  // positive: slower than the best
   EXPECT_EQ(format_delta(-0.4564), "-0.456");

@@ -49,6 +49,44 @@ TEST(LapTimer, LapTimesEqualTheGateCrossingTimesWithinAStep) {
   EXPECT_NEAR(timer.current(laps[1].end + 1.0), 1.0, 1e-9);
 }
 
+// Point to point (a finish line of its own): on the circle, the start at angle 0 and the finish a quarter turn on.
+// A car behind the start is not timed until it crosses it (the clock starts when it goes); a run is the crossing
+// times' difference, exact to the chord's error; after the finish nothing is timed, the start line crossed again
+// begins run 2; a car standing on the start line (within the overlap past it) is timed from the start.
+TEST(LapTimer, PointToPointRunsGoFromTheStartLineToTheFinishLine) {
+  const double quarter = 0.5 * units::kPi / kOmega;  // [s] 7.85 s from the start line to the finish
+  {
+    LapTimer timer(gate_at(0.0), {}, gate_at(0.5 * units::kPi, "finish"));
+    const double a0 = -10.0 / kR;  // 10 m behind the start: 1 s
+    timer.start(0.0, on_circle(a0));
+    EXPECT_FALSE(timer.timing()) << "the clock waits for the start line";
+    std::vector<LapTime> runs;
+    bool timing_at_half = false;
+    for (double t = kDt; t < 40.0; t += kDt) {
+      if (auto run = timer.update(t, on_circle(a0 + kOmega * t))) runs.push_back(*run);
+      if (std::fabs(t - (1.0 + quarter + 10.0)) < 0.5 * kDt) timing_at_half = timer.timing();
+    }
+    // Crossings: the start at 1 s and 1 + 31.4 s, the finish at 1 + 7.85 s (and at 1 + 39.3 s, after the loop end).
+    ASSERT_EQ(runs.size(), 1u);
+    EXPECT_EQ(runs[0].number, 1);
+    EXPECT_NEAR(runs[0].time, quarter, 1e-4);
+    EXPECT_NEAR(runs[0].end, 1.0 + quarter, kDt);
+    EXPECT_FALSE(timing_at_half) << "between the finish and the next start, no run under way";
+    EXPECT_TRUE(timer.timing()) << "the start line crossed again: run 2 under way";
+    EXPECT_EQ(timer.lap_number(), 2);
+  }
+  {
+    LapTimer timer(gate_at(0.0), {}, gate_at(0.5 * units::kPi, "finish"));
+    const double a0 = 2.0 / kR;  // standing 2 m past the start line
+    timer.start(0.0, on_circle(a0));
+    EXPECT_TRUE(timer.timing()) << "on the start line: timed from the start";
+    std::optional<LapTime> run;
+    for (double t = kDt; !run && t < 20.0; t += kDt) run = timer.update(t, on_circle(a0 + kOmega * t));
+    ASSERT_TRUE(run);
+    EXPECT_NEAR(run->time, quarter - 2.0 / (kR * kOmega), kDt);
+  }
+}
+
 // A standing start on the grid 10 m behind the line: lap 1 is timed from the start, and crossing the line just
 // ahead does not end it.
 TEST(LapTimer, StandingStartBehindTheLineTimesLapOneFromTheStart) {

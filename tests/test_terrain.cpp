@@ -201,7 +201,18 @@ TEST(Terrain, HillClimbDrivenAt60HzWithoutLeavingTheRoad) {
   ASSERT_FALSE(t.track.ground.path_closed);
   Simulation sim(test::c5(), t.track.ground, test::at_rate(60.0));
   const double z0 = sim.snapshot().chassis.position.z();
-  const LapResult r = run_lap(sim);
+  // The stage timing apex drive uses (track/stage.h): the start line placed 1 m ahead of the spawn, the finish
+  // 10 m before the line's end, where run_lap's run ends too.
+  ASSERT_TRUE(t.track.start_placed && t.track.finish_placed && t.track.finish);
+  LapSession stage(t.track.start_finish, t.track.sectors, {}, t.track.ground.path, t.track.finish);
+  stage.start(sim.snapshot());
+  EXPECT_FALSE(stage.timer().timing()) << "the clock waits for the car to cross the start line";
+  double timed_from = -1.0;
+  const LapResult r = run_lap(sim, {}, [&](const SimSnapshot& s) {
+    stage.update(s);
+    if (timed_from < 0.0 && stage.timer().timing()) timed_from = s.time;
+    return true;
+  });
   std::printf("hill climb at 60 Hz: %s %.2f s, %.0f m, top %.1f km/h, deviation max %.2f rms %.2f m, off-road steps "
               "%ld (%s at %.0f m)\n", r.completed ? "completed" : r.message.c_str(), r.lap_time, r.distance,
               r.max_speed * 3.6, r.max_deviation, r.rms_deviation, r.off_road_steps, r.off_road_surface.c_str(),
@@ -211,6 +222,21 @@ TEST(Terrain, HillClimbDrivenAt60HzWithoutLeavingTheRoad) {
   EXPECT_LT(r.max_deviation, 2.5);
   EXPECT_GT(r.distance, 1900.0);  // the whole road, less the spawn's 15 m and the last 10
   EXPECT_GT(sim.snapshot().chassis.position.z() - z0, 100.0);  // and it climbed the hill
+  // One run timed: the clock started within the first 1.5 s (a metre from rest), and the run's end is run_lap's
+  // within two steps (a line square to the path there against run_lap's distance along it; run_lap stops at its
+  // step, so the car rolls on a few steps here to cross the line).
+  for (int k = 0; k < 10 && stage.timer().laps().empty(); ++k) {
+    sim.step(DriverInputs{});
+    stage.update(sim.snapshot());
+  }
+  ASSERT_EQ(stage.timer().laps().size(), 1u);
+  const LapTime& run = stage.timer().laps()[0];
+  std::printf("stage timing: %.3f s, the clock from %.3f s to %.3f s\n", run.time, run.end - run.time, run.end);
+  EXPECT_GT(timed_from, 0.0);
+  EXPECT_LT(timed_from, 1.5);
+  EXPECT_NEAR(run.end, r.lap_time, 2.0 / 60.0);
+  EXPECT_NEAR(run.time, run.end - timed_from, 1.0 / 60.0);
+  EXPECT_FALSE(stage.timer().timing()) << "after the finish, no run under way";
 }
 
 TEST(Terrain, BadHeightMapsAndScalesAreErrorsWithFileLineAndKey) {

@@ -217,6 +217,44 @@ TEST(TrackLoad, SidecarSpawnOverridesAndUnknownKeysAreErrors) {
             dir + "/side.toml:2: surfaces.grass: no surface is called \"lava\" in the surfaces file");
 }
 
+// A point-to-point track (an open centreline) is timed from a start line to a finish line (track/stage.h): where
+// the sidecar gives neither, the start lies square across the line 1 m past the spawn's foot on it (the car stands
+// just behind it), the finish 10 m before the line's end, each the road's width wide with its left end on the left
+// of travel; a sidecar's [finish] is kept; a [finish] on a closed track is an error naming the file, line and key.
+TEST(TrackLoad, PointToPointStartAndFinishLinesPlacedOrRead) {
+  const std::string dir = test::temp_dir("stage");
+  const std::string mesh = test::write_gltf_track(dir, false, "stage");
+  const std::string line = "[centerline]\nclosed = false\nwidth_m = 10.0\n"
+                           "points_m = [[-80.0, 0.0, 2.0], [0.0, 0.0, 2.0], [80.0, 0.0, 2.0]]\n";
+  const std::string spawn = "[spawn]\nposition_m = [-60.0, 3.0, 2.0]\nheading_deg = 0.0\n";
+  test::write_file(dir + "/stage.toml", spawn + line);
+  {
+    const Track t = load_track(mesh, options()).track;
+    ASSERT_TRUE(t.has_start_finish && t.start_placed && t.finish && t.finish_placed);
+    EXPECT_NEAR((t.start_finish.left - Vec3(-59.0, 5.0, 2.0)).norm(), 0.0, 1e-9);
+    EXPECT_NEAR((t.start_finish.right - Vec3(-59.0, -5.0, 2.0)).norm(), 0.0, 1e-9);
+    EXPECT_NEAR((t.finish->left - Vec3(70.0, 5.0, 2.0)).norm(), 0.0, 1e-9);
+    EXPECT_NEAR((t.finish->right - Vec3(70.0, -5.0, 2.0)).norm(), 0.0, 1e-9);
+  }
+  test::write_file(dir + "/stage.toml", spawn + line + "[finish]\nleft_m = [30.0, 6.0, 2.0]\nright_m = [30.0, -6.0, 2.0]\n");
+  {
+    const Track t = load_track(mesh, options()).track;
+    ASSERT_TRUE(t.finish);
+    EXPECT_FALSE(t.finish_placed);
+    EXPECT_TRUE(t.start_placed);
+    EXPECT_NEAR((t.finish->left - Vec3(30.0, 6.0, 2.0)).norm(), 0.0, 1e-12);
+  }
+  std::string closed = line;
+  closed.replace(closed.find("false"), 5, "true");
+  test::write_file(dir + "/stage.toml", closed + "[finish]\nleft_m = [30.0, 6.0, 2.0]\nright_m = [30.0, -6.0, 2.0]\n");
+  EXPECT_EQ(error_of([&] { load_track(mesh, options()); }),
+            dir + "/stage.toml:5: finish: a finish line apart from the start is for a point-to-point track: it needs a "
+                  "[centerline] with closed = false (a closed track starts and finishes at [start_finish])");
+  // A closed track gets no finish line of its own: its laps end at the start/finish gate.
+  test::write_file(dir + "/stage.toml", closed);
+  EXPECT_FALSE(load_track(mesh, options()).track.finish);
+}
+
 TEST(TrackLoad, BadFilesGiveClearMessages) {
   const std::string dir = test::temp_dir("bad");
   EXPECT_EQ(error_of([&] { load_track(dir + "/missing.obj", options()); }), dir + "/missing.obj: cannot open file");

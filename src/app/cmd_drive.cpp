@@ -129,7 +129,7 @@ int drive(const DriveOptions& o) {
   std::optional<LapSession> lap_session;
   if (!race && !playback && track.track.has_start_finish) {
     lap_session.emplace(track.track.start_finish, track.track.sectors, o.session.load(SessionType::kPractice),
-                        ground->path);
+                        ground->path, track.track.finish);  // point to point: runs from the start to the finish
     if (time_trial) lap_session->start_flying(me.snapshot());  // hot laps: the out lap is not timed
     else lap_session->start(me.snapshot());
   }
@@ -335,7 +335,7 @@ int drive(const DriveOptions& o) {
         acc -= dt;
         if (lap_session) lap_session->update(cur);
         if (timer && timer->laps().size() > laps_before) {
-          std::fputs(lap_line(timer->laps().back()).c_str(), stdout);
+          std::fputs(lap_line(timer->laps().back(), timer->point_to_point()).c_str(), stdout);
           std::fflush(stdout);
           if (laps_db) lap_id = laps_db->lap(laps_car, race ? race->entry(me_id).name : "you", timer->laps().back());
         }

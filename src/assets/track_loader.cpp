@@ -13,6 +13,7 @@
 #include "io/track_sidecar.h"
 #include "track/centerline.h"
 #include "track/ground_query.h"
+#include "track/stage.h"
 #include "track/track_build.h"
 
 namespace apex {
@@ -163,6 +164,7 @@ LoadedTrack load_track(const std::string& mesh_path, const TrackLoadOptions& opt
   if (has_sidecar) {
     track.has_start_finish = sidecar.has_start_finish;
     track.start_finish = sidecar.start_finish;
+    track.finish = sidecar.finish;
     track.sectors = sidecar.sectors;
     track.centerline = sidecar.centerline;
     track.road_width = sidecar.road_width;
@@ -225,6 +227,7 @@ LoadedTrack load_track(const std::string& mesh_path, const TrackLoadOptions& opt
       }
     }
   }
+  place_stage_gates(track);  // a point-to-point track's start and finish lines, where the sidecar gives none
   out.phases.centerline = since(mark);
   out.load_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return out;

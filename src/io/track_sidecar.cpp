@@ -66,6 +66,7 @@ TrackSidecar load_track_sidecar(const std::string& path) {
     s.has_start_finish = true;
     s.start_finish = gate(root.sub("start_finish"), "start/finish");
   }
+  if (root.has("finish")) s.finish = gate(root.sub("finish"), "finish");
   if (root.has("sector")) {
     for (const TomlTable& t : root.table_array("sector")) s.sectors.push_back(gate(t, t.string("name")));
   }
@@ -81,6 +82,9 @@ TrackSidecar load_track_sidecar(const std::string& path) {
                                std::to_string(s.centerline.size()) + " points (one per point)");
     }
   }
+  if (s.finish && (s.centerline.empty() || s.centerline_closed))
+    root.fail("finish", "a finish line apart from the start is for a point-to-point track: it needs a [centerline] "
+                        "with closed = false (a closed track starts and finishes at [start_finish])");
   if (root.has("surfaces")) {
     const TomlTable t = root.sub("surfaces");
     for (const TomlTable::KeyString& e : t.string_map()) {

@@ -21,7 +21,8 @@ struct TrackSidecar {
   Vec3 spawn_position{0, 0, 0};            ///< [m] world
   double spawn_heading = 0.0;              ///< [rad]
   bool has_start_finish = false;
-  Gate start_finish;
+  Gate start_finish;                       ///< on a point-to-point track ([centerline] closed = false): the start
+  std::optional<Gate> finish;              ///< [finish]: a point-to-point track's finish line
   std::vector<Gate> sectors;
   bool centerline_closed = false;
   double road_width = 0.0;                 ///< [m]

@@ -1,5 +1,6 @@
 #include "sim/ghost.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -55,7 +56,11 @@ std::optional<GhostSample> GhostLap::at(double t) const {
   const double x = t * sample_hz;
   const size_t i = static_cast<size_t>(x);
   if (i + 1 >= samples.size()) return samples.back();
-  return mix(samples[i], samples[i + 1], static_cast<float>(x - static_cast<double>(i)));
+  // Samples are 1 / sample_hz apart except the last, the crossing at lap_time: the interval before it is shorter.
+  const double ti = static_cast<double>(i) / sample_hz;
+  const double next = i + 2 == samples.size() ? lap_time : static_cast<double>(i + 1) / sample_hz;
+  const double u = next > ti ? std::clamp((t - ti) / (next - ti), 0.0, 1.0) : 1.0;
+  return mix(samples[i], samples[i + 1], static_cast<float>(u));
 }
 
 std::string encode_ghost(const GhostLap& lap) {

@@ -11,6 +11,7 @@
 #include "sim/lap_session.h"
 #include "sim/simulation.h"
 #include "sim/speed_profile.h"
+#include "track/stage.h"
 
 namespace apex {
 
@@ -61,8 +62,8 @@ struct LapResult {
 using LapObserver = std::function<bool(const SimSnapshot&)>;
 
 /// [m] a run along an open path (a point-to-point road: a hill climb) ends this far before the path's end, where
-/// the driver's lookahead runs out of road.
-constexpr double kOpenPathEnd = 10.0;
+/// the driver's lookahead runs out of road: at the track's placed finish line.
+constexpr double kOpenPathEnd = kStageFinishBeforeEnd;
 
 /// Drives one lap of the ground's closed path (ground.path) from the car's current position (at rest, or
 /// moving: a flying lap after an out-lap), or, on an open path, from there to kOpenPathEnd before the path's end.

@@ -5,16 +5,17 @@
 
 namespace apex {
 
-std::string lap_line(const LapTime& lap) {
+std::string lap_line(const LapTime& lap, bool run) {
   char b[96];
-  std::snprintf(b, sizeof b, "lap %d: %.3f s%s%s%s\n", lap.number, lap.time, lap.valid ? "" : " (invalid: ",
+  std::snprintf(b, sizeof b, "%s %d: %.3f s%s%s%s\n", run ? "run" : "lap", lap.number, lap.time,
+                lap.valid ? "" : " (invalid: ",
                 lap_invalid_name(lap.invalid), lap.valid ? "" : ")");
   return b;
 }
 
 LapSession::LapSession(const Gate& start_finish, std::vector<Gate> sectors, const SessionRules& rules,
-                       const std::vector<Vec2>& path)
-    : timer_(start_finish, std::move(sectors)), limits_(rules), distance_(start_finish, path) {}
+                       const std::vector<Vec2>& path, const std::optional<Gate>& finish)
+    : timer_(start_finish, std::move(sectors), finish), limits_(rules), distance_(start_finish, path) {}
 
 void LapSession::start(const SimSnapshot& s, double grid_depth, double overlap) {
   timer_.start(s.time, s.chassis.position, grid_depth, overlap);

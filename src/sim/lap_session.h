@@ -28,7 +28,8 @@ struct SectorSplit {
 
 /// The line `apex run --driver lap` and `apex drive` print for a lap, newline included: "lap 1: 123.456 s" for a valid
 /// one (the exact form scripts read), "lap 2: 101.002 s (invalid: track limits)" for one that does not count.
-std::string lap_line(const LapTime& lap);
+/// Point to point (`run`): "run 1: 93.224 s".
+std::string lap_line(const LapTime& lap, bool run = false);
 
 class LapSession {
  public:
@@ -37,8 +38,9 @@ class LapSession {
   static constexpr double kSplitHold = 5.0;
 
   /// `path`: the track's centreline for the lap distance (GroundMesh::path; empty: an odometer, LapDistance).
+  /// `finish`: a point-to-point track's finish line (LapTimer).
   explicit LapSession(const Gate& start_finish, std::vector<Gate> sectors = {}, const SessionRules& rules = {},
-             const std::vector<Vec2>& path = {});
+                      const std::vector<Vec2>& path = {}, const std::optional<Gate>& finish = {});
 
   /// Before the first update: as LapTimer::start (a standing start on or behind the line, else an out-lap).
   void start(const SimSnapshot& s, double grid_depth = 50.0, double overlap = 5.0);

@@ -5,7 +5,9 @@
 
 namespace apex {
 
-LapTimer::LapTimer(const Gate& start_finish, std::vector<Gate> sectors) : finish_(line(start_finish)) {
+LapTimer::LapTimer(const Gate& start_finish, std::vector<Gate> sectors, const std::optional<Gate>& finish)
+    : finish_(line(start_finish)) {
+  if (finish) end_ = line(*finish);
   for (const Gate& g : sectors) sectors_.push_back(line(g));
 }
 
@@ -34,6 +36,11 @@ void LapTimer::start(double t, const Vec3& p, double grid_depth, double overlap)
   const Vec2 ab = finish_.b - finish_.a;
   const double behind = -(prev_ - finish_.a).dot(finish_.fwd);
   const double along = (prev_ - finish_.a).dot(ab) / std::max(ab.squaredNorm(), 1e-12);
+  if (end_) {  // point to point: no grid behind the line, the crossing starts the clock
+    if (behind <= 0.0 && behind >= -overlap && along >= 0.0 && along <= 1.0) timing_ = true, lap_start_ = t;
+    sector_start_ = lap_start_;
+    return;
+  }
   if (behind >= -overlap && behind <= grid_depth && along >= 0.0 && along <= 1.0) {
     timing_ = true;
     lap_start_ = sector_start_ = t;
@@ -69,7 +76,16 @@ std::optional<LapTime> LapTimer::update(double t, const Vec3& p3) {
       ++next_sector_;
     }
   }
-  if (const int dir = crossing(finish_, prev_, p, u); dir != 0) {
+  if (end_) {  // point to point: the start line starts a run, the finish line ends it
+    if (!timing_ && crossing(finish_, prev_, p, u) > 0) {
+      timing_ = true;
+      lap_start_ = sector_start_ = prev_t_ + u * (t - prev_t_);
+      current_invalid_ = LapInvalid::kNone;
+    } else if (timing_ && crossing(*end_, prev_, p, u) > 0) {
+      done = complete(prev_t_ + u * (t - prev_t_));
+      timing_ = false;
+    }
+  } else if (const int dir = crossing(finish_, prev_, p, u); dir != 0) {
     const double tc = prev_t_ + u * (t - prev_t_);
     if (dir < 0) {
       ++backward_;  // reversed over the line: the next forward crossing only undoes it
@@ -82,25 +98,29 @@ std::optional<LapTime> LapTimer::update(double t, const Vec3& p3) {
       lap_start_ = sector_start_ = tc;
       current_invalid_ = LapInvalid::kNone;
     } else {
-      LapTime lap;
-      lap.number = static_cast<int>(laps_.size()) + 1;
-      lap.time = tc - lap_start_;
-      lap.end = tc;
-      lap.sectors = splits_;
-      lap.sectors.push_back(tc - sector_start_);
-      lap.valid = current_invalid_ == LapInvalid::kNone;
-      lap.invalid = current_invalid_;
-      current_invalid_ = LapInvalid::kNone;
-      laps_.push_back(lap);
-      done = lap;
-      lap_start_ = sector_start_ = tc;
-      splits_.clear();
-      next_sector_ = 0;
+      done = complete(tc);
     }
   }
   prev_ = p;
   prev_t_ = t;
   return done;
+}
+
+LapTime LapTimer::complete(double tc) {
+  LapTime lap;
+  lap.number = static_cast<int>(laps_.size()) + 1;
+  lap.time = tc - lap_start_;
+  lap.end = tc;
+  lap.sectors = splits_;
+  lap.sectors.push_back(tc - sector_start_);
+  lap.valid = current_invalid_ == LapInvalid::kNone;
+  lap.invalid = current_invalid_;
+  current_invalid_ = LapInvalid::kNone;
+  laps_.push_back(lap);
+  lap_start_ = sector_start_ = tc;
+  splits_.clear();
+  next_sector_ = 0;
+  return lap;
 }
 
 void LapTimer::relocate(double t, const Vec3& p) {

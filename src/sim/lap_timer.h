@@ -1,5 +1,6 @@
 // Lap and sector timing from gates: a lap ends when the car's reference point (the chassis CG, like a transponder)
-// crosses the start/finish gate's segment in the direction of travel, at the time interpolated within the step.
+// crosses the start/finish gate's segment in the direction of travel, at the time interpolated within the step. On
+// a point-to-point track (a finish line of its own) a run goes from crossing the start line to crossing the finish.
 // Plain geometry on the horizontal plane; knows nothing of the physics.
 #pragma once
 #include <optional>
@@ -22,12 +23,15 @@ struct LapTime {
 class LapTimer {
  public:
   /// Sector gates, in the order they are passed, end sectors 1..n; the start/finish gate ends the last one.
-  explicit LapTimer(const Gate& start_finish, std::vector<Gate> sectors = {});
+  /// `finish`: a point-to-point track's finish line (track/stage.h). With one, `start_finish` is only the start: a
+  /// run is timed from crossing it to crossing the finish, and the next run from the next crossing of the start.
+  explicit LapTimer(const Gate& start_finish, std::vector<Gate> sectors = {}, const std::optional<Gate>& finish = {});
 
   /// Before the first update: a standing start at time t with the reference point at p. When p lies inside the
   /// gate's span, at most `grid_depth` [m] behind it or `overlap` [m] past it (a car standing on the line), lap 1
   /// is timed from t, and the crossing of the line just ahead of a grid slot does not end it (a race start);
-  /// otherwise timing starts at the first crossing (an out-lap).
+  /// otherwise timing starts at the first crossing (an out-lap). Point to point, a car behind the start line is
+  /// timed from its crossing (the clock starts when it goes); one on it, at most `overlap` past, from t.
   void start(double t, const Vec3& p, double grid_depth = 50.0, double overlap = 5.0);
   /// Before the first update, at a race's start (the lights went out at t): lap 1 is timed from t wherever the car
   /// is. `covered` [m] is its distance along the track from the line (negative behind it); a car behind the line
@@ -52,6 +56,7 @@ class LapTimer {
   int lap_number() const { return timing_ ? static_cast<int>(laps_.size()) + 1 : 0; }
 
   bool timing() const { return timing_; }               ///< a lap is under way
+  bool point_to_point() const { return end_.has_value(); }  ///< runs from the start line to a finish line
   /// Not over the line yet: not timing, or started on the grid behind it with the first crossing still ahead.
   bool before_line() const { return !timing_ || skip_next_; }
   double current(double t) const { return timing_ ? t - lap_start_ : 0.0; }  ///< [s] into the lap under way
@@ -68,8 +73,11 @@ class LapTimer {
   static Line line(const Gate& g);
   /// The fraction u in [0, 1] along p0 -> p1 where it crosses the line forward (+1) or backward (-1), else 0.
   static int crossing(const Line& l, const Vec2& p0, const Vec2& p1, double& u);
+  /// Ends the lap under way at time tc [s] (kept in laps_); the next one starts there.
+  LapTime complete(double tc);
 
-  Line finish_;
+  Line finish_;               ///< the start/finish line; point to point, the start line
+  std::optional<Line> end_;   ///< point to point, the finish line (none: a lap ends where it starts)
   std::vector<Line> sectors_;
   bool have_prev_ = false, timing_ = false, skip_next_ = false;
   Vec2 prev_{0, 0};

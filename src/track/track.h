@@ -1,6 +1,7 @@
 // A track as the simulator uses it: the collision ground plus what a sidecar TRACK.toml (or the loader's defaults)
 // says about it: spawn, start/finish and sector gates, centreline, test areas. Plain data.
 #pragma once
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -39,7 +40,10 @@ struct Track {
   std::string source;                ///< mesh file as given
   GroundMesh ground;                 ///< collision triangles, surfaces, spawn, centreline as ground.path
   bool has_start_finish = false;
-  Gate start_finish;
+  Gate start_finish;                 ///< on a point-to-point track (an open centreline) its start line
+  std::optional<Gate> finish;        ///< a point-to-point track's finish line (track/stage.h)
+  bool start_placed = false;         ///< the point-to-point start was placed by place_stage_gates, not read
+  bool finish_placed = false;        ///< the point-to-point finish was placed by place_stage_gates, not read
   std::vector<Gate> sectors;
   std::vector<Vec3> centerline;      ///< [m] world, 3D (ground.path is its horizontal projection)
   double road_width = 0.0;           ///< [m] from the sidecar, or the extracted line's median; 0 if unknown

@@ -19,6 +19,7 @@ struct HudInfo {
   // Lap timing, when the track has a start/finish gate:
   bool lap_timing = false;       ///< a gate exists (the panel shows)
   int lap = 0;                   ///< the lap under way, 0 before the first crossing (out-lap)
+  bool point_to_point = false;   ///< runs from a start line to a finish line (a hill climb): RUN, not LAP
   double lap_time = 0.0;         ///< [s] into the lap under way
   double last_lap = -1.0;        ///< [s] the last completed lap; < 0: none yet
   double best_lap = -1.0;        ///< [s] the best valid lap
@@ -41,6 +42,10 @@ struct HudInfo {
 
 /// "m:ss.mmm" for a lap time [s] (or "-:--.---" for a negative one: none).
 std::string format_lap_time(double seconds);
+/// The lap panel's row for the lap under way: "LAP 3  1:01.200" ("RUN 1  ..." point to point; "  INVALID" added
+/// once it no longer counts), or, with none under way, "ON THE GRID" (a race), "OUT LAP", and point to point
+/// "TO THE START" before the first run and "FINISHED" after one.
+std::string lap_row_text(const HudInfo& info);
 /// "+0.123" / "-0.456" for a delta [s].
 std::string format_delta(double seconds);
 /// The lap fields of the HUD from a car's session at time t [s] (ui/lap_panel.cpp).

@@ -60,10 +60,20 @@ std::string format_delta(double t) {
   return b;
 }
 
+std::string lap_row_text(const HudInfo& info) {
+  if (info.lap > 0)
+    return (info.point_to_point ? "RUN " : "LAP ") + std::to_string(info.lap) + "  " + format_lap_time(info.lap_time) +
+           (info.lap_valid ? "" : "  INVALID");
+  if (info.race_cars > 0) return "ON THE GRID";  // a race: before the lights
+  if (info.point_to_point) return info.last_lap >= 0.0 ? "FINISHED" : "TO THE START";
+  return "OUT LAP";
+}
+
 void fill_lap_info(const LapSession& session, double t, HudInfo& hi) {
   const LapTimer& timer = session.timer();
   hi.lap_timing = true;
   hi.lap = timer.lap_number();
+  hi.point_to_point = timer.point_to_point();
   hi.lap_time = timer.current(t);
   hi.last_lap = timer.last().value_or(-1.0);
   hi.last_valid = timer.laps().empty() || timer.laps().back().valid;
@@ -87,12 +97,7 @@ void draw_lap_times(const HudInfo& info, float w, float h) {
                   std::min(std::max(info.lap, 1), info.race_laps), info.race_laps, info.race_over ? "  FLAG" : "");
     rows.emplace_back(b, kYellow);
   }
-  if (info.lap > 0)
-    rows.emplace_back("LAP " + std::to_string(info.lap) + "  " + format_lap_time(info.lap_time) +
-                          (info.lap_valid ? "" : "  INVALID"),
-                      info.lap_valid ? kWhite : kRed);
-  else
-    rows.emplace_back(info.race_cars > 0 ? "ON THE GRID" : "OUT LAP", kWhite);  // a race: before the lights
+  rows.emplace_back(lap_row_text(info), info.lap > 0 && !info.lap_valid ? kRed : kWhite);
   if (info.has_delta) rows.emplace_back("DELTA " + format_delta(info.delta), info.delta > 0.0 ? kRed : kGreen);
   if (info.sectors.size() > 1) {
     // Smaller, so that three sectors fit beside the mirror (it starts at 0.35 of the width) on a 16:9 display.
