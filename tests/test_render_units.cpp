@@ -70,6 +70,31 @@ TEST(Camera, TracksideCameraNearTheCarLooksAtItAtASteadySize) {
   EXPECT_GT(zoomed, 100) << "the zoom held the size over most of the lap";
 }
 
+// Contract: a camera stands `height` above the line or above the ground beside it, whichever is higher: on a
+// hillside rising 0.5 m per metre away from a level road (a road cut into a hill), 14 m out it stands 5 m above
+// the ground there, not 7 m inside it; where the ground is lower than the road, or there is none, at the road's
+// height plus 5 m.
+TEST(Camera, TracksideCamerasStandAboveAHillsideBesideTheRoad) {
+  std::vector<Eigen::Vector3f> line;
+  for (int i = 0; i <= 200; ++i) line.emplace_back(2.0f * static_cast<float>(i), 0.0f, 10.0f);  // east, straight
+  // Left of travel (+y) a hillside rising from the road's edge; to the right none (NaN).
+  const auto hill = [](float, float y, float z) {
+    const float h = 10.0f + 0.5f * std::max(y, 0.0f);
+    return y >= 0.0f && h <= z ? h : std::nanf("");
+  };
+  const TracksideCameras on_hill(line, 120.0f, 14.0f, 5.0f, hill);
+  ASSERT_FALSE(on_hill.empty());
+  for (const Eigen::Vector3f& c : on_hill.positions()) {
+    EXPECT_NEAR(c.y(), 14.0f, 1e-4f) << "the left on a straight";
+    EXPECT_NEAR(c.z(), 10.0f + 7.0f + 5.0f, 1e-4f) << "5 m above the hillside, not inside it";
+  }
+  const auto none = [](float, float, float) { return std::nanf(""); };
+  const auto low = [](float, float, float) { return 4.0f; };  // a valley floor below the road
+  for (const TracksideCameras& cams : {TracksideCameras(line, 120.0f, 14.0f, 5.0f, none),
+                                       TracksideCameras(line, 120.0f, 14.0f, 5.0f, low)})
+    for (const Eigen::Vector3f& c : cams.positions()) EXPECT_NEAR(c.z(), 15.0f, 1e-4f);
+}
+
 TEST(Camera, ChaseFollowsAtItsDistanceAndKeepsClearOfASpinningCar) {
   CameraRig rig;
   CameraSubject s{{0, 0, 0.5f}, Eigen::Quaternionf::Identity(), {30, 0, 0}};

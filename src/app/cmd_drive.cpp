@@ -151,7 +151,11 @@ int drive(const DriveOptions& o) {
     ghost = std::make_unique<DriveGhost>(laps_db.get(), laps_car);
     if (ghost->has_ghost()) std::printf("apex drive: %s\n", ghost->label().c_str());
   }
-  TracksideCameras trackside(trackside_line(track.track, *ground));
+  // Beside the road at its height, or above the ground there (a hillside): never inside the terrain.
+  TracksideCameras trackside(trackside_line(track.track, *ground), 120.0f, 14.0f, 5.0f, [&](float x, float y, float z) {
+    const auto hit = world.ground_index().below(x, y, z);
+    return hit ? static_cast<float>(hit->z) : std::nanf("");
+  });
   CameraRig rig;
   rig.set_trackside(&trackside);
   rig.set_mode(camera_mode(o.camera));

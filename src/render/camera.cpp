@@ -51,7 +51,7 @@ CameraPose mirror_camera(const Eigen::Vector3f& cg, const Eigen::Quaternionf& q,
 }
 
 TracksideCameras::TracksideCameras(const std::vector<Eigen::Vector3f>& line, float spacing, float offset,
-                                   float height) {
+                                   float height, const GroundHeight& ground) {
   if (line.size() < 3) return;
   float along = 0.5f * spacing;  // the first half a spacing in: not on the start line itself
   for (size_t i = 1; i + 1 < line.size(); ++i) {
@@ -66,6 +66,10 @@ TracksideCameras::TracksideCameras(const std::vector<Eigen::Vector3f>& line, flo
     const float side = turn > 1e-3f * a.norm() * b.norm() ? -1.0f : 1.0f;
     Eigen::Vector3f p = line[i];
     p.head<2>() += side * offset * left;
+    if (ground) {
+      const float g = ground(p.x(), p.y(), p.z() + height + 100.0f);
+      if (g > p.z()) p.z() = g;  // NaN (no ground) compares false: the line's height stays
+    }
     p.z() += height;
     positions_.push_back(p);
   }

@@ -3,6 +3,7 @@
 #pragma once
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <functional>
 #include <vector>
 
 namespace apex {
@@ -37,7 +38,8 @@ struct CameraControls {
 };
 
 /// TV-style cameras at fixed points beside the track: one every `spacing` along its line, on the outside of the
-/// bend there (the left on a straight), `offset` beside the line and `height` above it. The live one is the
+/// bend there (the left on a straight), `offset` beside the line and `height` above it, or above the ground there
+/// where that is higher (a hillside beside the road: never inside it). The live one is the
 /// nearest to the car, a camera ahead of it counting as nearer than one behind, and it stays live until another is
 /// clearly nearer (no flicker between two at the same distance); it looks at the car with a zoom that keeps the car
 /// the same size in the frame at any distance.
@@ -46,9 +48,12 @@ class TracksideCameras {
   static constexpr float kFramedHeight = 12.0f;  ///< [m] the height of the scene the frame shows at the car
   static constexpr float kMinFov = 3.0f, kMaxFov = 55.0f;  ///< [deg] the zoom's range
 
-  /// `line`: the track's centreline or racing line [m] (world, in driving order; closed or not).
+  /// The highest ground [m] under (x, y) at most z [m] high, or NaN where there is none.
+  using GroundHeight = std::function<float(float x, float y, float z)>;
+  /// `line`: the track's centreline or racing line [m] (world, in driving order; closed or not). `ground`
+  /// (optional): the ground under each camera, searched from 100 m above where the line would put it.
   explicit TracksideCameras(const std::vector<Eigen::Vector3f>& line, float spacing = 120.0f, float offset = 14.0f,
-                            float height = 5.0f);
+                            float height = 5.0f, const GroundHeight& ground = {});
   bool empty() const { return positions_.empty(); }
   const std::vector<Eigen::Vector3f>& positions() const { return positions_; }
   int live() const { return live_; }
