@@ -155,6 +155,8 @@ apex_test(test_lap_database unit test_lap_database.cpp ${PROJECT_SOURCE_DIR}/src
 target_link_libraries(test_lap_database PRIVATE apex_store SQLite::SQLite3 CLI11::CLI11)
 target_compile_definitions(test_lap_database PRIVATE APEX_BINARY="$<TARGET_FILE:apex>")
 add_dependencies(test_lap_database apex)
+apex_test(test_lap_database_migration unit test_lap_database_migration.cpp)
+target_link_libraries(test_lap_database_migration PRIVATE apex_store SQLite::SQLite3)
 # The ghost: sampled laps, their interpolation, and their keeping in the lap database (app/drive_ghost).
 apex_test(test_ghost unit test_ghost.cpp ${PROJECT_SOURCE_DIR}/src/app/lap_recorder.cpp
           ${PROJECT_SOURCE_DIR}/src/app/drive_ghost.cpp)

@@ -1,7 +1,7 @@
-// The lap database (issue 16): laps persist and the best is the fastest; a changed car file is another car; an
-// older schema migrates with its rows; a newer one, or another program's file, is refused and left untouched; and
-// a locked, read-only or unplaceable database costs `apex run --driver lap` one warning line, not its laps or its
-// exit code.
+// The lap database (issue 16): laps persist and the best is the fastest; a changed car file is another car; a
+// newer schema, or another program's file, is refused and left untouched; and a locked, read-only or unplaceable
+// database costs `apex run --driver lap` one warning line, not its laps or its exit code. Older schemas'
+// migrations: test_lap_database_migration.cpp.
 #include <gtest/gtest.h>
 #include <sqlite3.h>
 #include <sys/stat.h>
@@ -18,84 +18,16 @@
 
 #include "app/lap_recorder.h"
 #include "io/car_loader.h"
+#include "lap_database_fixtures.h"
 #include "store/content_hash.h"
 #include "store/lap_database.h"
 
 namespace apex {
 namespace {
 
-namespace fs = std::filesystem;
-
-std::string source_path(const std::string& rel) { return std::string(APEX_SOURCE_DIR) + "/" + rel; }
-
-std::string read_file(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
-struct TempDir {
-  fs::path path;
-  TempDir() {
-    char tmpl[] = "/tmp/apex_lapdb_XXXXXX";
-    path = mkdtemp(tmpl);
-  }
-  ~TempDir() {
-    std::error_code ec;
-    fs::permissions(path, fs::perms::owner_all, fs::perm_options::add, ec);
-    fs::remove_all(path, ec);
-  }
-};
-
-// Raw SQLite, as another program (or another apex) would hold the file.
-struct RawDb {
-  sqlite3* db = nullptr;
-  explicit RawDb(const fs::path& p) { EXPECT_EQ(sqlite3_open(p.c_str(), &db), SQLITE_OK); }
-  ~RawDb() { sqlite3_close(db); }
-  void exec(const std::string& sql) {
-    char* err = nullptr;
-    EXPECT_EQ(sqlite3_exec(db, sql.c_str(), nullptr, nullptr, &err), SQLITE_OK) << sql << ": " << (err ? err : "");
-    sqlite3_free(err);
-  }
-  int integer(const std::string& sql) {
-    sqlite3_stmt* s = nullptr;
-    EXPECT_EQ(sqlite3_prepare_v2(db, sql.c_str(), -1, &s, nullptr), SQLITE_OK) << sql;
-    const int v = sqlite3_step(s) == SQLITE_ROW ? sqlite3_column_int(s, 0) : -1;
-    sqlite3_finalize(s);
-    return v;
-  }
-  /// The first column of the first row; nullopt for NULL or no row.
-  std::optional<double> real(const std::string& sql) {
-    sqlite3_stmt* s = nullptr;
-    EXPECT_EQ(sqlite3_prepare_v2(db, sql.c_str(), -1, &s, nullptr), SQLITE_OK) << sql;
-    std::optional<double> v;
-    if (sqlite3_step(s) == SQLITE_ROW && sqlite3_column_type(s, 0) != SQLITE_NULL) v = sqlite3_column_double(s, 0);
-    sqlite3_finalize(s);
-    return v;
-  }
-};
+using namespace lapdb_test;
 
 TrackRecord skidpad() { return track_record(TrackSource{"", "skidpad"}); }
-
-SessionRecord session(const char* kind = "run") {
-  SessionRecord s;
-  s.kind = kind;
-  s.rate_hz = 250.0;
-  s.solver = "world";
-  s.apex_version = "test";
-  return s;
-}
-
-CarRecord some_car(const std::string& hash) { return CarRecord{hash, "Test Car", "/cars/test.toml", "front=a rear=b"}; }
-
-LapRecord lap(int n, double t) {
-  LapRecord l;
-  l.driver = "lap driver";
-  l.number = n;
-  l.time_s = t;
-  return l;
-}
 
 // Contract: laps written by one opening are there for the next (each committed as recorded), and the best lap of a
 // car on a track is its fastest, not its latest, with the count of every lap.
@@ -208,136 +140,6 @@ TEST(LapDatabase, ChangedHeightMapIsAnotherTrack) {
   EXPECT_EQ(track_record(TrackSource{side, "Hill Climb"}).hash, hill.hash);
   std::ofstream(d.path / "hill_climb_road.bin", std::ios::app) << "x";  // and so is a changed road
   EXPECT_NE(track_record(TrackSource{side, "Hill Climb"}).hash, hill.hash);
-}
-
-// The version-1 layout exactly as the first apex lap database wrote it (a copy, on purpose: the test must fail if
-// the code's version-1 step were ever edited instead of a new step added).
-constexpr const char* kVersion1 = R"sql(
-CREATE TABLE cars (id INTEGER PRIMARY KEY, hash TEXT NOT NULL UNIQUE, name TEXT NOT NULL, file TEXT NOT NULL,
-                   tire_files TEXT NOT NULL);
-CREATE TABLE tracks (id INTEGER PRIMARY KEY, hash TEXT NOT NULL UNIQUE, name TEXT NOT NULL, file TEXT NOT NULL);
-CREATE TABLE sessions (id INTEGER PRIMARY KEY,
-                       kind TEXT NOT NULL CHECK (kind IN ('practice', 'time_trial', 'race', 'run')),
-                       started_at TEXT NOT NULL, track_id INTEGER NOT NULL REFERENCES tracks(id),
-                       rate_hz REAL NOT NULL, solver TEXT NOT NULL, apex_version TEXT NOT NULL);
-CREATE TABLE laps (id INTEGER PRIMARY KEY, session_id INTEGER NOT NULL REFERENCES sessions(id),
-                   car_id INTEGER NOT NULL REFERENCES cars(id), driver TEXT NOT NULL, number INTEGER NOT NULL,
-                   time_s REAL NOT NULL, recorded_at TEXT NOT NULL);
-INSERT INTO cars VALUES (1, '0123456789abcdef', 'Old Car', '/old/car.toml', 'front=f rear=r');
-INSERT INTO tracks VALUES (1, 'fedcba9876543210', 'Old Track', '/old/track.gltf');
-INSERT INTO sessions VALUES (1, 'practice', '2026-01-02T03:04:05Z', 1, 60.0, 'quick:20', '0.0.9');
-INSERT INTO laps VALUES (1, 1, 1, 'you', 1, 88.125, '2026-01-02T03:05:33Z');
-PRAGMA application_id = 1634760812;
-PRAGMA user_version = 1;
-)sql";
-
-// A file of an older schema, as that apex left it: `steps` (kVersion1, then the released steps' copies) in order.
-fs::path older_database(const TempDir& d, const char* name, std::initializer_list<const char*> steps) {
-  const fs::path path = d.path / name;
-  RawDb raw(path);
-  for (const char* sql : steps) raw.exec(sql);
-  return path;
-}
-
-// Contract: a database of schema version 1 is migrated on open, in one transaction, to the current version; its
-// rows survive (and read as valid laps), user_version is current, and the new tables take rows.
-TEST(LapDatabase, Version1DatabaseMigratesWithItsRows) {
-  TempDir d;
-  const fs::path path = older_database(d, "old.sqlite", {kVersion1});
-  {
-    LapDatabase db(path.string());
-    EXPECT_EQ(db.schema_version(), LapDatabase::kSchemaVersion);
-    const std::vector<LapRow> laps = db.laps({});
-    ASSERT_EQ(laps.size(), 1u);
-    EXPECT_EQ(laps[0].car_name, "Old Car");
-    EXPECT_EQ(laps[0].track_name, "Old Track");
-    EXPECT_DOUBLE_EQ(laps[0].time_s, 88.125);
-    EXPECT_TRUE(laps[0].valid);
-    const std::vector<SessionRow> s = db.sessions({}, 5);
-    ASSERT_EQ(s.size(), 1u);
-    EXPECT_EQ(s[0].substeps, 1);
-    EXPECT_EQ(s[0].started_at, "2026-01-02 03:04");
-    LapRecord l = lap(2, 87.5);
-    l.sectors = {40.0, 47.5};
-    db.add_lap(1, 1, l);
-    db.add_results(1, 1, {ResultRecord{1, "you", true, 2, 175.625, 87.5, 0.0, 7400.0, 0}});
-  }
-  RawDb raw(path);
-  EXPECT_EQ(raw.integer("PRAGMA user_version"), LapDatabase::kSchemaVersion);
-  EXPECT_EQ(raw.integer("SELECT count(*) FROM laps"), 2);
-  EXPECT_EQ(raw.integer("SELECT count(*) FROM sectors"), 2);
-  EXPECT_EQ(raw.integer("SELECT count(*) FROM results"), 1);
-}
-
-// The version 2 step as released (its own copy, like kVersion1: a released step is never edited).
-constexpr const char* kVersion2Step = R"sql(
-ALTER TABLE sessions ADD COLUMN substeps INTEGER NOT NULL DEFAULT 1;
-ALTER TABLE laps ADD COLUMN valid INTEGER NOT NULL DEFAULT 1 CHECK (valid IN (0, 1));
-CREATE TABLE sectors (lap_id INTEGER NOT NULL REFERENCES laps(id), number INTEGER NOT NULL, time_s REAL NOT NULL,
-                      PRIMARY KEY (lap_id, number));
-CREATE TABLE results (session_id INTEGER NOT NULL REFERENCES sessions(id), car_id INTEGER NOT NULL REFERENCES cars(id),
-                      position INTEGER NOT NULL, driver TEXT NOT NULL, finished INTEGER NOT NULL CHECK (finished IN (0, 1)),
-                      laps INTEGER NOT NULL, total_time_s REAL NOT NULL, best_lap_s REAL, gap_s REAL NOT NULL,
-                      distance_m REAL NOT NULL, resets INTEGER NOT NULL, PRIMARY KEY (session_id, position));
-CREATE INDEX laps_by_session ON laps(session_id);
-CREATE INDEX laps_by_car ON laps(car_id);
-CREATE INDEX sessions_by_track ON sessions(track_id);
-INSERT INTO laps VALUES (2, 1, 1, 'you', 2, 87.25, '2026-01-02T03:07:00Z', 0);
-PRAGMA user_version = 2;
-)sql";
-
-// Contract: a database of schema version 2 migrates to the current version with its rows (an invalid lap stays
-// invalid), and the ghosts table version 3 added takes the ghost of its valid lap and refuses its invalid one.
-TEST(LapDatabase, Version2DatabaseMigratesToGhosts) {
-  TempDir d;
-  const fs::path path = older_database(d, "v2.sqlite", {kVersion1, kVersion2Step});
-  LapDatabase db(path.string());
-  EXPECT_EQ(db.schema_version(), LapDatabase::kSchemaVersion);
-  const std::vector<LapRow> laps = db.laps({});
-  ASSERT_EQ(laps.size(), 2u);
-  EXPECT_TRUE(laps[0].valid);
-  EXPECT_FALSE(laps[1].valid);
-  EXPECT_FALSE(db.ghost("0123456789abcdef", "fedcba9876543210").has_value()) << "no ghost before one is saved";
-  EXPECT_FALSE(db.save_ghost(2, 30.0, "abcd")) << "the invalid lap";
-  EXPECT_TRUE(db.save_ghost(1, 30.0, "abcd"));
-  const std::optional<GhostRecord> g = db.ghost("0123456789abcdef", "fedcba9876543210");
-  ASSERT_TRUE(g.has_value());
-  EXPECT_DOUBLE_EQ(g->lap_time_s, 88.125);
-  EXPECT_EQ(g->samples, "abcd");
-  EXPECT_EQ(RawDb(path).integer("PRAGMA user_version"), LapDatabase::kSchemaVersion);
-}
-
-// The version 3 step as released (its own copy), and a race result of that version (a penalty only in its total
-// and gap: no column of its own).
-constexpr const char* kVersion3Step = R"sql(
-CREATE TABLE ghosts (car_id INTEGER NOT NULL REFERENCES cars(id), track_id INTEGER NOT NULL REFERENCES tracks(id),
-                     lap_id INTEGER NOT NULL UNIQUE REFERENCES laps(id), sample_hz REAL NOT NULL CHECK (sample_hz > 0),
-                     samples BLOB NOT NULL, PRIMARY KEY (car_id, track_id));
-INSERT INTO results VALUES (1, 1, 1, 'you', 1, 2, 180.625, 87.25, 0.0, 7400.0, 0);
-PRAGMA user_version = 3;
-)sql";
-
-// Contract: a database of schema version 3 migrates to version 4 with its results, whose penalty reads as unknown
-// (NULL, not 0: it was not kept), and the results of a race after the migration keep their penalties.
-TEST(LapDatabase, Version3DatabaseMigratesToResultPenalties) {
-  TempDir d;
-  const fs::path path = older_database(d, "v3.sqlite", {kVersion1, kVersion2Step, kVersion3Step});
-  {
-    LapDatabase db(path.string());
-    EXPECT_EQ(db.schema_version(), 4);
-    const int64_t race = db.begin_session(session("race"), 1);
-    ResultRecord clean{1, "corvette_c5-2", true, 2, 176.5, 87.75, 0.0, 7400.0, 0};
-    ResultRecord jumped{2, "you", true, 2, 181.25, 87.25, 4.75, 7400.0, 0};
-    jumped.penalty_s = 5.0;
-    db.add_results(race, 1, {clean, jumped});
-  }
-  RawDb raw(path);
-  EXPECT_EQ(raw.integer("PRAGMA user_version"), LapDatabase::kSchemaVersion);
-  EXPECT_EQ(raw.integer("SELECT count(*) FROM results WHERE session_id = 1 AND total_time_s = 180.625"), 1);
-  EXPECT_FALSE(raw.real("SELECT penalty_s FROM results WHERE session_id = 1").has_value()) << "unknown, not 0";
-  // Written and read as the same double: exact.
-  EXPECT_EQ(raw.real("SELECT penalty_s FROM results WHERE session_id = 2 AND position = 1"), 0.0);
-  EXPECT_EQ(raw.real("SELECT penalty_s FROM results WHERE session_id = 2 AND position = 2"), 5.0);
 }
 
 // Contract: results() reads a race's classification back by position, every column as it was written (the same
