@@ -27,6 +27,7 @@
 #include "io/track_sidecar.h"
 #include "io/wheel_loader.h"
 #include "net/live_telemetry.h"
+#include "track/stage.h"
 
 namespace fs = std::filesystem;
 
@@ -67,7 +68,18 @@ void run(const uint8_t* data, size_t size) {
   else if (t == "surfaces") apex::load_surfaces(write(data, size, "cars/surfaces.toml"));
   else if (t == "keyboard") apex::load_key_bindings(write(data, size, "cars/keyboard.toml"));
   else if (t == "wheel") apex::load_wheel_mapping(write(data, size, "cars/wheel.toml"));
-  else if (t == "sidecar") apex::load_track_sidecar(write(data, size, "tracks/sidecar.toml"));
+  else if (t == "sidecar") {  // and a point-to-point line's start and finish placed from what it read
+    const apex::TrackSidecar sc = apex::load_track_sidecar(write(data, size, "tracks/sidecar.toml"));
+    apex::Track track;
+    track.centerline = sc.centerline;
+    track.centerline_widths = sc.centerline_widths;
+    track.road_width = sc.road_width;
+    track.ground.path_closed = sc.centerline_closed;
+    track.ground.spawn_position = sc.spawn_position;
+    track.has_start_finish = sc.has_start_finish;
+    track.finish = sc.finish;
+    apex::place_stage_gates(track);
+  }
   else if (t == "rules") apex::load_rules(write(data, size, "cars/rules.toml"));
   else if (t == "replay") apex::read_replay(write(data, size, "cars/race.apexreplay"));
   else if (t == "udp") apex::load_udp_telemetry(write(data, size, "cars/udp.toml"));
