@@ -77,7 +77,9 @@ inline SessionRecord session(const char* kind = "run") {
   return s;
 }
 
-inline CarRecord some_car(const std::string& hash) { return CarRecord{hash, "Test Car", "/cars/test.toml", "front=a rear=b"}; }
+inline CarRecord some_car(const std::string& hash) {
+  return CarRecord{hash, "Test Car", "/cars/test.toml", "front=a rear=b"};
+}
 
 inline LapRecord lap(int n, double t) {
   LapRecord l;

@@ -236,7 +236,8 @@ TEST(TrackLoad, PointToPointStartAndFinishLinesPlacedOrRead) {
     EXPECT_NEAR((t.finish->left - Vec3(70.0, 5.0, 2.0)).norm(), 0.0, 1e-9);
     EXPECT_NEAR((t.finish->right - Vec3(70.0, -5.0, 2.0)).norm(), 0.0, 1e-9);
   }
-  test::write_file(dir + "/stage.toml", spawn + line + "[finish]\nleft_m = [30.0, 6.0, 2.0]\nright_m = [30.0, -6.0, 2.0]\n");
+  const std::string finish = "[finish]\nleft_m = [30.0, 6.0, 2.0]\nright_m = [30.0, -6.0, 2.0]\n";
+  test::write_file(dir + "/stage.toml", spawn + line + finish);
   {
     const Track t = load_track(mesh, options()).track;
     ASSERT_TRUE(t.finish);
@@ -246,7 +247,7 @@ TEST(TrackLoad, PointToPointStartAndFinishLinesPlacedOrRead) {
   }
   std::string closed = line;
   closed.replace(closed.find("false"), 5, "true");
-  test::write_file(dir + "/stage.toml", closed + "[finish]\nleft_m = [30.0, 6.0, 2.0]\nright_m = [30.0, -6.0, 2.0]\n");
+  test::write_file(dir + "/stage.toml", closed + finish);
   EXPECT_EQ(error_of([&] { load_track(mesh, options()); }),
             dir + "/stage.toml:5: finish: a finish line apart from the start is for a point-to-point track: it needs a "
                   "[centerline] with closed = false (a closed track starts and finishes at [start_finish])");

@@ -53,22 +53,20 @@ void place_stage_gates(Track& track) {
     }
   }
   if (!track.finish) {
-    // Back from the end along the line by kStageFinishBeforeEnd (the last point when the line is shorter).
+    // Back from the end along the line by kStageFinishBeforeEnd (none on a line shorter than that).
     double left = kStageFinishBeforeEnd;
     for (size_t j = n - 1; j > 0; --j) {
       const double len = (c[j] - c[j - 1]).head<2>().norm();
-      if (len >= left || j == 1) {
-        Vec2 d;
-        if (!direction(j - 1, d)) {
-          left -= len;
-          continue;
-        }
-        const double u = std::clamp(left / std::max(len, 1e-9), 0.0, 1.0);
-        track.finish = gate_across("finish", c[j] + u * (c[j - 1] - c[j]), d, width(j));
-        track.finish_placed = true;
-        break;
+      if (len < left) {
+        left -= len;
+        continue;
       }
-      left -= len;
+      Vec2 d;
+      if (direction(j - 1, d)) {  // len >= left > 0: it has a direction
+        track.finish = gate_across("finish", c[j] + (left / len) * (c[j - 1] - c[j]), d, width(j));
+        track.finish_placed = true;
+      }
+      break;
     }
   }
 }

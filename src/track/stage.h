@@ -16,8 +16,9 @@ inline constexpr double kStageFinishBeforeEnd = 10.0;
 
 /// For a track with an open centreline of 3 or more points: the start line (when the track has no start/finish
 /// gate) across the line kStageStartAhead past the spawn's foot on it, and the finish line (when it has none)
-/// kStageFinishBeforeEnd before its end, both the road's width there wide and square to the line, travel in the
-/// line's direction. Marks what it placed (Track::start_placed, finish_placed). Does nothing on a closed line.
+/// kStageFinishBeforeEnd before its end (none on a shorter line), both the road's width there wide and square to
+/// the line, travel in the line's direction. Marks what it placed (Track::start_placed, finish_placed). Does
+/// nothing on a closed line.
 void place_stage_gates(Track& track);
 
 }  // namespace apex
