@@ -261,6 +261,13 @@ TEST(Terrain, BadHeightMapsAndScalesAreErrorsWithFileLineAndKey) {
   }
   side = terrain_sidecar(dir, "cut.png");
   EXPECT_EQ(load(side).rfind(side + ":2: terrain.heightmap: " + dir + "/cut.png: corrupt", 0), 0u) << load(side);
+  // A chunk whose length lies (fuzz_heightmap's finding, tests/corpus/heightmap/): 419 bytes of a 17 x 9 grey PNG
+  // whose second IDAT chunk claims 1.6 GB; stb reserved 2 GiB for it before reading. Refused from the chunk list.
+  std::filesystem::copy_file(test::source_path("tests/corpus/heightmap/regression_png_chunk_length_lie.png"),
+                             dir + "/lie.png", std::filesystem::copy_options::overwrite_existing);
+  side = terrain_sidecar(dir, "lie.png");
+  EXPECT_EQ(load(side), side + ":2: terrain.heightmap: " + dir +
+                            "/lie.png: corrupt: its chunk at byte 218 claims 1593835693 bytes, the file has 189 after it");
   // Zero, negative and NaN scales.
   write(dir + "/z.toml", "[terrain]\nheightmap = \"good.png\"\ncell_size_m = 0.0\nheight_scale_m = 100.0\n");
   EXPECT_EQ(load(dir + "/z.toml"), dir + "/z.toml:3: terrain.cell_size_m: must be in [0.01, 1000]");

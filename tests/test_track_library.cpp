@@ -82,6 +82,15 @@ TEST(TrackLibrary, SgiTexturesReadAsRgbaWithTheirAlpha) {
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("garbage.rgb: cannot read image"), std::string::npos) << e.what();
   }
+  // A PNG texture whose chunk lengths lie (fuzz_heightmap's 419-byte file claiming 1.6 GB, for which stb reserved
+  // 2 GiB): refused from its chunk list before stb decodes it.
+  try {
+    read_image(test::source_path("tests/corpus/heightmap/regression_png_chunk_length_lie.png"));
+    FAIL() << "a PNG with a lying chunk length read as an image";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("cannot read image: corrupt: its chunk at byte 218 claims 1593835693 bytes, "
+                                         "the file has 189 after it"), std::string::npos) << e.what();
+  }
 }
 
 TEST(TrackLibrary, EveryTextureIsFoundByNameCaseStemOrTexturePath) {

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <fstream>
 #include <mutex>
 #include <system_error>
 
@@ -124,8 +125,35 @@ bool image_readable(const std::string& path, std::string* why) {
   return ok;
 }
 
+std::string png_chunk_lengths_error(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  unsigned char sig[8] = {};
+  in.read(reinterpret_cast<char*>(sig), 8);
+  static const unsigned char png[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
+  if (in.gcount() != 8 || !std::equal(sig, sig + 8, png)) return "";
+  in.seekg(0, std::ios::end);
+  const unsigned long long size = static_cast<unsigned long long>(in.tellg());
+  unsigned long long at = 8;
+  while (at + 12 <= size) {  // length (4, big-endian), type (4), data, CRC (4)
+    unsigned char head[8] = {};
+    in.seekg(static_cast<std::streamoff>(at));
+    in.read(reinterpret_cast<char*>(head), 8);
+    if (in.gcount() != 8) break;
+    const unsigned long long length = (static_cast<unsigned long long>(head[0]) << 24) |
+                                      (static_cast<unsigned long long>(head[1]) << 16) |
+                                      (static_cast<unsigned long long>(head[2]) << 8) | head[3];
+    if (length > size - at - 12)
+      return "its chunk at byte " + std::to_string(at) + " claims " + std::to_string(length) + " bytes, the file has " +
+             std::to_string(size - at - 12) + " after it";
+    if (std::equal(head + 4, head + 8, "IEND")) break;
+    at += 12 + length;
+  }
+  return "";
+}
+
 Image read_image(const std::string& path) {
   const auto fail = [&](const std::string& why) { return InputError(Error{path, 0, "", "cannot read image: " + why}); };
+  if (const std::string lie = png_chunk_lengths_error(path); !lie.empty()) throw fail("corrupt: " + lie);
   int width = 0, height = 0, nc = 0;
   if (stb_header(path, width, height, nc)) {
     if (width <= 0 || height <= 0) throw fail("the image has no pixels");

@@ -21,6 +21,11 @@ struct Image {
 /// Largest side [texels] accepted; larger images are an error, not an allocation the file chooses.
 constexpr int kMaxImageSide = 16384;
 
+/// For a PNG, every chunk's declared length against the bytes the file has: "" when they fit (or the file is no
+/// PNG), else which chunk claims how much. stb reserves what the IDAT chunks claim before it reads them (a 419-byte
+/// file claiming 1.6 GB had it ask for 2 GiB), so read_image and the terrain loader check this first.
+std::string png_chunk_lengths_error(const std::string& path);
+
 /// Reads and converts to RGBA (grey to grey-grey-grey, no alpha to opaque). Throws InputError naming the file and
 /// the reader's reason: missing, unreadable, not an image, larger than kMaxImageSide.
 Image read_image(const std::string& path);

@@ -2,10 +2,12 @@
 
 #include <stb_image.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <fstream>
 #include <memory>
 
+#include "assets/image_file.h"
 #include "core/error.h"
 #include "io/surfaces_loader.h"
 #include "track/ground.h"
@@ -24,6 +26,7 @@ Terrain load_terrain(const TerrainSpec& spec, int surface) {
     static const unsigned char png[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
     if (in.gcount() != 8 || !std::equal(sig, sig + 8, png)) fail("not a PNG file (a height map is a grey PNG)");
   }
+  if (const std::string lie = png_chunk_lengths_error(spec.heightmap); !lie.empty()) fail("corrupt: " + lie);
   int w = 0, h = 0, channels = 0;
   if (!stbi_info(spec.heightmap.c_str(), &w, &h, &channels))
     fail(std::string("cannot read it as a PNG: ") + (stbi_failure_reason() ? stbi_failure_reason() : "unknown"));
