@@ -54,7 +54,7 @@ if(APEX_BUILD_APP)
   find_package(OpenGL REQUIRED COMPONENTS OpenGL)
   find_package(GLEW REQUIRED)
   pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
-  # Dear ImGui 1.86 (Debian): backends compiled into libimgui.a, headers in a subfolder (RECIPES.md section 1).
+  # Dear ImGui 1.86 (Debian): backends compiled into libimgui.a, headers in a subfolder.
   add_library(imgui_backends INTERFACE)
   target_include_directories(imgui_backends INTERFACE /usr/include/imgui/backends)
   target_link_libraries(imgui_backends INTERFACE PkgConfig::IMGUI SDL2::SDL2 ${CMAKE_DL_LIBS})

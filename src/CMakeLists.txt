@@ -121,12 +121,15 @@ target_include_directories(apex_image_oiio PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 add_library(apex_assets STATIC
   assets/mesh_import.cpp
   assets/image_file.cpp
+  assets/stb_decode.cpp
   assets/texture_lookup.cpp
   assets/track_loader.cpp
   assets/terrain_loader.cpp
 )
 target_include_directories(apex_assets PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(apex_assets PUBLIC apex_io PRIVATE assimp::assimp PkgConfig::STB ${CMAKE_DL_LIBS})
+target_link_libraries(apex_assets PUBLIC apex_io PRIVATE assimp::assimp ${CMAKE_DL_LIBS})
+# stb_image is compiled into stb_decode.cpp (the header from Debian's libstb-dev; no stbi_* from a shared library).
+target_include_directories(apex_assets PRIVATE ${STB_INCLUDE_DIRS})
 add_dependencies(apex_assets apex_image_oiio)  # found next to the binary or in the build tree's src/ (image_file.cpp)
 # mesh_import.cpp's Assimp::aiAssertViolation (throws where the library's aborts) must be in the binary's dynamic
 # symbol table to take the library's place.
@@ -196,7 +199,8 @@ if(APEX_BUILD_APP)
 
   add_library(apex_platform STATIC platform/window.cpp)
   target_include_directories(apex_platform PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-  target_link_libraries(apex_platform PUBLIC SDL2::SDL2 GLEW::GLEW OpenGL::GL PRIVATE PkgConfig::STB)
+  target_link_libraries(apex_platform PUBLIC SDL2::SDL2 GLEW::GLEW OpenGL::GL)
+  target_include_directories(apex_platform PRIVATE ${STB_INCLUDE_DIRS})  # stb_image_write, compiled in window.cpp
 
   add_library(apex_render STATIC
     render/shader.cpp

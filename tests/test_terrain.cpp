@@ -268,6 +268,14 @@ TEST(Terrain, BadHeightMapsAndScalesAreErrorsWithFileLineAndKey) {
   side = terrain_sidecar(dir, "lie.png");
   EXPECT_EQ(load(side), side + ":2: terrain.heightmap: " + dir +
                             "/lie.png: corrupt: its chunk at byte 218 claims 1593835693 bytes, the file has 189 after it");
+  // A zlib bomb (8 kB of honest chunks inflating to 8 MiB for a 64 x 64 map): refused at the decoder's allocation
+  // bound, 16 bytes a pixel and 1 MiB, with that said.
+  std::filesystem::copy_file(test::source_path("tests/corpus/heightmap/regression_png_zlib_bomb.png"),
+                             dir + "/bomb.png", std::filesystem::copy_options::overwrite_existing);
+  side = terrain_sidecar(dir, "bomb.png");
+  EXPECT_EQ(load(side), side + ":2: terrain.heightmap: " + dir +
+                            "/bomb.png: corrupt: decoding it asks for more than the 1114112 bytes a 64 x 64 image "
+                            "can need (its compressed data inflates past the image)");
   // Zero, negative and NaN scales.
   write(dir + "/z.toml", "[terrain]\nheightmap = \"good.png\"\ncell_size_m = 0.0\nheight_scale_m = 100.0\n");
   EXPECT_EQ(load(dir + "/z.toml"), dir + "/z.toml:3: terrain.cell_size_m: must be in [0.01, 1000]");

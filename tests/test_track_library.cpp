@@ -91,6 +91,30 @@ TEST(TrackLibrary, SgiTexturesReadAsRgbaWithTheirAlpha) {
     EXPECT_NE(std::string(e.what()).find("cannot read image: corrupt: its chunk at byte 218 claims 1593835693 bytes, "
                                          "the file has 189 after it"), std::string::npos) << e.what();
   }
+  // A zlib bomb: a 64 x 64 grey PNG of 8 kB whose honest chunks inflate to 8 MiB. No allocation while decoding
+  // may exceed 16 bytes a declared pixel and 1 MiB (stb_decode.h), so it is refused at ~1 MiB with that said,
+  // instead of stb growing its buffer as far as the stream goes.
+  try {
+    read_image(test::source_path("tests/corpus/heightmap/regression_png_zlib_bomb.png"));
+    FAIL() << "a zlib bomb read as an image";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("cannot read image: corrupt: decoding it asks for more than the 1114112 "
+                                         "bytes a 64 x 64 image can need"), std::string::npos) << e.what();
+  }
+  // The largest allocation a real PNG asks for stays inside that bound: an Adam7-interlaced 1024 x 1024 RGBA of 16
+  // bits a channel inflates to more than the plain image (a filter byte a row a pass), so stb's inflate doubles its
+  // buffer to 16 MiB + 2 kB once (tests/data/interlaced_rgba16.py made it). It reads, texel for texel.
+  const Image il = read_image(test::source_path("tests/data/interlaced_rgba16.png"));
+  ASSERT_EQ(il.width, 1024);
+  ASSERT_EQ(il.height, 1024);
+  for (int y : {0, 127, 128, 700, 1023})
+    for (int x : {0, 255, 256, 900, 1023}) {
+      const uint8_t* t = &il.rgba[(static_cast<size_t>(1023 - y) * 1024 + x) * 4];  // rows bottom to top
+      EXPECT_EQ(t[0], (x / 128) * 0x20) << x << "," << y;
+      EXPECT_EQ(t[1], (y / 128) * 0x20) << x << "," << y;
+      EXPECT_EQ(t[2], 0x80);
+      EXPECT_EQ(t[3], 0xFF);
+    }
 }
 
 TEST(TrackLibrary, EveryTextureIsFoundByNameCaseStemOrTexturePath) {

@@ -1,7 +1,6 @@
 #include "assets/image_file.h"
 
 #include <dlfcn.h>
-#include <stb_image.h>
 
 #include <algorithm>
 #include <filesystem>
@@ -10,16 +9,13 @@
 #include <system_error>
 
 #include "assets/image_oiio.h"
+#include "assets/stb_decode.h"
 #include "core/error.h"
 
 namespace apex {
 namespace {
 
 // --- stb: PNG, JPEG, TGA, BMP, PSD, GIF, HDR, PIC, PNM, recognised by their content (not their extension) ---
-
-bool stb_header(const std::string& path, int& w, int& h, int& channels) {
-  return stbi_info(path.c_str(), &w, &h, &channels) != 0;
-}
 
 const char* stb_format(const std::string& path) {
   FILE* f = std::fopen(path.c_str(), "rb");
@@ -109,11 +105,11 @@ Image to_rgba(const unsigned char* px, int width, int height, int nc, const std:
 
 bool image_readable(const std::string& path, std::string* why) {
   std::string w;
-  int width = 0, height = 0, nc = 0;
+  stb::Header head;
   bool ok = false;
-  if (stb_header(path, width, height, nc)) {
-    ok = width > 0 && height > 0 && width <= kMaxImageSide && height <= kMaxImageSide;
-    if (!ok) w = too_large(width, height);
+  if (stb::read_header(path, head)) {
+    ok = head.width > 0 && head.height > 0 && head.width <= kMaxImageSide && head.height <= kMaxImageSide;
+    if (!ok) w = too_large(head.width, head.height);
   } else if (const OiioModule& m = oiio(); m.read) {
     ApexOiioImage img;
     ok = m.read(path.c_str(), 1, kMaxImageSide, &img) == 1;
@@ -154,16 +150,13 @@ std::string png_chunk_lengths_error(const std::string& path) {
 Image read_image(const std::string& path) {
   const auto fail = [&](const std::string& why) { return InputError(Error{path, 0, "", "cannot read image: " + why}); };
   if (const std::string lie = png_chunk_lengths_error(path); !lie.empty()) throw fail("corrupt: " + lie);
-  int width = 0, height = 0, nc = 0;
-  if (stb_header(path, width, height, nc)) {
-    if (width <= 0 || height <= 0) throw fail("the image has no pixels");
-    if (width > kMaxImageSide || height > kMaxImageSide) throw fail(too_large(width, height));
-    nc = std::clamp(nc, 1, 4);
-    unsigned char* px = stbi_load(path.c_str(), &width, &height, &nc, nc);
-    if (!px) throw fail(stbi_failure_reason() ? stbi_failure_reason() : "read failed");
-    Image out = to_rgba(px, width, height, nc, stb_format(path));
-    stbi_image_free(px);
-    return out;
+  if (stb::Header head; stb::read_header(path, head)) {
+    if (head.width <= 0 || head.height <= 0) throw fail("the image has no pixels");
+    if (head.width > kMaxImageSide || head.height > kMaxImageSide) throw fail(too_large(head.width, head.height));
+    stb::Pixels px;
+    std::string why;
+    if (!stb::decode(path, std::clamp(head.channels, 1, 4), false, px, why)) throw fail(why);
+    return to_rgba(px.u8(), px.width, px.height, px.channels, stb_format(path));
   }
   const OiioModule& m = oiio();
   if (!m.read) throw fail(std::string("not a format stb reads, and ") + m.error);

@@ -1,13 +1,12 @@
 #include "assets/terrain_loader.h"
 
-#include <stb_image.h>
-
 #include <algorithm>
 #include <cstdio>
 #include <fstream>
 #include <memory>
 
 #include "assets/image_file.h"
+#include "assets/stb_decode.h"
 #include "core/error.h"
 #include "io/surfaces_loader.h"
 #include "track/ground.h"
@@ -27,14 +26,15 @@ Terrain load_terrain(const TerrainSpec& spec, int surface) {
     if (in.gcount() != 8 || !std::equal(sig, sig + 8, png)) fail("not a PNG file (a height map is a grey PNG)");
   }
   if (const std::string lie = png_chunk_lengths_error(spec.heightmap); !lie.empty()) fail("corrupt: " + lie);
-  int w = 0, h = 0, channels = 0;
-  if (!stbi_info(spec.heightmap.c_str(), &w, &h, &channels))
-    fail(std::string("cannot read it as a PNG: ") + (stbi_failure_reason() ? stbi_failure_reason() : "unknown"));
-  if (channels > 2) fail("has colour channels (a height map is a grey PNG, 16 or 8 bits)");
+  stb::Header head;
+  std::string why;
+  if (!stb::read_header(spec.heightmap, head, &why)) fail("cannot read it as a PNG: " + why);
+  const int w = head.width, h = head.height;
+  if (head.channels > 2) fail("has colour channels (a height map is a grey PNG, 16 or 8 bits)");
   if (w < 2 || h < 2 || w > kMaxHeightmapSide || h > kMaxHeightmapSide)
     fail(std::to_string(w) + " x " + std::to_string(h) + " samples: each side must be 2 .. " +
          std::to_string(kMaxHeightmapSide));
-  const bool wide = stbi_is_16_bit(spec.heightmap.c_str()) != 0;
+  const bool wide = head.sixteen_bit;
   const double full = wide ? 65535.0 : 255.0;
   Terrain t;
   t.source = spec.heightmap;
@@ -45,21 +45,11 @@ Terrain load_terrain(const TerrainSpec& spec, int surface) {
   t.vertical_resolution = spec.height_scale / full;
   t.surface = surface;
   t.heights.resize(static_cast<size_t>(w) * h);
-  int rw = 0, rh = 0, rc = 0;
   const double k = spec.height_scale / full;
-  if (wide) {
-    std::unique_ptr<stbi_us, void (*)(void*)> px(stbi_load_16(spec.heightmap.c_str(), &rw, &rh, &rc, 1),
-                                                 stbi_image_free);
-    if (!px || rw != w || rh != h)
-      fail(std::string("corrupt: ") + (stbi_failure_reason() ? stbi_failure_reason() : "unreadable"));
-    for (size_t i = 0; i < t.heights.size(); ++i) t.heights[i] = spec.height_offset + k * px.get()[i];
-  } else {
-    std::unique_ptr<stbi_uc, void (*)(void*)> px(stbi_load(spec.heightmap.c_str(), &rw, &rh, &rc, 1),
-                                                 stbi_image_free);
-    if (!px || rw != w || rh != h)
-      fail(std::string("corrupt: ") + (stbi_failure_reason() ? stbi_failure_reason() : "unreadable"));
-    for (size_t i = 0; i < t.heights.size(); ++i) t.heights[i] = spec.height_offset + k * px.get()[i];
-  }
+  stb::Pixels px;
+  if (!stb::decode(spec.heightmap, 1, wide, px, why)) fail(why);
+  for (size_t i = 0; i < t.heights.size(); ++i)
+    t.heights[i] = spec.height_offset + k * (wide ? px.u16()[i] : px.u8()[i]);
   t.update_bounds();
   return t;
 }

@@ -1,8 +1,18 @@
-// SDL2 + GLEW context set-up after RECIPES.md section 3 (tested on Mesa llvmpipe, GLX and EGL).
+// SDL2 + GLEW context set-up: a 3.3 core context (tested on Mesa llvmpipe, GLX and EGL).
 #include "platform/window.h"
 
 #include <GL/glew.h>
+
+// stb_image_write compiled here with internal linkage: the PNG writer is this tree's, not the exported copy another
+// loaded library may bring (libdraco bundles one).
+#define STB_IMAGE_WRITE_STATIC
+#define STB_IMAGE_WRITE_IMPLEMENTATION
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wunused-function"
+#pragma GCC diagnostic ignored "-Wmissing-field-initializers"
+#pragma GCC diagnostic ignored "-Wpedantic"
 #include <stb_image_write.h>
+#pragma GCC diagnostic pop
 
 #include <algorithm>
 #include <cstdlib>
