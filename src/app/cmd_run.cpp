@@ -170,50 +170,22 @@ RunGround run_ground(const RunOptions& o) {
   return r;
 }
 
-/// `apex run --driver lap` on an open centreline (a point-to-point road: a hill climb): the driver model drives it
-/// from the spawn to kOpenPathEnd before its end, timed from the start, one line `run: TIME s`.
-int run_point_to_point(const RunOptions& o, const CarParams& car, RunGround& rg) {
-  const LapSettings set = lap_settings(o.target_speed, car);
-  Simulation sim(car, rg.ground, o.sim.settings(), std::move(rg.index));
-  std::unique_ptr<TelemetryWriter> csv;
-  if (!o.out.empty()) csv = open_telemetry(o.out, o.telemetry);
-  std::printf("car %s on %s, %.0f Hz x %d substeps, %s: point to point along the open centreline, target speed %s\n",
-              car.name.c_str(), rg.where.c_str(), o.sim.hz, o.sim.substeps, o.sim.solver.c_str(),
-              o.target_speed.c_str());
-  std::fflush(stdout);
-  const InterruptScope interrupt;
-  const LapResult r = run_lap(sim, set, [&](const SimSnapshot& s) {
-    if (csv) csv->write(s);
-    return !InterruptScope::requested() && !(csv && csv->failed());
-  });
-  if (csv) csv->close();
-  if (r.completed)
-    std::printf("run: %.3f s over %.0f m, top %.0f km/h; path deviation max %.2f m, %ld steps with a tire off the "
-                "road%s%s\n", r.lap_time, r.distance, units::m_per_s_to_kmh(r.max_speed), r.max_deviation,
-                r.off_road_steps, r.off_road_steps ? ", first on " : "", r.off_road_surface.c_str());
-  if (csv) std::printf("telemetry: %s (%zu rows)\n", o.out.c_str(), csv->rows());
-  if (csv && csv->failed()) {
-    std::fprintf(stderr, "apex run: telemetry: %s\n", csv->error().c_str());
-    return 1;
-  }
-  if (InterruptScope::requested()) return InterruptScope::exit_code();
-  if (!r.completed) {
-    std::fprintf(stderr, "apex run: run not completed: %s\n", r.message.c_str());
-    return 1;
-  }
-  return 0;
-}
-
 /// `apex run --driver lap`: the driver model laps the track's centreline, timed at its start/finish gate (or, where
-/// it has none, a gate across the centreline at the point nearest the spawn), one line per lap.
+/// it has none, a gate across the centreline at the point nearest the spawn), one line per lap. On an open
+/// centreline (a point-to-point road: a hill climb) each run goes from the start line to the finish line, and the
+/// next one from the car's start again.
 int run_laps(const RunOptions& o, const CarParams& car, RunGround& rg) {
   const GroundMesh& g = *rg.ground;
-  if (g.path.size() >= 3 && !g.path_closed) return run_point_to_point(o, car, rg);
-  if (g.path.size() < 3 || !g.path_closed)
+  if (g.path.size() < 3)
     throw InputError(Error{"", 0, "--driver", "lap needs a centreline, and " + rg.where + " has none" +
                                                   (o.track.file.empty() ? " (try --ground skidpad or --track)" : "")});
+  const bool stage = !g.path_closed;
+  if (stage && !rg.track.finish)
+    throw InputError(Error{"", 0, "--driver", "lap on " + rg.where + "'s open centreline times a run to a finish "
+                                                  "line, and the line is too short to place one"});
   const char* gate_from = nullptr;
   const Gate gate = start_finish_gate(rg.track, g, &gate_from);
+  if (stage) gate_from = rg.track.start_placed ? "1 m past the spawn" : "from the sidecar";
   std::vector<Gate> sectors = rg.track.has_start_finish ? rg.track.sectors : std::vector<Gate>{};
   const LapSettings set = lap_settings(o.target_speed, car);
   const SessionType session_type = o.session.type(SessionType::kTimeTrial);
@@ -223,14 +195,20 @@ int run_laps(const RunOptions& o, const CarParams& car, RunGround& rg) {
   if (!o.out.empty()) csv = open_telemetry(o.out, o.telemetry);
   const std::unique_ptr<LiveTelemetry> live = o.live.open(car, "apex run");
   RealtimePacer pacer(o.live.realtime);
-  std::printf("car %s on %s, %.0f Hz x %d substeps, %s: %d lap%s, start/finish gate %s, target speed %s "
+  const char* lap = stage ? "run" : "lap";
+  std::printf("car %s on %s, %.0f Hz x %d substeps, %s: %d %s%s, %s %s%s, target speed %s "
               "(cornering %.2f g at 100 km/h, top %.0f km/h)\n",
               car.name.c_str(), rg.where.c_str(), o.sim.hz, o.sim.substeps, o.sim.solver.c_str(), o.laps,
-              o.laps == 1 ? "" : "s", gate_from, o.target_speed.c_str(),
+              stage ? "point-to-point run" : "lap", o.laps == 1 ? "" : "s", stage ? "start line" : "start/finish gate",
+              gate_from,
+              stage ? (rg.track.finish_placed ? ", finish line 10 m before the centreline's end"
+                                              : ", finish line from the sidecar")
+                    : "",
+              o.target_speed.c_str(),
               set.limits.lateral(units::kmh_to_m_per_s(100.0)) / units::kStandardGravity,
               units::m_per_s_to_kmh(set.limits.v_max));
-  std::printf("track limits: %s rules, a lap is invalid with %d wheel%s off the track%s%s\n",
-              session_type_name(session_type), rules.wheels_off_to_invalidate,
+  std::printf("track limits: %s rules, a %s is invalid with %d wheel%s off the track%s%s\n",
+              session_type_name(session_type), lap, rules.wheels_off_to_invalidate,
               rules.wheels_off_to_invalidate == 1 ? "" : "s", rules.invalidate_on_track_limits ? "" : " (off)",
               rules.invalidate_on_wall_contact ? " or a wall touched" : "");
   std::fflush(stdout);
@@ -238,7 +216,7 @@ int run_laps(const RunOptions& o, const CarParams& car, RunGround& rg) {
   LapRecorder recorder(o.database, session_record("run", o.sim), TrackSource{o.track.file, rg.where});
   const int car_id = recorder.car(car);
   const InterruptScope interrupt;
-  LapSession session(gate, sectors, rules, g.path);
+  LapSession session(gate, sectors, rules, g.path, rg.track.finish);
   // Each lap sampled for the ghost (app/drive_ghost.h): a valid lap faster than the one kept is what apex drive
   // shows next on this car and track. The timer has seen a step when the next one is observed, so the ghost
   // follows one step behind, and takes the last step after the run.
@@ -260,7 +238,7 @@ int run_laps(const RunOptions& o, const CarParams& car, RunGround& rg) {
         return !InterruptScope::requested() && !(csv && csv->failed());
       },
       [&](const LapTime& lap) {
-        std::fputs(lap_line(lap).c_str(), stdout);
+        std::fputs(lap_line(lap, stage).c_str(), stdout);
         std::fflush(stdout);
         lap_id = recorder.lap(car_id, "lap driver", lap);
       });
@@ -268,13 +246,13 @@ int run_laps(const RunOptions& o, const CarParams& car, RunGround& rg) {
   const LapTimer& timer = session.timer();
   if (csv) csv->close();
   if (const LapTime* b = timer.best_lap()) {
-    std::printf("best lap %d: %.3f s", b->number, b->time);
+    std::printf("best %s %d: %.3f s", lap, b->number, b->time);
     if (b->sectors.size() > 1)
       for (size_t i = 0; i < b->sectors.size(); ++i) std::printf("%s S%zu %.3f", i ? "," : " (sectors", i + 1, b->sectors[i]);
     std::printf("%s; path deviation max %.2f m, %ld steps with a tire off the road\n",
                 b->sectors.size() > 1 ? " s)" : "", r.max_deviation, r.off_road_steps);
   } else if (!r.laps.empty()) {
-    std::printf("no valid lap (%s rules of %s)\n", session_type_name(session_type),
+    std::printf("no valid %s (%s rules of %s)\n", lap, session_type_name(session_type),
                 o.session.rules.empty() ? "params/rules/default.toml" : o.session.rules.c_str());
   }
   if (new_ghost) std::printf("%s\n", ghost.label().c_str());
@@ -285,13 +263,13 @@ int run_laps(const RunOptions& o, const CarParams& car, RunGround& rg) {
     return 1;
   }
   if (InterruptScope::requested()) {
-    std::fprintf(stderr, "interrupted (%s) at t = %.3f s after %zu lap%s; telemetry closed after %zu complete rows\n",
-                 InterruptScope::signal_name(), sim.snapshot().time, r.laps.size(), r.laps.size() == 1 ? "" : "s",
+    std::fprintf(stderr, "interrupted (%s) at t = %.3f s after %zu %s%s; telemetry closed after %zu complete rows\n",
+                 InterruptScope::signal_name(), sim.snapshot().time, r.laps.size(), lap, r.laps.size() == 1 ? "" : "s",
                  csv ? csv->rows() : size_t{0});
     return InterruptScope::exit_code();
   }
   if (!r.completed) {
-    std::fprintf(stderr, "apex run: lap %zu not completed: %s\n", r.laps.size() + 1, r.message.c_str());
+    std::fprintf(stderr, "apex run: %s %zu not completed: %s\n", lap, r.laps.size() + 1, r.message.c_str());
     return 1;
   }
   return 0;
@@ -415,7 +393,7 @@ Command add_run_command(CLI::App& app) {
                   "lap: the driver model laps the track's centreline (sidecar or extracted), timed at its "
                   "start/finish gate; an open centreline (a hill climb) is driven once, start to end")
       ->check(CLI::IsMember({"lap"}));
-  cmd->add_option("--laps", o->laps, "with --driver lap: timed laps to drive")->capture_default_str()
+  cmd->add_option("--laps", o->laps, "with --driver lap: timed laps to drive (runs, on a point-to-point road: each from the start)")->capture_default_str()
       ->check(CLI::Range(1, 1000));
   cmd->add_option("--target-speed", o->target_speed,
                   "with --driver lap: auto (a speed profile from the car's grip, power and the curvature), road (a "

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 #include "sim/watchdog.h"
 
@@ -28,9 +29,13 @@ bool off_road(const SimSnapshot& s, const GroundMesh& g, std::string* first) {
   return false;
 }
 
-/// The closed path to drive, or why there is none.
-const char* no_lap_path(const GroundMesh& g) {
-  return g.path.size() < 3 || !g.path_closed ? "the track has no closed centreline to drive" : nullptr;
+/// Why the session cannot be driven on the ground's path, or nothing: a closed path is lapped; an open one (a
+/// point-to-point road) needs a session timed from a start line to a finish line.
+const char* no_lap_path(const GroundMesh& g, const LapSession& session) {
+  if (g.path.size() < 3) return "the track has no centreline to drive";
+  if (!g.path_closed && !session.timer().point_to_point())
+    return "the track's centreline is open and the session has no finish line to time a run to";
+  return nullptr;
 }
 
 /// One step of the lap driver: false with `message` set when the watchdog stopped the car or the observer did.
@@ -125,22 +130,29 @@ TimedLaps run_timed_laps(Simulation& sim, LapSession& session, int laps, const L
                          const LapObserver& observe, const std::function<void(const LapTime&)>& on_lap) {
   TimedLaps r;
   const GroundMesh& g = sim.ground();
-  if (const char* why = no_lap_path(g)) {
+  if (const char* why = no_lap_path(g, session)) {
     r.message = why;
     return r;
   }
-  LapDriver driver(sim, set);
+  std::optional<LapDriver> driver(std::in_place, sim, set);
+  // A point-to-point road's runs each start where the first did: the car is put back there after each finish.
+  const SpawnPose run_start{sim.snapshot().chassis.position, sim.snapshot().yaw};
   session.start(sim.snapshot());
   double since_lap = sim.snapshot().time;  // a lap (or the out-lap) must end within the time limit
   while (static_cast<int>(r.laps.size()) < laps) {
-    if (!drive_step(sim, driver, observe, r.message)) return r;
+    if (!drive_step(sim, *driver, observe, r.message)) return r;
     const SimSnapshot& sn = sim.snapshot();
-    r.max_deviation = std::max(r.max_deviation, std::fabs(driver.lateral_deviation(sn)));
+    r.max_deviation = std::max(r.max_deviation, std::fabs(driver->lateral_deviation(sn)));
     r.off_road_steps += off_road(sn, g, nullptr);
     if (const auto lap = session.update(sn)) {
       r.laps.push_back(*lap);
       since_lap = sn.time;
       if (on_lap) on_lap(*lap);
+      if (!g.path_closed && static_cast<int>(r.laps.size()) < laps) {
+        sim.reset_car(run_start);
+        session.relocate(sim.snapshot());
+        driver.emplace(sim, set);
+      }
     }
     if (sn.time - since_lap > set.time_limit) {
       r.message = "no crossing of the start/finish gate in " + std::to_string(static_cast<int>(set.time_limit)) +

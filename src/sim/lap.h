@@ -80,7 +80,8 @@ struct TimedLaps {
 
 /// Drives until `laps` laps are timed at the session's gate (a standing start when the car stands on or just behind
 /// it, else an out-lap to the first crossing), its rules marking the invalid ones; `on_lap` is called as each
-/// completes.
+/// completes. On an open path (a point-to-point road) the session must have a finish line: each run is timed from
+/// the start line to it, and after each but the last the car is put back where it stood at the call.
 TimedLaps run_timed_laps(Simulation& sim, LapSession& session, int laps, const LapSettings& settings = {},
                          const LapObserver& observe = {}, const std::function<void(const LapTime&)>& on_lap = {});
 
