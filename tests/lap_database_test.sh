@@ -50,4 +50,8 @@ cat "$d/laps2.out"
 "$apex" laps --car "$d/cars/heavier.toml" --database "$db" > "$d/laps3.out" || fail "apex laps --car exited $?"
 [ "$(grep -Ec '^skidpad +[0-9a-f]{8} ' "$d/laps3.out")" -eq 1 ] &&
   grep -Eq " $heavier +1 +lap driver " "$d/laps3.out" || fail "--car COPY does not list the copy alone: $(cat "$d/laps3.out")"
+# --session N shows that session whole: a list filter beside it would be ignored, so it is an error (exit 2).
+"$apex" laps --session 1 --car "$d/cars/heavier.toml" --database "$db" > /dev/null 2> "$d/err"; rc=$?
+[ $rc -eq 2 ] && grep -qF -- "--car: not used with --session" "$d/err" ||
+  fail "--session with --car: exit $rc, $(cat "$d/err")"
 echo "ok: best $fast s of 2 runs (the capped one $slow s); the changed car a row of its own ($heavier s)"

@@ -194,7 +194,13 @@ Command add_laps_command(CLI::App& app) {
   cmd->add_option("--sessions", o->sessions, "how many of the newest sessions to list")->capture_default_str()
       ->check(CLI::Range(0, 1000000));
   o->database.add_to(*cmd);
-  return [o] { return laps(*o); };
+  return [o, cmd] {
+    // One session's classification is the whole of it: the lists' filters would be ignored without a word.
+    if (cmd->count("--session"))
+      for (const char* f : {"--car", "--track", "--all", "--sessions"})
+        if (cmd->count(f)) throw InputError(Error{"", 0, f, "not used with --session (it shows that session whole)"});
+    return laps(*o);
+  };
 }
 
 }  // namespace apex
