@@ -90,6 +90,28 @@ TEST_F(SdlJoysticks, VirtualWheelDrivesTheCarThroughTheMapping) {
   pump();
   EXPECT_TRUE(map_wheel(m, wheel.read(), st, true).shift_down);
 
+  // Reset and restart (buttons 9 and 8 of the shipped file): one command on the press, none while held, the other
+  // untouched; a command asked again only after a release.
+  SDL_JoystickSetVirtualButton(js, 9, SDL_PRESSED);
+  pump();
+  WheelCommands wc = wheel_commands(m, wheel.read(), st);
+  EXPECT_TRUE(wc.reset);
+  EXPECT_FALSE(wc.restart);
+  EXPECT_FALSE(wheel_commands(m, wheel.read(), st).reset);
+  SDL_JoystickSetVirtualButton(js, 9, SDL_RELEASED);
+  SDL_JoystickSetVirtualButton(js, 8, SDL_PRESSED);
+  pump();
+  wc = wheel_commands(m, wheel.read(), st);
+  EXPECT_FALSE(wc.reset);
+  EXPECT_TRUE(wc.restart);
+  SDL_JoystickSetVirtualButton(js, 8, SDL_RELEASED);
+  pump();
+  EXPECT_FALSE(wheel_commands(m, wheel.read(), st).restart);
+  SDL_JoystickSetVirtualButton(js, 8, SDL_PRESSED);
+  pump();
+  EXPECT_TRUE(wheel_commands(m, wheel.read(), st).restart);
+  SDL_JoystickSetVirtualButton(js, 8, SDL_RELEASED);
+
   // The shift request changes the car's gear: in a manual box, 1st then up to 2nd.
   Simulation sim(car, make_ground("flat"), test::at_rate(250));
   DriverInputs drive;

@@ -120,6 +120,16 @@ TEST(Keyboard, BindingsFileIsStrict) {
   list.replace(list.find("throttle = \"Up\""), 15, "throttle = [\"Up\", \"W\"]");
   test::write_file(dir + "/k.toml", list);
   EXPECT_EQ(load_key_bindings(dir + "/k.toml").keys[kActThrottle].size(), 2u);
+  // The optional actions (replay keys, restart) may be left out, as by a file written before them: they get their
+  // defaults; the driving ones may not.
+  EXPECT_EQ(b.keys[kActRestart], std::vector<std::string>{"Backspace"});
+  std::string old_file = text;
+  old_file.erase(old_file.find("restart = "), old_file.find('\n', old_file.find("restart = ")) - old_file.find("restart = ") + 1);
+  test::write_file(dir + "/k.toml", old_file);
+  EXPECT_EQ(load_key_bindings(dir + "/k.toml").keys[kActRestart], std::vector<std::string>{"Backspace"});
+  std::string no_reset = text;
+  no_reset.erase(no_reset.find("reset = "), no_reset.find('\n', no_reset.find("reset = ")) - no_reset.find("reset = ") + 1);
+  EXPECT_NE(error_of(no_reset).find("keys.reset"), std::string::npos) << error_of(no_reset);
 }
 
 }  // namespace

@@ -226,15 +226,25 @@ int drive(const DriveOptions& o) {
       prev_o[k] = jump ? now : cur_o[k], cur_o[k] = now;
     }
   };
-  // The driver's reset (key, pause menu, or the watchdog): back where the car last stood on its four wheels.
-  const auto reset_me = [&] {
+  // The driver's reset (key, pause menu, or the watchdog): back where the car last stood on its four wheels. The
+  // restart (key, pause menu; not in a race): back where the drive began, at rest, the run or lap under way
+  // abandoned: the next run of a point-to-point road.
+  const SpawnPose start_pose{cur.chassis.position, cur.yaw};
+  const auto reset_me = [&](bool to_start = false) {
     if (playback) return;  // a replay's resets are in it
-    me.reset(me.last_valid_pose());
+    me.reset(to_start ? start_pose : me.last_valid_pose());
     prev = cur = me.snapshot();
     if (lap_session) lap_session->relocate(cur);
     if (race) race->relocated(me_id);
     acc = 0;
     renderer.reset_history();
+  };
+  const auto restart_me = [&] {
+    if (playback || race) return;  // a race has no restarts
+    std::printf("apex drive: back to the start (from %.0f m away, at %.0f km/h)\n",
+                (cur.chassis.position - start_pose.position).head<2>().norm(), units::m_per_s_to_kmh(cur.speed));
+    reset_me(true);
+    rig.snap({cur.chassis.position.cast<float>(), cur.chassis.orientation.cast<float>(), {0, 0, 0}});
   };
   // Every drive is recorded (docs/racing.md, "Replays"): into the data directory unless --record or --no-record;
   // opened once the window is up, so a drive that cannot start leaves no file.
@@ -276,6 +286,7 @@ int drive(const DriveOptions& o) {
       if (k == SDLK_F2) hud = !hud;
       if (is(kActCameraCycle, k)) rig.cycle(), renderer.reset_history();
       if (is(kActReset, k) && rig.mode() != CameraRig::Mode::kFree) reset_me();
+      if (is(kActRestart, k)) restart_me();
       if (is(kActMouseLook, k)) {
         mouse_look = !mouse_look;
         if (mouse_look && rig.mode() != CameraRig::Mode::kFree) rig.set_mode(CameraRig::Mode::kFree);
@@ -292,6 +303,11 @@ int drive(const DriveOptions& o) {
           f = !f;
           std::printf("apex drive: %s %s\n", t.name, f ? "on" : "off");
         }
+    }
+    if (wheelset->connected(wheel_map.steering.device) && !paused) {
+      const WheelCommands wc = wheel_commands(wheel_map, wheelset->read(), wheel_state);
+      if (wc.reset) reset_me();
+      if (wc.restart) restart_me();
     }
     if (rig.mode() == CameraRig::Mode::kFree) {
       const Uint8* st = SDL_GetKeyboardState(nullptr);
@@ -432,9 +448,9 @@ int drive(const DriveOptions& o) {
       if (ImGui::Button("Reset car", ImVec2(200, 0))) {
         reset_me();
         rig.snap({cur.chassis.position.cast<float>(), cur.chassis.orientation.cast<float>(), {0, 0, 0}});
-        renderer.reset_history();
         paused = false;
       }
+      if (!race && ImGui::Button("Back to the start", ImVec2(200, 0))) restart_me(), paused = false;
       if (wheelset->connected(wheel_map.steering.device)) {
         if (ImGui::Button("Calibrate wheel", ImVec2(200, 0))) want_calibrate = true;
       } else {

@@ -97,7 +97,7 @@ WheelMapping calibrate_wheel(CalibrationPrompter& p, const std::function<std::ve
   for (size_t k = 0; k < m.devices.size(); ++k) {
     if (remap[k] >= 0) continue;
     const bool referenced = [&] {
-      for (const ButtonRef* b : {&m.shift_up, &m.shift_down, &m.horn, &m.handbrake, &m.reset})
+      for (const ButtonRef* b : {&m.shift_up, &m.shift_down, &m.horn, &m.handbrake, &m.reset, &m.restart})
         if (b->device == static_cast<int>(k)) return true;
       for (const ButtonRef& b : m.h_gears)
         if (b.device == static_cast<int>(k)) return true;
@@ -106,7 +106,7 @@ WheelMapping calibrate_wheel(CalibrationPrompter& p, const std::function<std::ve
     if (referenced) remap[k] = static_cast<int>(names.size()), names.push_back(m.devices[k]);
   }
   const auto follow = [&](int d) { return d >= 0 && d < static_cast<int>(remap.size()) ? remap[d] : -1; };
-  for (ButtonRef* b : {&m.shift_up, &m.shift_down, &m.horn, &m.handbrake, &m.reset})
+  for (ButtonRef* b : {&m.shift_up, &m.shift_down, &m.horn, &m.handbrake, &m.reset, &m.restart})
     if (b->mapped()) b->device = follow(b->device), b->button = b->device < 0 ? -1 : b->button;
   for (ButtonRef& b : m.h_gears)
     if (b.mapped()) b.device = follow(b.device), b.button = b.device < 0 ? -1 : b.button;

@@ -13,8 +13,8 @@ KeyBindings load_key_bindings(const std::string& path) {
   for (int a = 0; a < kNumKeyActions; ++a) {
     // Each action: one key name or a list of them.
     if (!keys.has(kKeyActionNames[a])) {
-      if (a >= kFirstOptionalKeyAction) {  // a file from before the replay keys: their defaults
-        b.keys[a].push_back(kDefaultReplayKeys[a - kFirstOptionalKeyAction]);
+      if (a >= kFirstOptionalKeyAction) {  // a file from before the optional keys: their defaults
+        b.keys[a].push_back(kDefaultOptionalKeys[a - kFirstOptionalKeyAction]);
         b.lines[a].push_back(0);
         continue;
       }

@@ -86,6 +86,7 @@ WheelMapping load_wheel_mapping(const std::string& path) {
     m.horn = button(b, "horn", n);
     m.handbrake = button(b, "handbrake", n);
     m.reset = button(b, "reset", n);
+    m.restart = button(b, "restart", n);
   }
   if (root.has("h_shifter")) {
     const TomlTable h = root.sub("h_shifter");
@@ -148,7 +149,7 @@ void save_wheel_mapping(const WheelMapping& m, const std::string& path) {
   pedal("clutch", m.clutch);
   const std::pair<const char*, const ButtonRef*> buttons[] = {{"shift_up", &m.shift_up}, {"shift_down", &m.shift_down},
                                                               {"horn", &m.horn}, {"handbrake", &m.handbrake},
-                                                              {"reset", &m.reset}};
+                                                              {"reset", &m.reset}, {"restart", &m.restart}};
   bool any = false;
   for (const auto& [name, b] : buttons) {
     if (!b->mapped()) continue;

@@ -10,9 +10,9 @@ const char* const kKeyActionNames[kNumKeyActions] = {
     "reset", "camera_cycle", "toggle_gearbox", "pause", "mouse_look", "camera_forward", "camera_back",
     "camera_left", "camera_right", "replay_pause", "replay_slower", "replay_faster", "replay_back",
     "replay_forward", "replay_back_long", "replay_forward_long", "replay_previous_lap", "replay_next_lap",
-    "replay_previous_car", "replay_next_car"};
-const char* const kDefaultReplayKeys[kNumKeyActions - kFirstOptionalKeyAction] = {
-    "Space", "-", "=", "Left", "Right", "Down", "Up", "PageDown", "PageUp", ",", "."};
+    "replay_previous_car", "replay_next_car", "restart"};
+const char* const kDefaultOptionalKeys[kNumKeyActions - kFirstOptionalKeyAction] = {
+    "Space", "-", "=", "Left", "Right", "Down", "Up", "PageDown", "PageUp", ",", ".", "Backspace"};
 
 namespace {
 

@@ -18,13 +18,15 @@ enum KeyAction : int {
   // Replay playback (apex drive --replay), where the driving keys do nothing: optional in keyboard.toml.
   kActReplayPause, kActReplaySlower, kActReplayFaster, kActReplayBack, kActReplayForward, kActReplayBackLong,
   kActReplayForwardLong, kActReplayPreviousLap, kActReplayNextLap, kActReplayPreviousCar, kActReplayNextCar,
+  // Back to where the drive began, at rest (the next run of a point-to-point road); optional too.
+  kActRestart,
   kNumKeyActions
 };
 extern const char* const kKeyActionNames[kNumKeyActions];  ///< "throttle", "brake", ... (keyboard.toml keys)
-/// The first action a keyboard.toml may leave out (the replay keys): those take kDefaultReplayKeys.
+/// The first action a keyboard.toml may leave out (the replay keys and restart): those take kDefaultOptionalKeys.
 inline constexpr int kFirstOptionalKeyAction = kActReplayPause;
-/// The replay keys' default SDL key names, from kActReplayPause on.
-extern const char* const kDefaultReplayKeys[kNumKeyActions - kFirstOptionalKeyAction];
+/// The optional actions' default SDL key names, from kActReplayPause on.
+extern const char* const kDefaultOptionalKeys[kNumKeyActions - kFirstOptionalKeyAction];
 
 struct KeyboardSteering {
   double rate_standstill = 540.0 * 3.14159265358979323846 / 180.0;  ///< [rad/s] rim rate at rest

@@ -78,4 +78,14 @@ DriverInputs map_wheel(const WheelMapping& m, const RawDeviceInput& raw, WheelMa
   return in;
 }
 
+WheelCommands wheel_commands(const WheelMapping& m, const RawDeviceInput& raw, WheelMapState& st) {
+  const bool reset = raw.button(m.reset.device, m.reset.button);
+  const bool restart = raw.button(m.restart.device, m.restart.button);
+  WheelCommands c;
+  c.reset = reset && !st.reset;
+  c.restart = restart && !st.restart;
+  st.reset = reset, st.restart = restart;
+  return c;
+}
+
 }  // namespace apex

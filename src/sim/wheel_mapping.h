@@ -41,7 +41,7 @@ struct WheelMapping {
   SteeringAxis steering;
   PedalAxis throttle, brake, clutch;
   bool combined_pedals = false;      ///< throttle and brake on one axis: `throttle` describes it, brake the other half
-  ButtonRef shift_up, shift_down, horn, handbrake, reset;
+  ButtonRef shift_up, shift_down, horn, handbrake, reset, restart;
   std::array<ButtonRef, 7> h_gears;  ///< H-pattern: reverse, then gears 1..6; unmapped slots stay -1
   int ffb_device = -1;               ///< index into devices, -1 = no force feedback
   FfbParams ffb;
@@ -58,7 +58,15 @@ struct RawDeviceInput {
 /// Edge detection for sequential shift buttons between calls.
 struct WheelMapState {
   bool shift_up = false, shift_down = false;
+  bool reset = false, restart = false;  ///< wheel_commands' buttons as last read
 };
+
+/// What the wheel's reset and restart buttons ask for, on their press (edges, as the shift buttons).
+struct WheelCommands {
+  bool reset = false;    ///< back on four wheels where the car last stood
+  bool restart = false;  ///< back to where the drive began
+};
+WheelCommands wheel_commands(const WheelMapping& m, const RawDeviceInput& raw, WheelMapState& state);
 
 /// Normalised steering [-1 .. 1], positive = rim turned left.
 double steering_position(const SteeringAxis& s, double raw);
