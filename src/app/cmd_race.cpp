@@ -36,7 +36,7 @@ struct RaceOptions {
   SimOptions sim;
   TrackOptions track;
   int opponents = 5, laps = 3;
-  std::string grid = "fastest-first", results = "race_results.csv", out, record;
+  std::string grid = "fastest-first", results, out, record;  ///< results "": new_data_file("results", ...)
   double keyframe_interval = 1.0;  ///< [s] between a replay's keyframes
   SessionOptions session;  ///< the track limits: the rules file's [race] unless --session says otherwise
   uint64_t seed = 1;
@@ -66,6 +66,10 @@ std::string clock_text(double t) {
 
 int race(const RaceOptions& o) {
   const CarParams car = load_car(o.sim.car);
+  // Where the results go, known writable before the race is run (it is written whole at the end).
+  const std::string results = o.results.empty() ? new_data_file("results", "race", "csv", "--results") : o.results;
+  if (const std::string why = file_unwritable(results); !why.empty())
+    throw InputError(Error{results, 0, "--results", "cannot write it: " + why});
   const std::unique_ptr<LiveTelemetry> live = o.live.open(car, "apex race");  // a bad destination before the track
   RealtimePacer pacer(o.live.realtime);
   TrackOptions to = o.track;
@@ -176,9 +180,9 @@ int race(const RaceOptions& o) {
                 s.laps, s.penalty);
   for (const RaceStanding& s : st)
     if (s.jump_start) std::printf("penalty: %s jump start +%.1f s\n", s.name.c_str(), s.penalty);
-  write_results(o.results, st);
+  write_results(results, st);
   laps_db.results(car_id, st);
-  std::printf("results: %s%s\n", o.results.c_str(), o.out.empty() ? "" : (", telemetry: " + o.out + "/").c_str());
+  std::printf("results: %s%s\n", results.c_str(), o.out.empty() ? "" : (", telemetry: " + o.out + "/").c_str());
   if (replay && !replay_failed)
     std::printf("replay: %s (%.1f MB; apex replay FILE --verify re-simulates it)\n", o.record.c_str(),
                 static_cast<double>(replay->bytes()) / 1e6);
@@ -203,7 +207,8 @@ Command add_race_command(CLI::App& app) {
   cmd->add_option("--grid", o->grid, "grid order by driver skill: fastest-first (as after qualifying) or fastest-last")
       ->capture_default_str()->check(CLI::IsMember({"fastest-first", "fastest-last"}));
   cmd->add_option("--seed", o->seed, "the field's skills (same seed, same field)")->capture_default_str();
-  cmd->add_option("--results", o->results, "results CSV to write")->capture_default_str();
+  cmd->add_option("--results", o->results,
+                  "results CSV to write (default: a new race-DATE-TIME.csv in ~/.local/share/apex/results)");
   cmd->add_option("--out", o->out, "folder for one telemetry CSV per car (NAME.csv)");
   cmd->add_option("--record", o->record, "record the race into this replay file (.apexreplay; apex replay reads it)");
   cmd->add_option("--keyframe-interval", o->keyframe_interval, "[s] between the replay's keyframes")

@@ -1,7 +1,11 @@
 #include "app/paths.h"
 
+#include <cstdlib>
+#include <ctime>
 #include <filesystem>
 #include <system_error>
+
+#include "core/error.h"
 
 namespace apex {
 namespace {
@@ -40,5 +44,25 @@ std::string data_path(const std::string& relative) {
 std::string default_car_path() { return data_path("params/cars/corvette_c5.toml"); }
 std::string default_track_path() { return data_path("tracks/apex_park/apex_park.gltf"); }
 std::string default_surfaces_path() { return data_path("params/surfaces.toml"); }
+
+std::string new_data_file(const std::string& folder, const std::string& verb, const std::string& ext,
+                          const char* option) {
+  const char* xdg = std::getenv("XDG_DATA_HOME");
+  const char* home = std::getenv("HOME");
+  fs::path dir;
+  if (xdg && *xdg == '/') dir = fs::path(xdg);
+  else if (home && *home) dir = fs::path(home) / ".local" / "share";
+  else throw InputError(Error{"", 0, option, "no $XDG_DATA_HOME or $HOME to keep " + folder + " in: give a file"});
+  dir /= fs::path("apex") / folder;
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  if (ec) throw InputError(Error{dir.string(), 0, option, "cannot create the " + folder + " folder: " + ec.message()});
+  char stamp[32];
+  const std::time_t now = std::time(nullptr);
+  std::tm tm{};
+  localtime_r(&now, &tm);
+  std::strftime(stamp, sizeof stamp, "%Y%m%d-%H%M%S", &tm);
+  return (dir / (verb + "-" + stamp + "." + ext)).string();
+}
 
 }  // namespace apex

@@ -15,4 +15,11 @@ std::string default_car_path();
 std::string default_track_path();
 std::string default_surfaces_path();
 
+/// A new file in the user's data folder ($XDG_DATA_HOME/apex/FOLDER, else ~/.local/share/apex/FOLDER, created):
+/// FOLDER/VERB-YYYYMMDD-HHMMSS.EXT, for what a command keeps without being given a path (a drive's replay, a
+/// race's results), so that nothing is written into the current folder unasked. InputError naming `option` when
+/// there is no such folder (no HOME) or it cannot be created.
+std::string new_data_file(const std::string& folder, const std::string& verb, const std::string& ext,
+                          const char* option);
+
 }  // namespace apex

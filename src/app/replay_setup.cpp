@@ -2,7 +2,6 @@
 
 #include <cinttypes>
 #include <cstdio>
-#include <cstdlib>
 #include <ctime>
 #include <filesystem>
 #include <fstream>
@@ -94,23 +93,7 @@ ReplayHeader make_replay_header(const std::string& verb, const SimOptions& sim, 
 }
 
 std::string default_replay_path(const std::string& verb) {
-  namespace fs = std::filesystem;
-  const char* xdg = std::getenv("XDG_DATA_HOME");
-  const char* home = std::getenv("HOME");
-  fs::path dir;
-  if (xdg && *xdg == '/') dir = fs::path(xdg);
-  else if (home && *home) dir = fs::path(home) / ".local" / "share";
-  else throw InputError(Error{"", 0, "--record", "no $XDG_DATA_HOME or $HOME to keep replays in: give a file"});
-  dir /= "apex/replays";
-  std::error_code ec;
-  fs::create_directories(dir, ec);
-  if (ec) throw InputError(Error{dir.string(), 0, "--record", "cannot create the replay folder: " + ec.message()});
-  char stamp[32];
-  const std::time_t now = std::time(nullptr);
-  std::tm tm{};
-  localtime_r(&now, &tm);
-  std::strftime(stamp, sizeof stamp, "%Y%m%d-%H%M%S", &tm);
-  return (dir / (verb + "-" + stamp + ".apexreplay")).string();
+  return new_data_file("replays", verb, "apexreplay", "--record");
 }
 
 ReplayWorld build_replay_world(const ReplayHeader& h) {

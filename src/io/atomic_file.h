@@ -14,6 +14,11 @@ std::string try_write_file_atomically(const std::string& path, const std::string
 /// bytes reads as a full disk, ENOSPC). For writers that stream to a descriptor (io/motec_ld, io/replay_file).
 bool write_all(int fd, const char* p, size_t n);
 
+/// Before long work whose result goes to `path`: "" when it can be written there (a file or a device, in a folder
+/// that exists and may be written), else the reason ("it is a directory", "its folder ... does not exist", ...).
+/// Nothing is created.
+std::string file_unwritable(const std::string& path);
+
 /// Throws InputError{path, 0, key, "cannot write it: REASON"} when try_write_file_atomically fails.
 void write_file_atomically(const std::string& path, const std::string& text, const std::string& key = "");
 

@@ -1,0 +1,22 @@
+#!/bin/sh
+# apex race without --results keeps its results CSV in the user's data folder ($HOME/.local/share/apex/results,
+# a new race-DATE-TIME.csv), writing nothing into the current folder; a --results it cannot write (a directory,
+# a missing folder) is refused before the race is run (exit 2, no classification printed).
+apex="$1"
+d=$(mktemp -d); trap 'rm -rf "$d"' EXIT
+fail() { echo "FAIL: $*"; exit 1; }
+mkdir "$d/cwd" && cd "$d/cwd" || fail "no scratch folder"
+HOME="$d/home" XDG_DATA_HOME="" "$apex" race --opponents 1 --laps 1 --hz 60 --database "$d/laps.sqlite" > "$d/out" ||
+  fail "apex race exited $?: $(cat "$d/out")"
+csv=$(ls "$d"/home/.local/share/apex/results/race-*.csv 2>/dev/null | head -n 1)
+[ -n "$csv" ] || fail "no results CSV in the data folder"
+grep -qF "results: $csv" "$d/out" || fail "the results line does not name $csv: $(grep results "$d/out")"
+[ "$(wc -l < "$csv")" -eq 3 ] || fail "$csv: not a header and two rows"
+[ -z "$(ls -A "$d/cwd")" ] || fail "files written into the current folder: $(ls -A "$d/cwd")"
+for bad in "$d" "$d/none/r.csv"; do
+  "$apex" race --opponents 1 --laps 1 --hz 60 --results "$bad" --database "$d/laps.sqlite" > "$d/o2" 2> "$d/e2"; rc=$?
+  [ $rc -eq 2 ] || fail "--results $bad: exit $rc"
+  grep -q -- "--results: cannot write it: " "$d/e2" || fail "--results $bad: $(cat "$d/e2")"
+  ! grep -q "^P1 " "$d/o2" || fail "--results $bad: the race was run before the path was checked"
+done
+echo "ok: $csv"
