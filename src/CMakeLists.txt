@@ -85,6 +85,7 @@ add_library(apex_io STATIC
   io/scenario_loader.cpp
   io/racing_line_file.cpp
   io/atomic_file.cpp
+  io/file_bytes.cpp
   io/replay_file.cpp
   io/replay_codec.cpp
   io/replay_recorder.cpp

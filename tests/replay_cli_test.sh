@@ -4,7 +4,7 @@
 # telemetry of the re-simulation, identical row for row to what the race itself wrote (plus the last step, which
 # the race does not write); `apex drive --replay F` plays it back offscreen (when built with the window);
 # `apex replay F` describes it; a copy cut short is still read, says where it was cut,
-# and verifies up to there; a file that is not a replay exits 2.
+# and verifies up to there; a file that is not a replay, or a directory, exits 2.
 set -u
 apex="$1"
 dir=$(mktemp -d)
@@ -74,4 +74,10 @@ echo "not a replay" >"$dir/bad.apexreplay"
 rc=$?
 [ "$rc" -eq 2 ] || fail "a file that is not a replay exited $rc, expected 2"
 grep -q "not an apex replay" "$dir/out.txt" || fail "no message for a file that is not a replay"
+# A directory given as the replay: one line and exit 2 (reading it had thrown from inside libstdc++: terminate).
+mkdir "$dir/folder.apexreplay"
+"$apex" replay "$dir/folder.apexreplay" >"$dir/out.txt" 2>&1
+rc=$?
+[ "$rc" -eq 2 ] || fail "a directory as the replay exited $rc, expected 2"
+grep -q "folder.apexreplay: cannot read it: it is a directory" "$dir/out.txt" || fail "no message for a directory"
 echo "ok"

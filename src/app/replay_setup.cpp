@@ -4,22 +4,20 @@
 #include <cstdio>
 #include <ctime>
 #include <filesystem>
-#include <fstream>
-#include <iterator>
 #include <map>
 
 #include "app/paths.h"
 #include "core/error.h"
 #include "io/car_loader.h"
+#include "io/file_bytes.h"
 #include "io/track_sidecar.h"
 
 namespace apex {
 
 ReplayFileRef replay_file_ref(const std::string& role, const std::string& path) {
   ReplayFileRef f{role, path, 0, 0};
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return f;
-  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  std::string bytes;
+  if (!read_file_bytes(path, bytes)) return f;
   f.size = bytes.size();
   f.hash = content_hash(bytes);
   return f;

@@ -7,11 +7,10 @@
 #include <algorithm>
 #include <cerrno>
 #include <cstring>
-#include <fstream>
-#include <iterator>
 
 #include "core/error.h"
 #include "io/atomic_file.h"
+#include "io/file_bytes.h"
 
 namespace apex {
 
@@ -197,10 +196,8 @@ ReplayScan scan_replay_bytes(std::string_view b, const std::string& name) {
 }
 
 ReplayScan scan_replay(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(Error{path, 0, "", std::string("cannot open it: ") + std::strerror(errno)});
-  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  if (in.bad()) throw InputError(Error{path, 0, "", "cannot read it"});
+  std::string bytes, why;
+  if (!read_file_bytes(path, bytes, &why)) throw InputError(Error{path, 0, "", "cannot read it: " + why});
   return scan_replay_bytes(bytes, path);
 }
 

@@ -1,11 +1,11 @@
 #include "io/track_sidecar.h"
 
 #include "io/atomic_file.h"
+#include "io/file_bytes.h"
 
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <sstream>
 
 #include "core/units.h"
@@ -166,9 +166,8 @@ bool write_centerline_to_sidecar(const std::string& path, const Centerline& c, c
                              "the sidecar already has one, and a sidecar's centreline wins over the extracted one: "
                              "delete its [centerline] table to write the extracted line"});
     with_gate = !s.has_start_finish;
-    std::ifstream in(path, std::ios::binary);
-    existing.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-    if (!in.good() && !in.eof()) throw InputError(Error{path, 0, "", "cannot read it"});
+    std::string why;
+    if (!read_file_bytes(path, existing, &why)) throw InputError(Error{path, 0, "", "cannot read it: " + why});
   }
   std::string text = existing;
   if (!text.empty() && text.back() != '\n') text += '\n';

@@ -1,0 +1,13 @@
+// A whole file read into memory, with every failure a reason instead of an exception: reading a directory through
+// std::istreambuf_iterator throws std::ios_failure from inside libstdc++'s filebuf (no stream flag catches it),
+// which ended `apex replay DIR` with std::terminate.
+#pragma once
+#include <string>
+
+namespace apex {
+
+/// The file's bytes into `out`. False, with `why` set ("it is a directory", or strerror's text), when it cannot be
+/// opened or read.
+bool read_file_bytes(const std::string& path, std::string& out, std::string* why = nullptr);
+
+}  // namespace apex
