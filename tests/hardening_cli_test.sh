@@ -23,6 +23,14 @@ expect() {
   fi
 }
 
+# A directory where a file is expected: one line saying so (a track's folder names the files in it).
+mkdir "$dir/folder"
+expect 2 "$dir/folder: cannot open file: it is a directory" run --car "$dir/folder"
+expect 2 "$dir/folder: cannot open file: it is a directory" tire "$dir/folder" --info
+expect 2 "$dir/folder: cannot open file: it is a directory" telemetry "$dir/folder"
+expect 2 "tracks/apex_park: is a directory: give the track's mesh or sidecar file (in it: apex_park.gltf" \
+  run --track "$src/tracks/apex_park" --duration 1
+
 # Non-finite and out-of-range numbers.
 for opt in --speed-kmh --steer-deg --hz --duration --throttle --telemetry-hz; do
   expect 2 "$opt: must be a finite number, got \"nan\"" run "$opt" nan

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "core/error.h"
+#include "io/file_bytes.h"
 #include "io/telemetry_hdf5.h"
 
 namespace apex {
@@ -13,7 +14,7 @@ namespace {
 
 void read_csv(const std::string& path, std::vector<std::string>& names, std::vector<std::vector<double>>& cols) {
   std::ifstream f(path);
-  if (!f) throw InputError(Error{path, 0, "", "cannot open file"});
+  if (!f || is_directory(path)) throw InputError(Error{path, 0, "", cannot_open_message(path)});
   std::string line;
   if (!std::getline(f, line)) throw InputError(Error{path, 1, "", "empty file: no header"});
   std::stringstream h(line);

@@ -23,6 +23,7 @@
 #include "assets/texture_lookup.h"
 #include "core/text.h"
 #include "core/error.h"
+#include "io/file_bytes.h"
 
 // Debian's libassimp is built with its internal assertions on (ASSIMP_BUILD_DEBUG), and a failed one calls
 // abort(): a malformed AC3D file tripped TriangulateProcess.cpp's (found by fuzz_mesh). This definition takes the
@@ -252,7 +253,7 @@ std::string ac3d_first_layer(std::istream& in) {
 
 MeshData import_here(const std::string& path, const MeshImportOptions& options) {
   std::error_code ec;
-  if (!fs::is_regular_file(path, ec)) throw InputError(Error{path, 0, "", "cannot open file"});
+  if (!fs::is_regular_file(path, ec)) throw InputError(Error{path, 0, "", cannot_open_message(path)});
   static const char* kAxes[] = {"x", "y", "z", "-x", "-y", "-z"};
   if (!options.up_axis.empty() && std::find(std::begin(kAxes), std::end(kAxes), options.up_axis) == std::end(kAxes)) {
     throw InputError(Error{path, 0, "up_axis", "must be one of x, y, z, -x, -y, -z (got \"" + options.up_axis + "\")"});

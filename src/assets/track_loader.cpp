@@ -9,6 +9,7 @@
 #include "assets/mesh_import.h"
 #include "assets/terrain_loader.h"
 #include "core/error.h"
+#include "io/file_bytes.h"
 #include "io/surfaces_loader.h"
 #include "io/track_sidecar.h"
 #include "track/centerline.h"
@@ -97,6 +98,20 @@ LoadedTrack load_track(const std::string& mesh_path, const TrackLoadOptions& opt
   Track& track = out.track;
   track.source = mesh_path;
 
+  if (is_directory(mesh_path)) {  // a track's folder (tracks/apex_park): name the files in it a track can be
+    std::vector<std::string> names;
+    std::error_code ec;
+    for (const auto& e : std::filesystem::directory_iterator(mesh_path, ec)) {
+      const std::string ext = e.path().extension().string();
+      if (e.is_regular_file(ec) && ext != ".png" && ext != ".jpg" && ext != ".bin" && ext != ".csv")
+        names.push_back(e.path().filename().string());
+    }
+    std::sort(names.begin(), names.end());
+    std::string list;
+    for (size_t i = 0; i < names.size() && i < 6; ++i) list += (i ? ", " : "") + names[i];
+    throw InputError(Error{mesh_path, 0, "", "is a directory: give the track's mesh or sidecar file" +
+                                                 (list.empty() ? std::string() : " (in it: " + list + ")")});
+  }
   TrackSidecar sidecar;
   bool has_sidecar = false;
   std::string mesh_file = mesh_path;  // "" for a terrain alone

@@ -40,4 +40,22 @@ bool read_file_bytes(const std::string& path, std::string& out, std::string* why
   return true;
 }
 
+bool is_directory(const std::string& path) {
+  struct stat st {};
+  return ::stat(path.c_str(), &st) == 0 && S_ISDIR(st.st_mode);
+}
+
+std::string cannot_open_message(const std::string& path) {
+  struct stat st {};
+  if (::stat(path.c_str(), &st) != 0) {
+    const int err = errno;
+    return err == ENOENT || err == ENOTDIR ? "cannot open file" : std::string("cannot open file: ") + std::strerror(err);
+  }
+  if (S_ISDIR(st.st_mode)) return "cannot open file: it is a directory";
+  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC | O_NONBLOCK);
+  if (fd < 0) return std::string("cannot open file: ") + std::strerror(errno);
+  ::close(fd);
+  return "cannot open file";
+}
+
 }  // namespace apex

@@ -11,6 +11,7 @@
 #include <string_view>
 
 #include "core/error.h"
+#include "io/file_bytes.h"
 
 namespace apex {
 namespace {
@@ -160,7 +161,7 @@ std::string strip_comment(const std::string& line) {
 
 std::vector<Entry> parse(const std::string& path, TirReport& report) {
   std::ifstream in(path);
-  if (!in) fail(path, 0, "", "cannot open file");
+  if (!in || is_directory(path)) fail(path, 0, "", cannot_open_message(path));
   std::vector<Entry> entries;
   std::string raw, section;
   int line = 0;

@@ -11,6 +11,8 @@
 
 #include <toml++/toml.h>
 
+#include "io/file_bytes.h"
+
 // The reader relies on toml++ reporting syntax errors as exceptions (Debian's compiled library does).
 static_assert(TOML_EXCEPTIONS, "apex's TOML reader needs toml++ built with exceptions");
 
@@ -240,7 +242,7 @@ TomlTable TomlTable::load(const std::string& path) {
   auto doc = std::make_shared<Doc>();
   doc->file = path;
   std::error_code ec;
-  if (!std::filesystem::is_regular_file(path, ec)) throw InputError(Error{path, 0, "", "cannot open file"});
+  if (!std::filesystem::is_regular_file(path, ec)) throw InputError(Error{path, 0, "", cannot_open_message(path)});
   try {
     doc->root = toml::parse_file(path);
   } catch (const toml::parse_error& e) {
