@@ -54,4 +54,10 @@ cat "$d/laps2.out"
 "$apex" laps --session 1 --car "$d/cars/heavier.toml" --database "$db" > /dev/null 2> "$d/err"; rc=$?
 [ $rc -eq 2 ] && grep -qF -- "--car: not used with --session" "$d/err" ||
   fail "--session with --car: exit $rc, $(cat "$d/err")"
+# A --database that is a directory, or a file that is no lap database: one line naming it, exit 2.
+for bad in "$d" "$d/cars/heavier.toml"; do
+  "$apex" laps --database "$bad" > /dev/null 2> "$d/err"; rc=$?
+  [ $rc -eq 2 ] && grep -qF -- "$bad: --database: " "$d/err" || fail "--database $bad: exit $rc, $(cat "$d/err")"
+done
+grep -qF "cannot open it as a lap database: file is not a database" "$d/err" || fail "not-a-database: $(cat "$d/err")"
 echo "ok: best $fast s of 2 runs (the capped one $slow s); the changed car a row of its own ($heavier s)"

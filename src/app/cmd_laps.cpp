@@ -13,6 +13,7 @@
 #include "app/commands.h"
 #include "app/lap_recorder.h"
 #include "core/error.h"
+#include "io/file_bytes.h"
 #include "io/car_loader.h"
 #include "store/content_hash.h"
 #include "track/ground.h"
@@ -127,8 +128,20 @@ int laps(const LapsOptions& o) {
     std::printf("no laps recorded yet (%s does not exist)\n", path.c_str());
     return 0;
   }
+  if (is_directory(path))
+    throw InputError(Error{path, 0, "--database", "is a directory: give the database file (" + path + "/apex.sqlite?)"});
+  std::unique_ptr<const LapDatabase> opened;
   try {
-    const LapDatabase db(path);
+    opened = std::make_unique<const LapDatabase>(path);
+  } catch (const DatabaseError& e) {  // not a lap database (or not SQLite at all): the file given is the problem
+    if (e.busy()) {
+      std::fprintf(stderr, "apex laps: %s\n", e.what());
+      return 1;
+    }
+    throw InputError(Error{path, 0, "--database", "cannot open it as a lap database: " + e.reason()});
+  }
+  const LapDatabase& db = *opened;
+  try {
     std::printf("lap database %s (schema version %d)\n", path.c_str(), db.schema_version());
     if (o.session > 0) return print_results(db, o.session);
     if (o.all) {
