@@ -1,7 +1,7 @@
 #!/bin/sh
 # apex plot draws valid files with the requested channels: a PNG starts with the PNG signature, an SVG is XML with
-# an <svg> root whose legend names each requested channel; a scenario's plots are drawn after its run; a bad
-# channel is exit code 2.
+# an <svg> root whose legend names each requested channel; a scenario's plots are drawn after its run (skipped,
+# with the reason, when --channels leaves out what one needs); a bad channel is exit code 2.
 set -u
 apex="$1"
 src="$2"
@@ -10,6 +10,13 @@ trap 'rm -rf "$dir"' EXIT
 cd "$dir"
 "$apex" run "$src/scenarios/step_steer.toml" --out step.csv > run.txt || { echo "run failed"; exit 1; }
 grep -q "^plot: step_time.png" run.txt || { echo "the scenario's plot was not drawn"; cat run.txt; exit 1; }
+# --channels that leave out what the scenario's plot needs: the run and its telemetry stand, the plot is skipped
+# with the reason (the README's HDF5 example had ended in exit 2 after the run).
+"$apex" run "$src/scenarios/step_steer.toml" --out few.csv --channels speed,yaw_rate > few.txt ||
+  { echo "run with --channels exited $?"; cat few.txt; exit 1; }
+grep -q "^plot: time:yaw_rate,steer_input skipped (--channels leaves out what it needs: steer_input: " few.txt ||
+  { echo "no skipped-plot line"; cat few.txt; exit 1; }
+[ ! -e few_time.png ] || { echo "a plot drawn without its channel"; exit 1; }
 "$apex" plot step.csv --kind time --channels yaw_rate,speed --out t.svg > /dev/null || exit 1
 "$apex" plot step.csv --kind gg --out gg.png > /dev/null || exit 1
 "$apex" plot step.csv --kind wheel-load --out wl.svg > /dev/null || exit 1

@@ -99,7 +99,18 @@ int run_scenario_file(const RunOptions& o) {
     }
     const std::string kind = time ? "time" : k;
     const std::string png = stem.string() + "_" + (time ? "time" : k) + ".png";
-    draw_plot(csv, kind, channels, png, sc.name);
+    if (!o.telemetry.channels.empty()) {  // the command line chose the channels: a plot they leave out is skipped
+      try {
+        draw_plot(csv, kind, channels, png, sc.name);
+      } catch (const InputError& e) {
+        const Error& why = e.error();
+        std::printf("plot: %s skipped (--channels leaves out what it needs: %s%s%s)\n", k.c_str(), why.key.c_str(),
+                    why.key.empty() ? "" : ": ", why.message.c_str());
+        continue;
+      }
+    } else {
+      draw_plot(csv, kind, channels, png, sc.name);
+    }
     std::printf("plot: %s\n", png.c_str());
   }
   if (!r.telemetry_error.empty()) {
