@@ -23,6 +23,11 @@ expect() {
   fi
 }
 
+# A mistyped command names the commands there are; an option's mistake is one line (no "Run with --help").
+expect 2 "apex: rnu: no such command (the commands: " rnu
+expect 2 "--throttle: Value 1.5 not in range" run --throttle 1.5
+[ "$(wc -l < "$dir/err.txt")" -eq 1 ] || fail "an option's mistake is not one line: $(cat "$dir/err.txt")"
+
 # A directory where a file is expected: one line saying so (a track's folder names the files in it).
 mkdir "$dir/folder"
 expect 2 "$dir/folder: cannot open file: it is a directory" run --car "$dir/folder"

@@ -37,6 +37,8 @@ int main(int argc, char** argv) {
   std::signal(SIGXFSZ, SIG_IGN);
   CLI::App app{"apex: rigid-body car driving simulator (ODE multibody, Magic Formula and Pacejka '89 tires)"};
   app.require_subcommand(1);
+  // A mistake on the command line is one line: CLI11's text without its "Run with --help" line.
+  app.failure_message([](const CLI::App*, const CLI::Error& e) { return std::string(e.what()) + "\n"; });
   // --quiet anywhere on the line (`apex validate --quiet`): subcommands pass options they do not know up to here.
   bool quiet = false;
   app.add_flag("-q,--quiet", quiet, "no progress line on long work (drawn only when stdout is a terminal anyway)");
@@ -60,6 +62,14 @@ int main(int argc, char** argv) {
   commands["calibrate"] = apex::add_calibrate_command(app);
   commands["sound"] = apex::add_sound_command(app);
 #endif
+  // No command, or a first word that names none: say which there are.
+  if (argc == 1 || (argv[1][0] != '-' && commands.count(argv[1]) == 0)) {
+    std::string names;
+    for (const auto& [name, command] : commands) names += (names.empty() ? "" : ", ") + name;
+    if (argc == 1) std::fprintf(stderr, "apex: give a command: %s (apex --help)\n", names.c_str());
+    else std::fprintf(stderr, "apex: %s: no such command (the commands: %s; apex --help)\n", argv[1], names.c_str());
+    return 2;
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
