@@ -499,8 +499,9 @@ int drive(const DriveOptions& o) {
     }
     if (last_frame) running = false;
   }
-  std::printf("apex drive: ended after %.1f s of simulated time at %.1f km/h in gear %d, %d frames\n", cur.time,
-              units::m_per_s_to_kmh(cur.speed), cur.gear, frame);
+  std::printf("apex drive: ended after %.1f s of simulated time at %.1f km/h in gear %s, %d frames\n", cur.time,
+              units::m_per_s_to_kmh(cur.speed),
+              cur.gear < 0 ? "R" : cur.gear == 0 ? "N" : std::to_string(cur.gear).c_str(), frame);
   if (live) std::printf("%s", live->summary().c_str());
   if (recording) {
     recording->close("ended");
@@ -550,7 +551,7 @@ Command add_drive_command(CLI::App& app) {
   cmd->add_option("--time", o->time_of_day, "time of day [h], 0..24")->check(CLI::Range(0.0, 24.0));
   cmd->add_option("--day-speed", o->day_speed, "day-night cycle speed [h per s of real time]")
       ->check(CLI::Range(-3600.0, 3600.0));
-  cmd->add_option("--camera", o->camera, "chase, bumper, orbit or free")->capture_default_str();
+  cmd->add_option("--camera", o->camera, "chase, bumper, orbit, free or trackside")->capture_default_str();
   cmd->add_option("--throttle", o->throttle, "constant throttle 0..1 (offscreen runs)")->check(CLI::Range(0.0, 1.0));
   cmd->add_option("--opponents", o->opponents, "race N AI cars from a standing start (you start at the back)")
       ->capture_default_str()->check(CLI::Range(0, 39));

@@ -380,7 +380,14 @@ Command add_run_command(CLI::App& app) {
       ->check(CLI::IsMember({"weight-transfer"}));
   o->sim.add_to(*cmd);
   cmd->add_option("--ground", o->ground, "built-in ground: flat, slope5, slope15, skidpad or dragstrip")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check([](const std::string& g) {
+        const std::vector<std::string> names = ground_names();
+        if (std::find(names.begin(), names.end(), g) != names.end()) return std::string();
+        std::string list;
+        for (const std::string& n : names) list += (list.empty() ? "" : ", ") + n;
+        return "unknown ground \"" + g + "\" (one of " + list + ")";
+      });
   o->track.add_to(*cmd);
   cmd->add_option("--inputs", o->inputs, "timed driver inputs (TOML [[keyframe]] list, docs/params.md)");
   cmd->add_option("--duration", o->duration, "simulated time [s]")->capture_default_str()->check(CLI::Range(0.0, 1e6));

@@ -137,12 +137,13 @@ int info(const InfoOptions& io) {
               t.spawn_from_sidecar ? "sidecar" : o.spawn.empty() && o.area.empty() ? "chosen" : "option", sp.x(),
               sp.y(), sp.z(), units::rad_to_deg(g.spawn_heading), road_run_length(index, sp, g.spawn_heading));
   if (t.finish) {  // point to point
-    std::printf("  start line (%s) and finish line (%s), %zu sectors\n",
+    std::printf("  start line (%s) and finish line (%s), %zu sector gates\n",
                 t.start_placed ? "1 m ahead of the spawn" : "sidecar",
                 t.finish_placed ? "10 m before the centreline's end" : "sidecar", t.sectors.size());
   } else if (t.has_start_finish) {
-    std::printf("  start/finish gate%s, %zu sectors\n", t.start_finish_extracted ? " (across the extracted line)" : "",
-                t.sectors.size());
+    std::printf("  start/finish gate%s, %zu sector gate%s (%zu sectors)\n",
+                t.start_finish_extracted ? " (across the extracted line)" : "", t.sectors.size(),
+                t.sectors.size() == 1 ? "" : "s", t.sectors.size() + 1);
   }
   if (!t.centerline.empty()) {
     std::printf("  centreline (%s): %zu points, %.0f m%s", t.centerline_extracted ? "extracted" : "sidecar",
