@@ -19,6 +19,7 @@
 #include "ui/hud.h"
 #include "ui/imgui_layer.h"
 #include "ui/race_screens.h"
+#include "ui/replay_bar.h"
 
 namespace apex {
 namespace {
@@ -215,6 +216,15 @@ TEST(Hud, LapPanelShowsTheDeltaAndColouredSectors) {
 
 // The lap row's words: a lap or, point to point (a hill climb), a run; INVALID once it no longer counts; with none
 // under way the grid, the out-lap, or a stage's start before the first run and the finish after one.
+// The replay bar's lap: in a race of N laps it counts to N and then says "in-lap" (the leader's lap after the flag
+// is in the recording, and counting it showed "lap 1/2" for a one-lap race); outside a race, of the laps recorded.
+TEST(Hud, ReplayBarLapCountsTheRaceDistanceThenTheInLap) {
+  EXPECT_EQ(format_replay_lap(0, 2, 1), "out-lap");
+  EXPECT_EQ(format_replay_lap(1, 2, 1), "lap 1/1");
+  EXPECT_EQ(format_replay_lap(2, 2, 1), "in-lap");
+  EXPECT_EQ(format_replay_lap(3, 4, 0), "lap 3/4");
+}
+
 TEST(Hud, LapRowSaysLapOrRunAndWhatStandsBeforeIt) {
   HudInfo info;
   info.lap = 2, info.lap_time = 61.2;

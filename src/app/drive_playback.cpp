@@ -126,6 +126,7 @@ void DrivePlayback::draw_bar(const char* camera, float w, float h) const {
   b.at_end = player_->at_end();
   b.lap = lap();
   b.laps = static_cast<int>(lap_starts_.size());
+  b.race_laps = read_.data.header.laps;  // 0 unless the recording is of a race
   b.car = read_.data.header.cars[static_cast<size_t>(car_)].name;
   b.car_index = car_;
   b.cars = world_->car_count();

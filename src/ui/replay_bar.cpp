@@ -22,6 +22,12 @@ std::string format_replay_speed(double speed) {
   return b;
 }
 
+std::string format_replay_lap(int lap, int laps, int race_laps) {
+  if (lap <= 0) return "out-lap";
+  if (race_laps > 0 && lap > race_laps) return "in-lap";
+  return "lap " + std::to_string(lap) + "/" + std::to_string(race_laps > 0 ? race_laps : laps);
+}
+
 void draw_replay_bar(const ReplayBarInfo& info, float w, float h) {
   // Top left, where the lap panel is when driving (a replay has none): clear of the mirror (top centre), the
   // gauges (bottom right) and the info line (bottom left).
@@ -39,9 +45,7 @@ void draw_replay_bar(const ReplayBarInfo& info, float w, float h) {
   ImGui::PushStyleColor(ImGuiCol_PlotHistogram, ImVec4(0.95f, 0.25f, 0.2f, 1.0f));
   ImGui::ProgressBar(std::min(std::max(frac, 0.0f), 1.0f), ImVec2(-1.0f, 5.0f), "");
   ImGui::PopStyleColor();
-  const std::string lap = info.lap > 0 ? "lap " + std::to_string(info.lap) + "/" + std::to_string(info.laps)
-                                       : "out-lap";
-  ImGui::Text("%s  %s", state.c_str(), lap.c_str());
+  ImGui::Text("%s  %s", state.c_str(), format_replay_lap(info.lap, info.laps, info.race_laps).c_str());
   ImGui::Text("car %d/%d %s", info.car_index + 1, info.cars, info.car.c_str());
   ImGui::TextDisabled("%s camera", info.camera.c_str());
   ImGui::End();
