@@ -135,6 +135,9 @@ int telemetry(const TelemetryOptions& o) {
   for (size_t i = 0; i < names.size(); ++i)
     if (selected(names[i])) summary(names[i], cols[i], 0, n);
   const std::vector<size_t> cuts = lap_cuts(t);
+  if (cuts.size() >= 2)  // no gate in a telemetry file: a lap here is from where it starts back to there
+    std::printf("laps: from the file's first position back to it (a run's own lap lines are timed at the track's "
+                "gate, which a standing start stands behind)\n");
   for (size_t k = 0; k + 1 < cuts.size(); ++k) {
     const size_t b = cuts[k], e = std::max(cuts[k + 1], b + 1);
     const double t_end = cols[0][std::min(e, n - 1)];  // the next lap's first sample: its line crossing
