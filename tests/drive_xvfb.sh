@@ -28,6 +28,10 @@ rc=$?
 apid=""
 cat "$dir/log.txt" | grep -v "^ALSA\|^AL lib"
 [ "$rc" -eq 0 ] || { echo "FAIL: apex drive exited with $rc after SIGTERM"; exit 1; }
+# No sound card: apex's one line says so, and libasound's own "cannot find card" lines are not printed.
+if [ ! -e /proc/asound/cards ]; then
+  ! grep -q "^ALSA lib" "$dir/log.txt" || { echo "FAIL: ALSA's messages printed without a sound card"; exit 1; }
+fi
 back=$(grep "apex drive: back to the start" "$dir/log.txt") || { echo "FAIL: BackSpace did not restart"; exit 1; }
 kmh=$(echo "$back" | sed -E 's/.* at ([0-9.]+) km\/h.*/\1/')
 away=$(echo "$back" | sed -E 's/.*from ([0-9.]+) m away.*/\1/')

@@ -6,6 +6,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <string>
 
 #include "audio/synth.h"
 #include "core/units.h"
@@ -33,10 +36,19 @@ ALuint make_source(ALuint buffer) {
 
 void place(ALuint s, const Vec3& p) { alSource3f(s, AL_POSITION, float(p.x()), float(p.y()), float(p.z())); }
 
+// Whether the kernel has an ALSA sound card. Without one, OpenAL Soft's ALSA backend only makes libasound print
+// its "cannot find card '0'" lines (nine of them) before apex's own one-line "no audio device".
+bool has_alsa_card() {
+  std::ifstream cards("/proc/asound/cards");
+  std::string first;
+  return cards && std::getline(cards, first) && first.find("no soundcards") == std::string::npos;
+}
+
 }  // namespace
 
 std::unique_ptr<AudioDevice> AudioDevice::open_default() {
   std::unique_ptr<AudioDevice> d(new AudioDevice);
+  if (!has_alsa_card()) setenv("ALSOFT_DRIVERS", "-alsa", 0);  // the other backends (PulseAudio, ...) still tried
   ALCdevice* dev = alcOpenDevice(nullptr);
   if (!dev) {
     d->warning_ = "no audio device (alcOpenDevice failed); running silently";
