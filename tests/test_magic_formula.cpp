@@ -330,6 +330,21 @@ TEST(TirReader, ErrorsNameFileLineAndKey) {
     const std::string f = write_temp("fnomin.tir", t);
     EXPECT_NE(error_of([&] { load_tir(f); }).find(": VERTICAL.FNOMIN: must be > 0"), std::string::npos);
   }
+  // A scaling factor apex does not know is another tool's (MF-Swift has more) and is listed, unless it is one edit
+  // from one apex reads that the file leaves out: LMUYY for LMUY would leave the lateral friction at 1 silently.
+  {
+    std::string t = std::regex_replace(base, std::regex("\nLMUY( +=)"), "\nLMUYY$1");
+    const std::string f = write_temp("scaling_typo.tir", t);
+    ASSERT_GT(line_of(t, "LMUYY"), 0);
+    EXPECT_EQ(error_of([&] { load_tir(f); }),
+              f + ":" + std::to_string(line_of(t, "LMUYY")) +
+                  ": SCALING_COEFFICIENTS.LMUYY: unknown scaling factor; LMUY, which this file does not give, is one "
+                  "apex reads (a typo? it would stay 1)");
+    t = std::regex_replace(base, std::regex("\nLMUY( +=)"), "\nLCZ = 1.0\nLMUY$1");  // MF-Swift's, beside LCX
+    TirReport r;
+    EXPECT_NO_THROW(load_tir(write_temp("swift.tir", t), &r));
+    EXPECT_NE(std::find(r.ignored.begin(), r.ignored.end(), "SCALING_COEFFICIENTS.LCZ"), r.ignored.end());
+  }
   // Sections of other tools are read past and listed, not refused: a contact-patch section with odd keys.
   {
     const std::string t = base + "\n[CONTACT_PATCH]\nQ_RA1 = 0.5\n[SHAPE]\n{radial width}\n 1.0 0.0\n";

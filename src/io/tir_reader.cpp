@@ -87,6 +87,29 @@ const std::map<std::string, Key, std::less<>>& key_table() {
   return table;
 }
 
+// One edit apart: a letter changed, added, dropped, or two neighbours swapped (LMUYY, LMY, LUMY for LMUY).
+bool one_edit_apart(std::string_view a, std::string_view b) {
+  if (a.size() < b.size()) std::swap(a, b);
+  if (a.size() - b.size() > 1) return false;
+  size_t i = 0;
+  while (i < b.size() && a[i] == b[i]) ++i;
+  if (a.size() > b.size()) return a.substr(i + 1) == b.substr(i);  // one letter more
+  if (i == a.size()) return false;                                    // the same
+  if (a.substr(i + 1) == b.substr(i + 1)) return true;               // one letter changed
+  return i + 1 < a.size() && a[i] == b[i + 1] && a[i + 1] == b[i] && a.substr(i + 2) == b.substr(i + 2);
+}
+
+// The scaling factor apex reads that an unknown one in the file looks like a typo of: one edit apart and not in
+// the file itself (a file listing LCX next to MF-Swift's LCZ has no typo). "" when none.
+std::string scaling_typo_of(const std::string& name, const std::set<std::string, std::less<>>& in_file) {
+#define APEX_MF_NAME(n, def, dim) #n,
+  static const char* const known[] = {APEX_MF_SCALING(APEX_MF_NAME)};
+#undef APEX_MF_NAME
+  for (const char* k : known)
+    if (!in_file.count(k) && one_edit_apart(name, k)) return k;
+  return "";
+}
+
 // Sections apex reads. Strict ones: a key apex does not know is an error (a typo, or a coefficient of a model apex
 // does not implement). Lenient ones carry settings of other tools (Adams' USE_MODE, MF-Swift's vertical model):
 // apex takes what it knows and lists the rest as ignored. Any other section is ignored as a whole.
@@ -284,13 +307,19 @@ MagicFormulaParams load_tir(const std::string& path, TirReport* report_out) {
 
   // Second pass: the numbers, converted to SI.
   static const std::set<std::string, std::less<>> handled = {"FITTYP", "TYRESIDE", "PROPERTY_FILE_FORMAT"};
-  std::set<std::string, std::less<>> given;
+  std::set<std::string, std::less<>> given, scaling_in_file;
+  for (const Entry& e : entries)
+    if (e.section == "SCALING_COEFFICIENTS") scaling_in_file.insert(e.name);
   for (const Entry& e : entries) {
     if (e.section == "MDI_HEADER" || e.section == "UNITS" || handled.count(e.name)) continue;
     const std::string key = e.section + "." + e.name;
     const auto k = table.find(e.name);
     if (k == table.end()) {
       const bool other_scaling = e.section == "SCALING_COEFFICIENTS" && !e.name.empty() && e.name[0] == 'L';
+      if (other_scaling)  // another tool's factor (MF-Swift has more), unless it looks like a typo of one of ours
+        if (const std::string typo = scaling_typo_of(e.name, scaling_in_file); !typo.empty())
+          fail(path, e.line, key, "unknown scaling factor; " + typo + ", which this file does not give, is one " +
+                                      "apex reads (a typo? it would stay 1)");
       if (section_policy(e.section) == Policy::kLenient || other_scaling) {
         report.ignored.push_back(key);
         continue;
