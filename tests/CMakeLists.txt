@@ -94,6 +94,9 @@ add_test(NAME Race.CliPrintsOneLinePerCarAndWritesTheResults
                         head -1 \"$d/r.csv\" | grep -q '^position,name,finished,laps,total_time_s,best_lap_s,.*,penalty_s,penalties$' &&
                         rm -r \"$d\"" sh $<TARGET_FILE:apex>)
 set_tests_properties(Race.CliPrintsOneLinePerCarAndWritesTheResults PROPERTIES LABELS scenario TIMEOUT 120)
+add_test(NAME Race.FieldOfSeveralCarFiles
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/race_mixed_field_test.sh $<TARGET_FILE:apex> ${PROJECT_SOURCE_DIR})
+set_tests_properties(Race.FieldOfSeveralCarFiles PROPERTIES LABELS scenario TIMEOUT 120)
 add_test(NAME Race.ResultsKeptInTheDataFolderAndABadPathRefusedFirst
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/race_results_path_test.sh $<TARGET_FILE:apex>)
 set_tests_properties(Race.ResultsKeptInTheDataFolderAndABadPathRefusedFirst PROPERTIES LABELS scenario TIMEOUT 120)

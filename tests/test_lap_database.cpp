@@ -310,8 +310,9 @@ TEST(LapRecorder, JumpStartPenaltyIsStoredWithTheResult) {
     winner.total_time = 61.5, winner.best_lap = 30.5, winner.distance = 800.0;
     jumped.position = 2, jumped.name = "you", jumped.finished = true, jumped.laps = 2;
     jumped.total_time = 71.0, jumped.penalty = 10.0, jumped.jump_start = true, jumped.best_lap = 30.25;
-    jumped.gap = 9.5, jumped.distance = 800.0;
-    r.results(r.car(car), {winner, jumped});
+    jumped.gap = 9.5, jumped.distance = 800.0, jumped.car = 1;
+    const int id = r.car(car);
+    r.results({id, id}, {winner, jumped});
   }
   RawDb raw(o.file);
   // Written and read as the same doubles: exact.

@@ -132,6 +132,27 @@ std::vector<RaceEntry> field(int cars, GridOrder order = GridOrder::kFastestFirs
   return make_field(test::c5(), "c5", cars, 1, order);
 }
 
+// A field of several car files: entry k is in the car it was given and named after it, and the drivers' skills
+// are the single-car field's, driver for driver (the skills come from the seed alone, not the cars).
+TEST(Field, EntriesKeepTheirOwnCarsAndTheSeedsSkills) {
+  CarParams heavy = test::c5();
+  heavy.chassis.total_mass += 330.0;
+  heavy.name = "heavy";
+  const std::vector<RaceEntry> same = make_field(test::c5(), "c5", 3, 7, GridOrder::kFastestLast);
+  const std::vector<RaceEntry> mixed =
+      make_field({{test::c5(), "c5"}, {heavy, "heavy"}, {heavy, "heavy"}}, 7, GridOrder::kFastestLast);
+  ASSERT_EQ(mixed.size(), 3u);
+  for (size_t i = 0; i < mixed.size(); ++i) {
+    // The name's number is the entry's; the grid puts them in skill order either way.
+    const bool first = mixed[i].name == "c5-1";
+    EXPECT_EQ(first ? test::c5().name : std::string("heavy"), mixed[i].car.name) << mixed[i].name;
+    EXPECT_EQ(mixed[i].car.chassis.total_mass, test::c5().chassis.total_mass + (first ? 0.0 : 330.0)) << mixed[i].name;
+    EXPECT_EQ(mixed[i].skill.grip, same[i].skill.grip);  // bit for bit
+    EXPECT_EQ(mixed[i].skill.reaction, same[i].skill.reaction);
+    EXPECT_EQ(mixed[i].name.back(), same[i].name.back());
+  }
+}
+
 void expect_clean(const Race& race, int laps) {
   EXPECT_EQ(race.status(), kStepOk) << "watchdog";
   EXPECT_EQ(race.end_reason(), "finished");

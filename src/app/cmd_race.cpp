@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
+#include <map>
 #include <memory>
 
 #include "app/commands.h"
@@ -37,6 +38,7 @@ struct RaceOptions {
   TrackOptions track;
   int opponents = 5, laps = 3;
   std::string grid = "fastest-first", results, out, record;  ///< results "": new_data_file("results", ...)
+  std::vector<std::string> opponent_cars;  ///< the opponents' car files, taken in turn (none: --car)
   double keyframe_interval = 1.0;  ///< [s] between a replay's keyframes
   SessionOptions session;  ///< the track limits: the rules file's [race] unless --session says otherwise
   uint64_t seed = 1;
@@ -79,9 +81,26 @@ int race(const RaceOptions& o) {
   if (!track.ground.path_closed || track.ground.path.size() < 3)
     throw InputError(Error{to.file, 0, "--track", "has no closed centreline to race on (apex track centreline FILE)"});
   const GridOrder order = o.grid == "fastest-first" ? GridOrder::kFastestFirst : GridOrder::kFastestLast;
-  const std::string stem = std::filesystem::path(o.sim.car).stem().string();
-  std::vector<RaceEntry> field = make_field(car, stem, o.opponents + 1, o.seed, order);
-  const double margin = racing_line_margin(car);
+  // The field: the first car in --car, the opponents in the --opponent-car files in turn (or --car too).
+  const auto stem = [](const std::string& f) { return std::filesystem::path(f).stem().string(); };
+  std::vector<FieldCar> others;
+  for (const std::string& f : o.opponent_cars) others.push_back({load_car(f), stem(f)});
+  std::vector<FieldCar> cars{{car, stem(o.sim.car)}};
+  for (int k = 0; k < o.opponents; ++k) cars.push_back(others.empty() ? cars.front() : others[k % others.size()]);
+  std::vector<RaceEntry> field = make_field(cars, o.seed, order);
+  double margin = 0.0;  // the racing line keeps the widest car's margin from the edges
+  std::string models;   // "Chevrolet Corvette C5 x2, Heavier C5 x1"
+  {
+    std::vector<std::pair<std::string, int>> count;
+    for (const FieldCar& c : cars) {
+      margin = std::max(margin, racing_line_margin(c.car));
+      auto it = std::find_if(count.begin(), count.end(), [&](const auto& n) { return n.first == c.car.name; });
+      if (it == count.end()) count.emplace_back(c.car.name, 1);
+      else ++it->second;
+    }
+    for (const auto& [name, n] : count)
+      models += (models.empty() ? "" : ", ") + name + (count.size() > 1 ? " x" + std::to_string(n) : "");
+  }
   std::string cache;
   auto line = std::make_shared<const RacingLine>(cached_racing_line(to.file, track_corridor(track), margin, &cache));
   RaceSettings rs;
@@ -93,7 +112,7 @@ int race(const RaceOptions& o) {
   std::shared_ptr<const GroundMesh> ground = std::make_shared<const GroundMesh>(std::move(lt.track.ground));
   Race race(ground, std::move(lt.index), lt.track, line, o.sim.settings(), field, rs);
   std::printf("race: %d car%s (%s), %d lap%s of %s (%.0f m), %.0f Hz x %d substeps, %s; racing line %s\n",
-              race.world().car_count(), race.world().car_count() == 1 ? "" : "s", car.name.c_str(), o.laps,
+              race.world().car_count(), race.world().car_count() == 1 ? "" : "s", models.c_str(), o.laps,
               o.laps == 1 ? "" : "s", ground->name.c_str(),
               line->path.length(), o.sim.hz, o.sim.substeps, o.sim.solver.c_str(),
               cache.empty() ? "computed (no folder to cache it in)" : cache.c_str());
@@ -115,12 +134,19 @@ int race(const RaceOptions& o) {
   std::fflush(stdout);
   // The session into the lap database as it goes: each car's laps as they complete, the results at the end.
   LapRecorder laps_db(o.database, session_record("race", o.sim), TrackSource{to.file, ground->name});
-  const int car_id = laps_db.car(car);
+  std::vector<int> car_ids;  // each car's handle in the lap database, one a car file
+  std::map<std::string, int> handle_of_file;
+  for (CarId k = 0; k < race.world().car_count(); ++k) {
+    const CarParams& c = race.entry(k).car;
+    auto it = handle_of_file.find(c.source_file);
+    if (it == handle_of_file.end()) it = handle_of_file.emplace(c.source_file, laps_db.car(c)).first;
+    car_ids.push_back(it->second);
+  }
   std::vector<size_t> recorded(static_cast<size_t>(race.world().car_count()), 0);
   const auto record_laps = [&] {
     for (CarId k = 0; k < race.world().car_count(); ++k)
       for (const std::vector<LapTime>& laps = race.timer(k).laps(); recorded[k] < laps.size(); ++recorded[k])
-        laps_db.lap(car_id, race.entry(k).name, laps[recorded[k]]);
+        laps_db.lap(car_ids[static_cast<size_t>(k)], race.entry(k).name, laps[recorded[k]]);
   };
   const InterruptScope interrupt;
   // Progress: the race distance every car has covered, each counted up to the full distance.
@@ -181,7 +207,7 @@ int race(const RaceOptions& o) {
   for (const RaceStanding& s : st)
     if (s.jump_start) std::printf("penalty: %s jump start +%.1f s\n", s.name.c_str(), s.penalty);
   write_results(results, st);
-  laps_db.results(car_id, st);
+  laps_db.results(car_ids, st);
   std::printf("results: %s%s\n", results.c_str(), o.out.empty() ? "" : (", telemetry: " + o.out + "/").c_str());
   if (replay && !replay_failed)
     std::printf("replay: %s (%.1f MB; apex replay FILE --verify re-simulates it)\n", o.record.c_str(),
@@ -201,6 +227,9 @@ Command add_race_command(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand("race", "headless race of AI cars from a standing start; results CSV");
   o->sim.add_to(*cmd);
   o->track.add_to(*cmd);
+  cmd->add_option("--opponent-car", o->opponent_cars,
+                  "car file(s) for the opponents, taken in turn (repeat it, or separate with commas; default --car)")
+      ->delimiter(',');
   cmd->add_option("--opponents", o->opponents, "AI cars besides the first (the field is N + 1)")
       ->capture_default_str()->check(CLI::Range(0, 39));
   cmd->add_option("--laps", o->laps, "race distance in laps")->capture_default_str()->check(CLI::Range(1, 1000));

@@ -72,7 +72,7 @@ bool DriveRaceScreens::frame(const Race& race, CarId me, float w, float h, LapRe
       std::printf("P%s %s %s %s %s%s%s\n", r.position.c_str(), r.name.c_str(), r.time.c_str(), r.laps.c_str(),
                   r.best.c_str(), r.penalty.empty() ? "" : " ", r.penalty.c_str());
     std::fflush(stdout);
-    if (db) db->results(db_car, st);
+    if (db) db->results(std::vector<int>(st.size(), db_car), st);  // the field is one car file
   }
   if (!results) return false;
   const ResultsChoice c =

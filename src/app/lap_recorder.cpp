@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <map>
 #include <system_error>
 
 #include "app/sim_options.h"
@@ -217,10 +218,13 @@ bool LapRecorder::save_ghost(int64_t lap_id, double sample_hz, const std::string
   }
 }
 
-void LapRecorder::results(int car, const std::vector<RaceStanding>& standings) {
-  if (!db_ || car < 0) return;
-  std::vector<ResultRecord> rows;
+void LapRecorder::results(const std::vector<int>& car_of, const std::vector<RaceStanding>& standings) {
+  if (!db_) return;
+  std::map<int, std::vector<ResultRecord>> rows_of;  // by car file: the rows of its cars
   for (const RaceStanding& s : standings) {
+    const size_t k = static_cast<size_t>(s.car);
+    const int car = k < car_of.size() ? car_of[k] : -1;
+    if (car < 0) return;  // not recording
     ResultRecord r;
     r.position = s.position;
     r.driver = s.name;
@@ -232,11 +236,13 @@ void LapRecorder::results(int car, const std::vector<RaceStanding>& standings) {
     r.distance_m = s.distance;
     r.resets = s.resets;
     r.penalty_s = s.penalty;
-    rows.push_back(r);
+    rows_of[car].push_back(r);
   }
   try {
-    const int64_t id = car_id(car);
-    db_->add_results(session_, id, rows);
+    for (const auto& [car, rows] : rows_of) {
+      const int64_t id = car_id(car);
+      db_->add_results(session_, id, rows);
+    }
   } catch (const DatabaseError& e) {
     stop(e, "the race results are not saved");
   }

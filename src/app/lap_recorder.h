@@ -72,8 +72,8 @@ class LapRecorder {
   /// LapDatabase::save_ghost for lap `lap_id` (from lap()); false when not kept. A failure warns and stops the
   /// recording like a lap's.
   bool save_ghost(int64_t lap_id, double sample_hz, const std::string& samples);
-  /// A race's classification, all cars the one car file `car`.
-  void results(int car, const std::vector<RaceStanding>& standings);
+  /// A race's classification: `car_of[id]` is the handle of car `id`'s file (RaceStanding::car).
+  void results(const std::vector<int>& car_of, const std::vector<RaceStanding>& standings);
 
  private:
   /// The session's id and the car's, their rows written on first use. Throws DatabaseError.

@@ -57,11 +57,16 @@ ReplayHeader make_replay_header(const std::string& verb, const SimOptions& sim, 
   h.recorded_utc = utc;
   h.verb = verb;
   h.settings = world.settings();
-  add_file(h.files, "car", sim.car);
-  for (const TireParams* t : {&car.front_tire, &car.rear_tire}) {
-    add_file(h.files, "tire", t->source_file);
-    add_file(h.files, "tire", t->tir_file);
-  }
+  const auto add_car = [&](const std::string& file, const CarParams& c) {
+    add_file(h.files, "car", file);
+    for (const TireParams* t : {&c.front_tire, &c.rear_tire}) {
+      add_file(h.files, "tire", t->source_file);
+      add_file(h.files, "tire", t->tir_file);
+    }
+  };
+  add_car(sim.car, car);
+  for (const RaceEntry& e : field)  // a field of several car files: each one's files
+    if (!e.car.source_file.empty()) add_car(e.car.source_file, e.car);
   add_file(h.files, "track", track.file);
   const std::string side = sidecar_path(track.file);
   if (std::filesystem::is_regular_file(side)) add_file(h.files, "sidecar", side);
@@ -76,7 +81,7 @@ ReplayHeader make_replay_header(const std::string& verb, const SimOptions& sim, 
     ReplayCar c;
     const size_t i = static_cast<size_t>(k);
     c.name = i < field.size() ? field[i].name : "car-" + std::to_string(k + 1);
-    c.car_file = car_file;
+    c.car_file = i < field.size() && !field[i].car.source_file.empty() ? absolute(field[i].car.source_file) : car_file;
     if (i < field.size()) {
       c.grip = field[i].skill.grip;
       c.reaction = field[i].skill.reaction;

@@ -105,6 +105,11 @@ PathShape road_shape(const LoopPath& line, const GroundIndex& ground, const std:
 
 std::vector<RaceEntry> make_field(const CarParams& car, const std::string& stem, int cars, uint64_t seed,
                                   GridOrder order) {
+  return make_field(std::vector<FieldCar>(static_cast<size_t>(std::max(cars, 0)), FieldCar{car, stem}), seed, order);
+}
+
+std::vector<RaceEntry> make_field(const std::vector<FieldCar>& entries, uint64_t seed, GridOrder order) {
+  const int cars = static_cast<int>(entries.size());
   std::vector<RaceEntry> field;
   uint64_t x = seed * 6364136223846793005ull + 1442695040888963407ull;
   auto uniform = [&x] {  // [0, 1): a 64-bit LCG's top bits (same on every platform)
@@ -113,8 +118,8 @@ std::vector<RaceEntry> make_field(const CarParams& car, const std::string& stem,
   };
   for (int k = 0; k < cars; ++k) {
     RaceEntry e;
-    e.name = stem + "-" + std::to_string(k + 1);
-    e.car = car;
+    e.name = entries[static_cast<size_t>(k)].stem + "-" + std::to_string(k + 1);
+    e.car = entries[static_cast<size_t>(k)].car;
     // Spread evenly over the range (so a small field is not all alike), then jittered.
     const double u = cars > 1 ? (k + 0.5 * uniform()) / cars : 0.5;
     e.skill.grip = 0.67 - 0.05 * u;

@@ -90,9 +90,17 @@ PathShape road_shape(const LoopPath& line, const GroundIndex& ground, const std:
 /// The order of the grid by the drivers' skill.
 enum class GridOrder { kFastestFirst, kFastestLast };
 
-/// A field of `cars` AI drivers in the same car, named STEM-1 .. STEM-N, each with its own skill: grip from 0.62 to
-/// 0.67 of the tires' peak and a reaction time of 0 to 0.15 s, spread over the field by a fixed sequence from
-/// `seed` (the same seed, the same field), lined up by `order`.
+/// One entry's car and the stem of its name (the car file's name: "corvette_c5").
+struct FieldCar {
+  CarParams car;
+  std::string stem;
+};
+
+/// A field of AI drivers, entry k in cars[k] named STEM-(k+1), each with its own skill: grip from 0.62 to 0.67 of
+/// the tires' peak and a reaction time of 0 to 0.15 s, spread over the field by a fixed sequence from `seed` (the
+/// same seed, the same field), lined up by `order`. The skills do not depend on the cars.
+std::vector<RaceEntry> make_field(const std::vector<FieldCar>& cars, uint64_t seed, GridOrder order);
+/// The same with `cars` entries all in `car`.
 std::vector<RaceEntry> make_field(const CarParams& car, const std::string& stem, int cars, uint64_t seed,
                                   GridOrder order);
 
