@@ -198,7 +198,7 @@ if(APEX_BUILD_APP)
   # HUD: gauges, the rear-view mirror and the lap panel visible in a frame apex drive renders offscreen.
   add_executable(test_hud test_hud.cpp)
   target_link_libraries(test_hud PRIVATE apex_ui GTest::gtest_main PkgConfig::STB SDL2::SDL2)
-  target_compile_definitions(test_hud PRIVATE APEX_BINARY="$<TARGET_FILE:apex>")
+  target_compile_definitions(test_hud PRIVATE APEX_BINARY="$<TARGET_FILE:apex>" APEX_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   add_dependencies(test_hud apex)
   add_test(NAME Hud.GaugesMirrorAndLapsInTheRenderedFrame COMMAND test_hud --gtest_filter=-Hud.DriveRace*)
   set_tests_properties(Hud.GaugesMirrorAndLapsInTheRenderedFrame PROPERTIES LABELS render TIMEOUT 180)

@@ -216,6 +216,24 @@ TEST(Hud, LapPanelShowsTheDeltaAndColouredSectors) {
 
 // The lap row's words: a lap or, point to point (a hill climb), a run; INVALID once it no longer counts; with none
 // under way the grid, the out-lap, or a stage's start before the first run and the finish after one.
+// The hill climb's start is on a 7 % grade: standing there in neutral, the car is held on its parking brake until
+// the driver opens the throttle (it had rolled off by itself, 4.4 km/h after 5 s, over the start line that starts
+// the clock). 300 frames at 60 Hz, no input: still standing at the end.
+TEST(Hud, TheCarWaitsAtTheHillClimbsStartUntilTheThrottle) {
+  const std::string dir = test::temp_dir("hold");
+  const std::string cmd = std::string("SDL_VIDEODRIVER=offscreen ") + APEX_BINARY +
+                          " drive --offscreen --slow --width 320 --height 180 --no-record --frames 300 --track " +
+                          std::string(APEX_SOURCE_DIR) + "/tracks/hill_climb/hill_climb.toml --database " + dir +
+                          "/laps.sqlite > " + dir + "/log.txt 2>&1";
+  ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
+  std::ifstream in(dir + "/log.txt");
+  const std::string log((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const size_t at = log.find("ended after 5.0 s of simulated time at ");
+  ASSERT_NE(at, std::string::npos) << log;
+  const double kmh = std::stod(log.substr(at + std::string("ended after 5.0 s of simulated time at ").size()));
+  EXPECT_LT(kmh, 0.5) << log;
+}
+
 // The replay bar's lap: in a race of N laps it counts to N and then says "in-lap" (the leader's lap after the flag
 // is in the recording, and counting it showed "lap 1/2" for a one-lap race); outside a race, of the laps recorded.
 TEST(Hud, ReplayBarLapCountsTheRaceDistanceThenTheInLap) {

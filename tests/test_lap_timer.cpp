@@ -240,6 +240,31 @@ TEST(LapSession, AnInvalidLapIsKeptAndMarkedButNeverTheBest) {
   EXPECT_TRUE(laps[2].valid);
 }
 
+// The driver's restart (apex drive, Backspace): put back where the session started, on the grid 0.05 rad (2.5 m)
+// behind the line, the car is timed as at the start, lap 1 from the restart (a reset elsewhere gives an out-lap),
+// and the laps done stay.
+TEST(LapSession, ARestartAtTheGridTimesLapOneFromTheRestartAndKeepsTheLaps) {
+  LapSession session(gate_at(0.0));
+  const double a0 = -0.05;
+  session.start(point_at(0.0, on_circle(a0)));
+  ASSERT_TRUE(session.timer().timing());  // on the grid: lap 1 from the start
+  double t = 0.0, a = a0;
+  while (session.timer().laps().empty()) t += kDt, a += kOmega * kDt, session.update(point_at(t, on_circle(a)));
+  for (int i = 0; i < 300; ++i) t += kDt, a += kOmega * kDt, session.update(point_at(t, on_circle(a)));  // into lap 2
+  session.relocate(point_at(t, on_circle(a - 1.0)));  // a reset elsewhere: lap 2 abandoned, an out-lap follows
+  EXPECT_FALSE(session.timer().timing());
+  const double t_restart = t;
+  session.restart(point_at(t, on_circle(a0)));  // back to the grid
+  EXPECT_TRUE(session.timer().timing());
+  ASSERT_EQ(session.timer().laps().size(), 1u);
+  a = a0;
+  while (session.timer().laps().size() == 1) t += kDt, a += kOmega * kDt, session.update(point_at(t, on_circle(a)));
+  // Lap 2 runs from the restart to the second crossing: a whole lap plus the 0.05 rad to the line, within a step.
+  const double exact = (2.0 * units::kPi + 0.05) / kOmega;
+  EXPECT_NEAR(session.timer().laps()[1].time, exact, kDt);
+  EXPECT_NEAR(session.timer().laps()[1].end - t_restart, exact, kDt);
+}
+
 // Crossing the line with all four wheels off (from 0.2 rad before it to 0.2 rad after): the lap that ends and the
 // lap that begins off the track are both invalid; the one after, back on the road, counts.
 TEST(LapSession, ALapBegunOffTheTrackIsInvalid) {

@@ -230,11 +230,16 @@ int drive(const DriveOptions& o) {
   // restart (key, pause menu; not in a race): back where the drive began, at rest, the run or lap under way
   // abandoned: the next run of a point-to-point road.
   const SpawnPose start_pose{cur.chassis.position, cur.yaw};
+  // Standing at the start the car is held on its parking brake until the driver opens the throttle, as a driver
+  // holds a car on the brake: on a slope (the hill climb's start) it would otherwise roll off by itself, over the
+  // start line that starts the clock, or creep off a race's grid into a jump start.
+  bool on_hold = !playback;
   const auto reset_me = [&](bool to_start = false) {
     if (playback) return;  // a replay's resets are in it
+    on_hold = on_hold || to_start;
     me.reset(to_start ? start_pose : me.last_valid_pose());
     prev = cur = me.snapshot();
-    if (lap_session) lap_session->relocate(cur);
+    if (lap_session) to_start ? lap_session->restart(cur) : lap_session->relocate(cur);
     if (race) race->relocated(me_id);
     acc = 0;
     renderer.reset_history();
@@ -337,6 +342,8 @@ int drive(const DriveOptions& o) {
           in.throttle = std::max(in.throttle, o.throttle);
           in.steer_angle += units::deg_to_rad(o.steer_deg);
         }
+        if (on_hold && in.throttle > 0.0) on_hold = false;
+        if (on_hold) in.handbrake = 1.0;
         engage_first_from_neutral(in, cur.gear);
         const auto s0 = std::chrono::steady_clock::now();
         const size_t laps_before = timer ? timer->laps().size() : 0;

@@ -18,6 +18,7 @@ LapSession::LapSession(const Gate& start_finish, std::vector<Gate> sectors, cons
     : timer_(start_finish, std::move(sectors), finish), limits_(rules), distance_(start_finish, path) {}
 
 void LapSession::start(const SimSnapshot& s, double grid_depth, double overlap) {
+  grid_depth_ = grid_depth, overlap_ = overlap;
   timer_.start(s.time, s.chassis.position, grid_depth, overlap);
   begin(s);
 }
@@ -79,6 +80,12 @@ void LapSession::relocate(const SimSnapshot& s) {
   distance_.start(s.chassis.position.head<2>());
   delta_.reset();
   prev_t_ = s.time;
+}
+
+void LapSession::restart(const SimSnapshot& s) {
+  relocate(s);
+  timer_.start(s.time, s.chassis.position, grid_depth_, overlap_);
+  if (timer_.timing()) trace_.record(distance_.distance(), 0.0);
 }
 
 std::vector<double> LapSession::best_sectors() const {

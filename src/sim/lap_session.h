@@ -54,6 +54,9 @@ class LapSession {
   std::optional<LapTime> update(const SimSnapshot& s);
   /// The car was put somewhere else (a reset): the lap under way is abandoned (LapTimer::relocate).
   void relocate(const SimSnapshot& s);
+  /// The car was put back where the session started: the lap under way is abandoned and the car is timed as it
+  /// was at start() (on the grid: lap 1 from now; else an out-lap). The laps done stay.
+  void restart(const SimSnapshot& s);
 
   const LapTimer& timer() const { return timer_; }
   const TrackLimits& limits() const { return limits_; }
@@ -77,6 +80,7 @@ class LapSession {
   std::optional<double> delta_;
   double prev_t_ = 0.0;
   bool started_ = false;
+  double grid_depth_ = 50.0, overlap_ = 5.0;  ///< [m] as start() was given them, for restart()
 };
 
 }  // namespace apex

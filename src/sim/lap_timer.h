@@ -27,7 +27,8 @@ class LapTimer {
   /// run is timed from crossing it to crossing the finish, and the next run from the next crossing of the start.
   explicit LapTimer(const Gate& start_finish, std::vector<Gate> sectors = {}, const std::optional<Gate>& finish = {});
 
-  /// Before the first update: a standing start at time t with the reference point at p. When p lies inside the
+  /// Before the first update (or after relocate(): a restart): a standing start at time t with the reference point
+  /// at p. When p lies inside the
   /// gate's span, at most `grid_depth` [m] behind it or `overlap` [m] past it (a car standing on the line), lap 1
   /// is timed from t, and the crossing of the line just ahead of a grid slot does not end it (a race start);
   /// otherwise timing starts at the first crossing (an out-lap). Point to point, a car behind the start line is
