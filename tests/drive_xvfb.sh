@@ -22,6 +22,8 @@ xdotool key F12
 sleep 2
 xdotool key BackSpace  # restart: back to where the drive began, at rest
 sleep 2
+# stdout is a file here: its lines are written as they happen (line-buffered), not when the program ends.
+grep -q "apex drive: back to the start" "$dir/log.txt" || { echo "FAIL: the restart's line not in the log yet"; exit 1; }
 kill -TERM "$apid"
 wait "$apid"
 rc=$?

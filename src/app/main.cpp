@@ -32,6 +32,8 @@ void require_finite_numbers(const CLI::App& app) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  // Line by line even into a pipe or a file (`apex drive | tee`): a lap's line appears when the lap ends.
+  std::setvbuf(stdout, nullptr, _IOLBF, 1 << 16);
   // Past a file size limit (ulimit -f) write(2) should fail with EFBIG, which the writers report, rather than the
   // default SIGXFSZ killing the process with a half-written file.
   std::signal(SIGXFSZ, SIG_IGN);
