@@ -28,6 +28,12 @@ expect 2 "apex: rnu: no such command (the commands: " rnu
 expect 2 "--throttle: Value 1.5 not in range" run --throttle 1.5
 [ "$(wc -l < "$dir/err.txt")" -eq 1 ] || fail "an option's mistake is not one line: $(cat "$dir/err.txt")"
 
+# apex sound of no length: refused, not an empty WAV (the verb exists where the app is built).
+if "$apex" sound --help > /dev/null 2>&1; then
+  expect 2 "--launch-s: with --stop-s gives no sound: together at least 0.1 s" sound --launch-s 0 --stop-s 0 --out "$dir/z.wav"
+  [ ! -e "$dir/z.wav" ] || fail "apex sound of no length wrote $dir/z.wav"
+fi
+
 # A directory where a file is expected: one line saying so (a track's folder names the files in it).
 mkdir "$dir/folder"
 expect 2 "$dir/folder: cannot open file: it is a directory" run --car "$dir/folder"

@@ -83,9 +83,14 @@ Command add_sound_command(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand("sound", "render the car's sound for a launch and stop into a WAV file");
   o->sim.add_to(*cmd);
   cmd->add_option("--out", o->out, "WAV file to write")->capture_default_str();
-  cmd->add_option("--launch-s", o->launch_s, "full-throttle time [s]")->check(CLI::Range(0.0, 120.0));
-  cmd->add_option("--stop-s", o->stop_s, "braking time [s]")->check(CLI::Range(0.0, 60.0));
-  return [o] { return run(*o); };
+  cmd->add_option("--launch-s", o->launch_s, "full-throttle time [s]")->capture_default_str()
+      ->check(CLI::Range(0.0, 120.0));
+  cmd->add_option("--stop-s", o->stop_s, "braking time [s]")->capture_default_str()->check(CLI::Range(0.0, 60.0));
+  return [o] {
+    if (!(o->launch_s + o->stop_s >= 0.1))  // a WAV of no samples is no sound to listen to
+      throw InputError(Error{"", 0, "--launch-s", "with --stop-s gives no sound: together at least 0.1 s"});
+    return run(*o);
+  };
 }
 
 }  // namespace apex
