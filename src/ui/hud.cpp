@@ -83,7 +83,9 @@ void draw_mirror(unsigned texture, float width_fraction, float w, float h) {
 }
 
 void draw_telemetry_overlay(const SimSnapshot& s, const CarParams& car, const HudInfo& info) {
-  ImGui::SetNextWindowPos(ImVec2(8, 40), ImGuiCond_FirstUseEver);
+  // At the top right, clear of the lap panel (top left, drawn over windows), the mirror (top centre) and the
+  // gauges (bottom right) on a 16:9 display; placed where it appears each time F1 shows it (it can be dragged).
+  ImGui::SetNextWindowPos(ImVec2(ImGui::GetIO().DisplaySize.x - 8.0f, 8.0f), ImGuiCond_Appearing, ImVec2(1.0f, 0.0f));
   ImGui::SetNextWindowBgAlpha(0.6f);
   ImGui::Begin("telemetry (F1)", nullptr, ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoFocusOnAppearing);
   static const char* kName[kNumWheels] = {"FL", "FR", "RL", "RR"};
