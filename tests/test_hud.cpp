@@ -216,9 +216,9 @@ TEST(Hud, LapPanelShowsTheDeltaAndColouredSectors) {
 
 // The lap row's words: a lap or, point to point (a hill climb), a run; INVALID once it no longer counts; with none
 // under way the grid, the out-lap, or a stage's start before the first run and the finish after one.
-// The hill climb's start is on a 7 % grade: standing there in neutral, the car is held on its parking brake until
-// the driver opens the throttle (it had rolled off by itself, 4.4 km/h after 5 s, over the start line that starts
-// the clock). 300 frames at 60 Hz, no input: still standing at the end.
+// The hill climb's road falls away from its start (2 % at the spawn, 11 % 100 m on): standing there in neutral,
+// the car is held on its parking brake until the driver opens the throttle (it had rolled off by itself, 4.4 km/h
+// after 5 s, over the start line that starts the clock). 300 frames at 60 Hz, no input: still standing at the end.
 TEST(Hud, TheCarWaitsAtTheHillClimbsStartUntilTheThrottle) {
   const std::string dir = test::temp_dir("hold");
   const std::string cmd = std::string("SDL_VIDEODRIVER=offscreen ") + APEX_BINARY +
