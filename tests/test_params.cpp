@@ -396,6 +396,22 @@ TEST_F(BadFile, KeyOfTheOtherVariant) {
                               "driveline.lsd_preload_N_m: is not used with differential = \"open\"");
 }
 
+// The quadratic curve's peak below the redline must be an engine's torque: a c0 of 5.2e88 N m (fuzz_car's input,
+// tests/corpus/car/regression_quadratic_torque_huge.toml) is named with the peak it makes, which had been cast
+// to a long long past its range (UBSan: undefined behaviour).
+TEST_F(BadFile, QuadraticTorqueCurveOutOfRangeNamesItsPeak) {
+  std::vector<std::string> car = split_lines(read_text(kParams / "cars" / "report_2010.toml"));
+  const int line = edit(car, "engine", "quadratic_c0_N_m", "quadratic_c0_N_m = 5.2333e88");
+  write_text(car_file(), join_lines(car));
+  EXPECT_EQ(error_of([&] { apex::load_car(car_file()); }),
+            at(line) + "engine.quadratic_c0_N_m: the curve reaches 5.23e+88 N m below the redline, must be in "
+                       "[0, 20000]");
+  car = split_lines(read_text(kParams / "cars" / "report_2010.toml"));
+  edit(car, "engine", "quadratic_c0_N_m", "quadratic_c0_N_m = 25000");  // a small excess reads in whole N m
+  write_text(car_file(), join_lines(car));
+  EXPECT_NE(error_of([&] { apex::load_car(car_file()); }).find("the curve reaches 25"), std::string::npos);
+}
+
 TEST_F(BadFile, TorqueKeyOfTheOtherVariant) {
   const int line = edit_car("engine", "idle_rpm", "quadratic_c0_N_m = 500");
   EXPECT_EQ(load_error(), at(line) + "engine.quadratic_c0_N_m: is not used with torque_curve = \"table\"");

@@ -2,6 +2,7 @@
 
 #include <array>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 
 #include "core/units.h"
@@ -141,9 +142,12 @@ void check_engine(const TomlTable& t, const EngineParams& e) {
       const double w = -e.quad_c1 / (2.0 * e.quad_c2);
       if (w > 0.0 && w < e.redline_speed) peak = std::max(peak, engine_full_torque(e, w));
     }
-    if (!kTorque.contains(peak))
-      t.fail("quadratic_c0_N_m", "the curve reaches " + std::to_string(static_cast<long long>(peak)) +
-                                     " N m below the redline, " + kTorque.describe());
+    if (!kTorque.contains(peak)) {
+      char reach[32];  // %g: a peak of any size (a cast to an integer is undefined past its range)
+      std::snprintf(reach, sizeof reach, std::fabs(peak) < 1e9 ? "%.0f" : "%.3g", peak);
+      t.fail("quadratic_c0_N_m", std::string("the curve reaches ") + reach + " N m below the redline, " +
+                                     kTorque.describe());
+    }
   }
 }
 
