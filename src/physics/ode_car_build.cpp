@@ -143,6 +143,7 @@ double car_energy(const OdeCar& car) {
 
 std::vector<double> car_state(const OdeCar& car) {
   std::vector<double> s;
+  s.reserve(13 * (1 + kNumWheels));  // position, velocity, angular velocity, quaternion for each body: one allocation
   auto add = [&](dBodyID b) {
     for (const dReal* p : {dBodyGetPosition(b), dBodyGetLinearVel(b), dBodyGetAngularVel(b)}) s.insert(s.end(), p, p + 3);
     const dReal* q = dBodyGetQuaternion(b);
