@@ -345,6 +345,37 @@ TEST(TirReader, ErrorsNameFileLineAndKey) {
     EXPECT_NO_THROW(load_tir(write_temp("swift.tir", t), &r));
     EXPECT_NE(std::find(r.ignored.begin(), r.ignored.end(), "SCALING_COEFFICIENTS.LCZ"), r.ignored.end());
   }
+  // Numbers in other units than [UNITS] declares: a radius in metres read as millimetres is a 0.3 mm tyre, a slip
+  // range in radians read as degrees half a degree wide; both are refused with the unit they were read in.
+  {
+    const std::string t = std::regex_replace(base, std::regex("LENGTH\\s*=\\s*'meter'"), "LENGTH = 'mm'");
+    const std::string f = write_temp("mm_on_metres.tir", t);
+    EXPECT_EQ(error_of([&] { load_tir(f); }),
+              f + ":" + std::to_string(line_of(t, "UNLOADED_RADIUS")) +
+                  ": DIMENSION.UNLOADED_RADIUS: is 0.0003135 m (read with [UNITS] LENGTH = 'mm'): must be in [0.1, 2] m "
+                  "(a road vehicle's tyre)");
+  }
+  {
+    const std::string t = std::regex_replace(base, std::regex("ANGLE\\s*=\\s*'radians'"), "ANGLE = 'degree'");
+    const std::string f = write_temp("deg_on_radians.tir", t);
+    EXPECT_NE(error_of([&] { load_tir(f); })
+                  .find(": SLIP_ANGLE_RANGE.ALPMAX: the slip-angle range [-0.00872665, 0.00872665] rad (read with "
+                        "[UNITS] ANGLE = 'degree') spans less than 2 deg"),
+              std::string::npos);
+  }
+  for (const auto& [key, value] : {std::pair{"FNOMIN", "4"}, {"VERTICAL_STIFFNESS", "209"}, {"LONGVL", "0.0167"},
+                                   {"INFLPRES", "220"}}) {
+    const std::string f = write_temp("range.tir", set_key(base, key, value));
+    EXPECT_NE(error_of([&] { load_tir(f); }).find(std::string(key) + ": is " + value), std::string::npos) << key;
+  }
+  // A misspelt section would be skipped whole, its coefficients left at their defaults (no rolling resistance).
+  {
+    const std::string t = std::regex_replace(base, std::regex("\\[ROLLING_COEFFICIENTS\\]"), "[ROLLING_COEFFICIENT]");
+    const std::string f = write_temp("section_typo.tir", t);
+    EXPECT_EQ(error_of([&] { load_tir(f); }),
+              f + ":" + std::to_string(line_of(t, "[ROLLING_COEFFICIENT]")) +
+                  ": [ROLLING_COEFFICIENT]: unknown section: a typo of [ROLLING_COEFFICIENTS]?");
+  }
   // Sections of other tools are read past and listed, not refused: a contact-patch section with odd keys.
   {
     const std::string t = base + "\n[CONTACT_PATCH]\nQ_RA1 = 0.5\n[SHAPE]\n{radial width}\n 1.0 0.0\n";

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <fstream>
 #include <map>
@@ -114,17 +115,30 @@ std::string scaling_typo_of(const std::string& name, const std::set<std::string,
 // does not implement). Lenient ones carry settings of other tools (Adams' USE_MODE, MF-Swift's vertical model):
 // apex takes what it knows and lists the rest as ignored. Any other section is ignored as a whole.
 enum class Policy { kStrict, kLenient, kIgnored };
-Policy section_policy(const std::string& s) {
-  static const std::set<std::string, std::less<>> strict = {
+const std::set<std::string, std::less<>>& strict_sections() {
+  static const std::set<std::string, std::less<>> s = {
       "UNITS", "DIMENSION", "OPERATING_CONDITIONS", "SCALING_COEFFICIENTS", "LONGITUDINAL_COEFFICIENTS",
       "LATERAL_COEFFICIENTS", "ALIGNING_COEFFICIENTS", "OVERTURNING_COEFFICIENTS", "ROLLING_COEFFICIENTS",
       "INFLATION_PRESSURE_RANGE", "VERTICAL_FORCE_RANGE", "LONG_SLIP_RANGE", "SLIP_ANGLE_RANGE",
       "INCLINATION_ANGLE_RANGE"};
-  static const std::set<std::string, std::less<>> lenient = {"MDI_HEADER", "MODEL", "VERTICAL", "INERTIA",
-                                                             "STRUCTURAL"};
-  if (strict.count(s)) return Policy::kStrict;
-  if (lenient.count(s)) return Policy::kLenient;
+  return s;
+}
+const std::set<std::string, std::less<>>& lenient_sections() {
+  static const std::set<std::string, std::less<>> s = {"MDI_HEADER", "MODEL", "VERTICAL", "INERTIA", "STRUCTURAL"};
+  return s;
+}
+Policy section_policy(const std::string& s) {
+  if (strict_sections().count(s)) return Policy::kStrict;
+  if (lenient_sections().count(s)) return Policy::kLenient;
   return Policy::kIgnored;
+}
+// The section apex reads that an unknown one looks like a typo of (one edit apart): a misspelt
+// [ROLLING_COEFFICIENT] would otherwise be skipped whole, its coefficients left at their defaults. "" when none.
+std::string section_typo_of(const std::string& s) {
+  for (const auto* names : {&strict_sections(), &lenient_sections()})
+    for (const std::string& k : *names)
+      if (one_edit_apart(s, k)) return k;
+  return "";
 }
 
 // Unit factors to SI of the five [UNITS] quantities.
@@ -196,6 +210,8 @@ std::vector<Entry> parse(const std::string& path, TirReport& report) {
     if (s.front() == '[') {
       if (s.back() != ']' || s.size() < 3) fail(path, line, "", "malformed section header \"" + s + "\"");
       section = upper(trim(s.substr(1, s.size() - 2)));
+      if (const std::string typo = section_typo_of(section); !typo.empty() && section_policy(section) == Policy::kIgnored)
+        fail(path, line, "[" + section + "]", "unknown section: a typo of [" + typo + "]?");
       if (section_policy(section) == Policy::kIgnored && ignored_sections.insert(section).second) {
         report.ignored.push_back("[" + section + "]");
       }
@@ -368,6 +384,50 @@ MagicFormulaParams load_tir(const std::string& path, TirReport* report_out) {
   if (p.LONGVL < 0.0) fail(path, line_of("LONGVL"), key_of("LONGVL"), "must be >= 0");
   for (const char* s : {"LMUX", "LMUY", "LKX", "LKY"}) {
     if (!(p.*(table.at(s).member) >= 0.0)) fail(path, line_of(s), key_of(s), "must be >= 0");
+  }
+  // Physical ranges in SI, after [UNITS]: numbers written in other units than the file declares (LENGTH = 'mm' on
+  // metres, ANGLE = 'degree' on radians) give a tyre of 0.3 mm or a fit range of half a degree, which would load and
+  // run. The message names the [UNITS] entry the value was read with.
+  const auto units_note = [&](MfDimension d) {
+    std::string out;
+    const auto note = [&](const char* q) {
+      const auto it = seen.find(std::string("UNITS.") + q);
+      if (it == seen.end()) return;
+      out += std::string(out.empty() ? " (read with " : ", ") + "[UNITS] " + q + " = '" + it->second->text + "'";
+    };
+    if (d == MfDimension::kLength || d == MfDimension::kSpeed || d == MfDimension::kStiffness ||
+        d == MfDimension::kPressure)
+      note("LENGTH");
+    if (d == MfDimension::kForce || d == MfDimension::kStiffness || d == MfDimension::kPressure) note("FORCE");
+    if (d == MfDimension::kAngle) note("ANGLE");
+    if (d == MfDimension::kSpeed) note("TIME");
+    return out.empty() ? out : out + ")";
+  };
+  const auto within = [&](const char* name, double lo, double hi, const char* unit, const char* what) {
+    const double v = p.*(table.at(name).member);
+    if (!given.count(name) || (v >= lo && v <= hi)) return;
+    const std::string u = *unit ? std::string(" ") + unit : "";
+    char buf[256];
+    std::snprintf(buf, sizeof buf, "is %g%s%s: must be in [%g, %g]%s (%s)", v, u.c_str(),
+                  units_note(table.at(name).dim).c_str(), lo, hi, u.c_str(), what);
+    fail(path, line_of(name), key_of(name), buf);
+  };
+  within("UNLOADED_RADIUS", 0.1, 2.0, "m", "a road vehicle's tyre");
+  within("WIDTH", 0.03, 1.5, "m", "a road vehicle's tyre");
+  within("FNOMIN", 100.0, 2e5, "N", "a tyre's nominal load");
+  within("VERTICAL_STIFFNESS", 1e4, 1e8, "N/m", "a tyre's radial stiffness");
+  within("LONGVL", 1.0, 100.0, "m/s", "the fit's reference speed");
+  within("FZMAX", 100.0, 2e6, "N", "a tyre's load");
+  for (const char* k : {"NOMPRES", "INFLPRES", "PRESMIN", "PRESMAX"}) {
+    if (p.*(table.at(k).member) != 0.0) within(k, 2e4, 2e6, "Pa", "a tyre's inflation pressure: 20 kPa to 2 MPa");
+  }
+  for (const char* k : {"ALPMIN", "ALPMAX", "CAMMIN", "CAMMAX"}) within(k, -M_PI / 2, M_PI / 2, "rad", "an angle of +-90 deg");
+  for (const char* k : {"KPUMIN", "KPUMAX"}) within(k, -10.0, 10.0, "", "a slip ratio");
+  if (given.count("ALPMIN") && given.count("ALPMAX") && p.ALPMAX - p.ALPMIN < 2.0 * M_PI / 180.0) {
+    char buf[256];
+    std::snprintf(buf, sizeof buf, "the slip-angle range [%g, %g] rad%s spans less than 2 deg: not a tyre fit's range",
+                  p.ALPMIN, p.ALPMAX, units_note(MfDimension::kAngle).c_str());
+    fail(path, line_of("ALPMAX"), key_of("ALPMAX"), buf);
   }
   const auto range = [&](const char* lo, const char* hi, double a, double b) {
     if (given.count(lo) && given.count(hi) && !(b > a)) {
