@@ -2,9 +2,12 @@
 // sweep over slip ratio or slip angle, a combined-slip envelope, or (--info) what the .tir reader made of a file.
 #include <CLI/CLI.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <memory>
+#include <string>
+#include <vector>
 
 #include "app/commands.h"
 #include "core/error.h"
@@ -48,6 +51,29 @@ struct Printer {
   }
 };
 
+// The .tir's fit ranges that an operating point leaves, as notes: the Magic Formula holds each input at its range's
+// end (MF-Tyre's convention), so the forces printed are those of the limit, not of the value asked for.
+std::vector<std::string> outside_fit(const TireParams& p, bool right, double fz, double kappa, double alpha,
+                                     double gamma) {
+  std::vector<std::string> notes;
+  if (p.model != TireModelKind::kMagicFormula) return notes;
+  const MagicFormulaParams& m = p.mf;
+  // What the file sees (MagicFormulaTire's input): slip angle mirrored for the other side, outward camber as ISO-W.
+  const double a = (right != m.right_side) ? -alpha : alpha, g = m.right_side ? gamma : -gamma;
+  char buf[160];
+  const auto check = [&](const char* what, double v, double lo, double hi, double scale, const char* unit) {
+    if (!(hi > lo) || (v >= lo && v <= hi)) return;
+    std::snprintf(buf, sizeof buf, "%s %g%s is outside the file's fit range [%g, %g]%s: the forces are those at %g%s",
+                  what, v * scale, unit, lo * scale, hi * scale, unit, std::clamp(v, lo, hi) * scale, unit);
+    notes.emplace_back(buf);
+  };
+  if (m.FZMAX > 0.0) check("load", fz, 0.0, m.FZMAX, 1.0, " N");
+  check("slip ratio", kappa, m.KPUMIN, m.KPUMAX, 1.0, "");
+  check("slip angle (the file's side)", a, m.ALPMIN, m.ALPMAX, 180.0 / M_PI, " deg");
+  check("inclination (the file's ISO-W)", g, m.CAMMIN, m.CAMMAX, 180.0 / M_PI, " deg");
+  return notes;
+}
+
 void print_info(const TireParams& p, const TirReport& r) {
   if (p.model != TireModelKind::kMagicFormula) {
     std::printf("model: Pacejka '89 (tire TOML), radius %.4g m, width %.4g m, friction scale %.4g\n", p.radius, p.width,
@@ -75,6 +101,17 @@ void print_info(const TireParams& p, const TirReport& r) {
               tire->rolling_resistance_moment(m.FNOMIN, 0.0, 0.0) / (m.UNLOADED_RADIUS * m.FNOMIN),
               tire->rolling_resistance_moment(m.FNOMIN, m.LONGVL, 0.0) / (m.UNLOADED_RADIUS * m.FNOMIN),
               tire->rolling_resistance_moment(m.FNOMIN, 200 / 3.6, 0.0) / (m.UNLOADED_RADIUS * m.FNOMIN));
+  const auto range = [](double lo, double hi, double scale) {
+    char b[64];
+    if (hi > lo) std::snprintf(b, sizeof b, "%g to %g", lo * scale, hi * scale);
+    else std::snprintf(b, sizeof b, "any");
+    return std::string(b);
+  };
+  std::printf("fit ranges (inputs beyond are held at the limit): load %s N, slip ratio %s, slip angle %s deg, "
+              "inclination %s deg, pressure %s kPa\n",
+              m.FZMAX > 0.0 ? range(0.0, m.FZMAX, 1.0).c_str() : "any", range(m.KPUMIN, m.KPUMAX, 1.0).c_str(),
+              range(m.ALPMIN, m.ALPMAX, 180.0 / M_PI).c_str(), range(m.CAMMIN, m.CAMMAX, 180.0 / M_PI).c_str(),
+              range(m.PRESMIN, m.PRESMAX, 1e-3).c_str());
   std::printf("defaulted (not in the file; the format's default): %zu\n", r.defaulted.size());
   for (const auto& d : r.defaulted) std::printf("  %s\n", d.c_str());
   std::printf("ignored (not used by apex): %zu\n", r.ignored.size());
@@ -115,8 +152,16 @@ int run(const TireOptions& o) {
   }
   if (o.sweep.empty()) {
     pr.point(o.load, o.slip_ratio, units::deg_to_rad(o.slip_angle_deg), gamma);
+    for (const std::string& n :
+         outside_fit(p, pr.right, o.load, o.slip_ratio, units::deg_to_rad(o.slip_angle_deg), gamma))
+      std::printf("note: %s\n", n.c_str());
     return 0;
   }
+  // A sweep's fixed inputs outside the fit: said on stderr, the CSV stays a table.
+  const double swept_kappa = o.sweep == "slip-ratio" ? 0.0 : o.slip_ratio;
+  const double swept_alpha = o.sweep == "slip-angle" ? 0.0 : units::deg_to_rad(o.slip_angle_deg);
+  for (const std::string& n : outside_fit(p, pr.right, o.load, swept_kappa, swept_alpha, gamma))
+    std::fprintf(stderr, "note: %s\n", n.c_str());
   pr.header();
   for (int i = -100; i <= 100; ++i) {
     if (o.sweep == "slip-ratio") pr.point(o.load, i * 0.01, units::deg_to_rad(o.slip_angle_deg), gamma);
