@@ -62,6 +62,12 @@ expect 2 "gear 7, but the car has 6 forward gears" run --inputs "$dir/inputs.tom
 expect 2 "--area: needs --track" run --area skidpad
 expect 2 "--scale: needs --track" run --scale 2
 
+# The telemetry format by extension in any case; a name no writer takes is refused before the run, not made a CSV.
+expect 2 "no telemetry format is written as '.parquet'" run --duration 1 --out "$dir/t.parquet"
+[ ! -e "$dir/t.parquet" ] || fail "--out t.parquet: a file was written"
+expect 0 "" run --duration 0.2 --out "$dir/t.H5"
+[ "$(head -c 4 "$dir/t.H5" | tail -c 3)" = "HDF" ] || fail "--out t.H5: not an HDF5 file"
+
 # A device that is full from the first byte.
 if [ -w /dev/full ]; then
   expect 2 "/dev/full: cannot write: No space left on device" run --out /dev/full

@@ -39,3 +39,9 @@ for w in fl fr rl rr; do grep -q "load $w" wl.svg || { echo "wl.svg: legend lack
 rc=$?
 [ "$rc" -eq 2 ] || { echo "bad channel: exit code $rc, expected 2"; exit 1; }
 grep -q "^--channels: nope: no such channel" err.txt || { echo "bad channel message: $(cat err.txt)"; exit 1; }
+# A folder that does not exist: refused before gnuplot runs (gnuplot would draw the PNG to the terminal instead).
+"$apex" plot step.csv --kind gg --out nodir/gg.png > out.bin 2> err.txt
+rc=$?
+[ "$rc" -eq 2 ] || { echo "missing folder: exit code $rc, expected 2"; exit 1; }
+grep -q "^--out: nodir/gg.png: cannot write it: its folder nodir does not exist" err.txt || { echo "missing folder message: $(cat err.txt)"; exit 1; }
+[ ! -s out.bin ] || { echo "missing folder: $(wc -c < out.bin) bytes on stdout"; exit 1; }

@@ -5,6 +5,8 @@
 
 #include <CLI/CLI.hpp>
 
+#include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -18,6 +20,7 @@
 #include "core/error.h"
 #include "core/frame.h"
 #include "core/units.h"
+#include "io/atomic_file.h"
 #include "io/car_loader.h"
 #include "vehicle/tire.h"
 
@@ -158,10 +161,14 @@ void draw_plot(const std::string& telemetry, const std::string& kind, const std:
   } else {
     throw InputError(Error{"--kind", 0, kind, "must be one of time, gg, wheel-load, understeer, tire"});
   }
-  std::string term;
-  if (ends_with(out, ".png")) term = "pngcairo size 1200,700 enhanced font 'DejaVu Sans,11'";
-  else if (ends_with(out, ".svg")) term = "svg size 1200,700 enhanced font 'DejaVu Sans,11' background '#ffffff'";
+  std::string term, lower = out;
+  std::transform(lower.begin(), lower.end(), lower.begin(), [](unsigned char c) { return std::tolower(c); });
+  if (ends_with(lower, ".png")) term = "pngcairo size 1200,700 enhanced font 'DejaVu Sans,11'";
+  else if (ends_with(lower, ".svg")) term = "svg size 1200,700 enhanced font 'DejaVu Sans,11' background '#ffffff'";
   else throw InputError(Error{"--out", 0, out, "must end in .png or .svg"});
+  // gnuplot, failing to open its output, draws to its stdout instead: a PNG's bytes on the terminal.
+  if (const std::string why = file_unwritable(out); !why.empty())
+    throw InputError(Error{"--out", 0, out, "cannot write it: " + why});
 
   char data[] = "/tmp/apex_plot_XXXXXX";
   const int fd = mkstemp(data);
@@ -186,7 +193,7 @@ void draw_plot(const std::string& telemetry, const std::string& kind, const std:
               (i < styles.size() ? styles[i] : style) +
               " title " + quote(series[i].title);
   script += "\nset output\n";
-  std::FILE* gp = popen("gnuplot", "w");
+  std::FILE* gp = popen("gnuplot > /dev/null", "w");  // its output is the file; errors stay on stderr
   if (!gp) {
     std::remove(data);
     throw InputError(Error{"gnuplot", 0, "", "cannot run gnuplot (install gnuplot-nox: scripts/deps.sh)"});

@@ -391,7 +391,7 @@ Command add_run_command(CLI::App& app) {
   o->track.add_to(*cmd);
   cmd->add_option("--inputs", o->inputs, "timed driver inputs (TOML [[keyframe]] list, docs/params.md)");
   cmd->add_option("--duration", o->duration, "simulated time [s]")->capture_default_str()->check(CLI::Range(0.0, 1e6));
-  cmd->add_option("--out", o->out, "telemetry to write: CSV, or HDF5 when the name ends in .h5");
+  cmd->add_option("--out", o->out, "telemetry to write: CSV (.csv or no extension) or HDF5 (.h5, .hdf5)");
   cmd->add_option("--channels", o->telemetry.channels,
                   "telemetry channels or prefixes (fz, speed, slip_angle, ...; default all; time_s always)")
       ->delimiter(',');

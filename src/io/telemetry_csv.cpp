@@ -130,12 +130,16 @@ void TelemetryWriter::fail(const std::string& path, const std::string& why) {
 }
 
 std::unique_ptr<TelemetryWriter> open_telemetry(const std::string& path, const TelemetrySelection& sel) {
-  auto ends = [&](const char* e) {
-    const size_t n = std::strlen(e);
-    return path.size() >= n && path.compare(path.size() - n, n, e) == 0;
-  };
-  if (ends(".h5") || ends(".hdf5")) return std::make_unique<TelemetryHdf5>(path, sel);
-  return std::make_unique<TelemetryCsv>(path, sel);
+  // The format by the name's extension, in any case (run.H5 is HDF5); a name without one (/dev/stdout) is CSV.
+  const size_t slash = path.find_last_of('/'), dot = path.find_last_of('.');
+  std::string ext = dot == std::string::npos || (slash != std::string::npos && dot < slash) ? "" : path.substr(dot);
+  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+  if (ext == ".h5" || ext == ".hdf5") return std::make_unique<TelemetryHdf5>(path, sel);
+  if (ext.empty() || ext == ".csv" || ext == ".txt") return std::make_unique<TelemetryCsv>(path, sel);
+  throw InputError(Error{path, 0, "",
+                         "no telemetry format is written as '" + ext +
+                             "': CSV is .csv (or no extension), HDF5 .h5 or .hdf5; a MoTeC log comes from "
+                             "`apex telemetry FILE --to LOG.ld`"});
 }
 
 namespace {
