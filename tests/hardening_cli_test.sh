@@ -62,6 +62,9 @@ expect 2 "gear 7, but the car has 6 forward gears" run --inputs "$dir/inputs.tom
 expect 2 "--area: needs --track" run --area skidpad
 expect 2 "--scale: needs --track" run --scale 2
 
+# A constant steer past the car's lock (the C5's 30 deg) would be clipped by the rack without a word.
+expect 2 "--steer-deg: 45 deg is beyond the steering lock of" run --steer-deg 45 --duration 1
+
 # The telemetry format by extension in any case; a name no writer takes is refused before the run, not made a CSV.
 expect 2 "no telemetry format is written as '.parquet'" run --duration 1 --out "$dir/t.parquet"
 [ ! -e "$dir/t.parquet" ] || fail "--out t.parquet: a file was written"

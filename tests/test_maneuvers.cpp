@@ -9,6 +9,7 @@
 
 #include "io/scenario_loader.h"
 #include "io/telemetry_csv.h"
+#include "error_of.h"
 #include "sim/maneuver.h"
 #include "support.h"
 
@@ -76,6 +77,11 @@ TEST(Maneuver, SteadyStateCircleHoldsTheRadiusAndGivesTheUndersteerGradient) {
   EXPECT_GT(r.r.value("understeer gradient"), 0.2);
   EXPECT_LT(r.r.value("understeer gradient"), 3.0);
   EXPECT_GT(r.r.understeer_curve.size(), 50u);
+  // One gear from the run-in to the limit (ISO 4138): an automatic upshift in the 0.1-0.4 g band opened the clutch
+  // there. The C5's first gear reaches 1.2 g on 40 m (22 m/s) below the redline.
+  EXPECT_EQ(r.r.value("gear held"), 1.0);
+  for (const SimSnapshot& s : r.snaps)
+    if (s.time > 0.5) ASSERT_EQ(s.gear, 1) << "t = " << s.time;
 }
 
 // ISO 7401 step steer: the input is a step (zero before, a linear ramp over steer_time, then constant to the
@@ -86,7 +92,7 @@ TEST(Maneuver, StepSteerInputIsAStepAndTheGainMatchesTheBicycleModel) {
   ManeuverSpec m = steering(ManeuverKind::kStepSteer, 80.0 / 3.6, 0.02, 3.0);
   m.steer_time = 0.1;
   const Outcome r = run(m, 250.0, true);
-  // The step starts after the 2 s roll-in; find it.
+  // The step starts after the roll-in (2 s or more, until the speed holds); find it.
   size_t i0 = 0;
   while (i0 < r.snaps.size() && r.snaps[i0].inputs.steer_angle == 0.0) ++i0;
   ASSERT_LT(i0, r.snaps.size());
@@ -107,6 +113,22 @@ TEST(Maneuver, StepSteerInputIsAStepAndTheGainMatchesTheBicycleModel) {
   EXPECT_LT(r.r.value("yaw-rate response time (50 % steer to 90 %)"), 0.5);
   EXPECT_GE(r.r.value("yaw-rate overshoot"), 0.0);
   EXPECT_LT(r.r.value("yaw-rate overshoot"), 30.0);
+}
+
+// ISO 7401's steady state and constant speed: the speed holds before the step (within 0.2 km/h of the target), the
+// steady values are the mean over 2-3 s after the step, so a run of 8 s gives the same numbers as one of 3 s to
+// the last bit (before, the last second's mean was taken while the held throttle let the speed fall: 5.96 1/s at
+// 4 s, 5.77 at 10 s); and a step beyond the steering lock is refused, not divided by an angle never reached.
+TEST(Maneuver, StepSteerSteadyStateDoesNotDependOnTheDuration) {
+  const ManeuverResult a = run(steering(ManeuverKind::kStepSteer, 80.0 / 3.6, 0.02, 3.0)).r;
+  const ManeuverResult b = run(steering(ManeuverKind::kStepSteer, 80.0 / 3.6, 0.02, 8.0)).r;
+  EXPECT_NEAR(a.value("speed at the step"), 80.0, 0.2);
+  for (const char* k : {"yaw-rate gain", "steady lateral accel", "yaw-rate overshoot",
+                        "speed in the steady state (2-3 s after the step)"})
+    EXPECT_EQ(a.value(k), b.value(k)) << k;
+  ManeuverSpec past_lock = steering(ManeuverKind::kStepSteer, 80.0 / 3.6, units::deg_to_rad(45.0), 3.0);
+  EXPECT_EQ(test::error_of([&] { check_maneuver(test::c5(), past_lock); }),
+            "maneuver.steer_deg: a road-wheel angle of 45 deg is beyond the car's steering lock (max_steer_deg = 30)");
 }
 
 // Sine steer at 0.5 Hz, well below the yaw natural frequency: the yaw-rate gain is near the steady gain of the

@@ -300,6 +300,12 @@ int run(const RunOptions& o) {
     constant.throttle = o.throttle;
     constant.brake = o.brake;
     constant.steer_angle = units::deg_to_rad(o.steer_deg);
+    if (std::fabs(constant.steer_angle) > car.steering.max_steer) {
+      char b[160];
+      std::snprintf(b, sizeof b, "%g deg is beyond the steering lock of %s (max_steer_deg = %g)", o.steer_deg,
+                    o.sim.car.c_str(), units::rad_to_deg(car.steering.max_steer));
+      throw InputError(Error{"", 0, "--steer-deg", b});
+    }
     constant.handbrake = o.handbrake ? 1.0 : 0.0;
     constant.automatic = !o.manual;
     schedule = InputSchedule::constant(constant);

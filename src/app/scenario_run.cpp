@@ -34,6 +34,14 @@ GroundMesh scenario_ground(const Scenario& sc, std::string& where) {
 ScenarioRun run_scenario(const Scenario& sc, const CarParams& car, const std::string& csv_path,
                          const StopRequest& stop, const StepObserver& extra) {
   ScenarioRun out;
+  try {
+    check_maneuver(car, sc.maneuver);  // before a telemetry file is opened
+  } catch (const InputError& e) {
+    Error named = e.error();
+    named.file = sc.file;
+    named.line = sc.maneuver.steer_line;
+    throw InputError(named);
+  }
   const GroundMesh ground = scenario_ground(sc, out.where);
   Simulation sim(car, ground, sc.settings);
   std::unique_ptr<TelemetryWriter> csv;

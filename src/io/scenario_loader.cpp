@@ -41,6 +41,7 @@ void steer(const TomlTable& t, ManeuverSpec& m) {
   if (s && w) t.fail("steering_wheel_deg", "give either steer_deg or steering_wheel_deg, not both");
   if (s) m.steer = units::deg_to_rad(*s);
   if (w) m.steering_wheel = units::deg_to_rad(*w);
+  if (s || w) m.steer_line = t.line_of(s ? "steer_deg" : "steering_wheel_deg");
 }
 
 }  // namespace

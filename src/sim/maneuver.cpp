@@ -3,8 +3,10 @@
 #include "sim/maneuver.h"
 
 #include <cmath>
+#include <cstdio>
 #include <limits>
 
+#include "core/error.h"
 #include "core/units.h"
 #include "sim/maneuver_run.h"
 
@@ -53,6 +55,14 @@ int cruise_gear(const CarParams& c, double v) {
   return best;
 }
 
+int lowest_gear_to(const CarParams& c, double v) {
+  const auto& gr = c.driveline.gear_ratios;
+  const double wheel = v / c.tire(kRearLeft).radius;
+  for (int g = 1; g <= static_cast<int>(gr.size()); ++g)
+    if (wheel * gr[g - 1] * c.driveline.final_drive <= 0.95 * c.engine.redline_speed) return g;
+  return static_cast<int>(gr.size());
+}
+
 std::vector<Vec2> circle_path(double r, double x0, double y0, bool left) {
   std::vector<Vec2> p;
   const int n = std::max(72, static_cast<int>(2.0 * units::kPi * r / 1.0));  // about 1 m segments
@@ -80,6 +90,20 @@ std::vector<Vec2> double_lane_change_path(double offset, double x0, double y0) {
   return p;
 }
 
+void check_maneuver(const CarParams& car, const ManeuverSpec& spec) {
+  // A step or sine past the rack's lock would be clipped by the steering, and its gains divided by an angle the
+  // wheels never reached.
+  const double steer = spec.steering_wheel != 0.0 ? spec.steering_wheel / car.steering.steering_ratio : spec.steer;
+  const double lock = car.steering.max_steer;
+  if ((spec.kind == ManeuverKind::kStepSteer || spec.kind == ManeuverKind::kSineSteer) && std::fabs(steer) > lock) {
+    char b[160];
+    std::snprintf(b, sizeof b, "a road-wheel angle of %.4g deg is beyond the car's steering lock (max_steer_deg = %g)",
+                  units::rad_to_deg(std::fabs(steer)), units::rad_to_deg(lock));
+    throw InputError(
+        Error{"", 0, spec.steering_wheel != 0.0 ? "maneuver.steering_wheel_deg" : "maneuver.steer_deg", b});
+  }
+}
+
 ManeuverResult run_maneuver(Simulation& sim, const ManeuverSpec& spec, const StepObserver& observe,
                             const StopRequest& stop) {
   using namespace maneuver_detail;
@@ -87,6 +111,7 @@ ManeuverResult run_maneuver(Simulation& sim, const ManeuverSpec& spec, const Ste
   Runner run(sim, observe, stop, r);
   ManeuverSpec m = spec;
   if (m.steering_wheel != 0.0) m.steer = m.steering_wheel / sim.car().steering.steering_ratio;
+  check_maneuver(sim.car(), spec);
   switch (m.kind) {
     case ManeuverKind::kInputs: r.ok = do_inputs(run, m); break;
     case ManeuverKind::kAcceleration: r.ok = do_acceleration(run, m); break;

@@ -41,6 +41,7 @@ struct ManeuverSpec {
   double lateral_accel = 4.0;       ///< [m/s^2] lift-off: steady lateral acceleration before lifting
   double steer = 0.0;               ///< [rad] road-wheel: step size, sine amplitude
   double steering_wheel = 0.0;      ///< [rad] instead of steer when non-zero: steer = this / steering ratio
+  int steer_line = 0;               ///< the scenario file's line giving steer or steering_wheel (0: none), for errors
   double steer_time = 0.1;          ///< [s] step steer: time for the step (ISO 7401: as fast as possible)
   double frequency = 0.5;           ///< [Hz] sine steer
   std::vector<double> frequencies;  ///< [Hz] sine steer frequency response: each in turn (overrides frequency)
@@ -77,6 +78,10 @@ std::string default_ground_for(ManeuverKind k);
 /// Adjusts a built-in ground's spawn for the maneuver (see default_ground_for).
 void place_for_maneuver(ManeuverKind k, GroundMesh& g);
 
+/// Throws InputError (key maneuver.steer_deg, ...) for a maneuver the car cannot drive as asked: a step or sine
+/// steer beyond its steering lock. run_maneuver calls it; callers with a file to name call it first.
+void check_maneuver(const CarParams& car, const ManeuverSpec& spec);
+
 /// Runs the maneuver on `sim` (built at rest at the ground's spawn). The observer sees every step.
 ManeuverResult run_maneuver(Simulation& sim, const ManeuverSpec& spec, const StepObserver& observe = {},
                             const StopRequest& stop = {});
@@ -87,5 +92,7 @@ std::vector<Vec2> double_lane_change_path(double offset, double x0, double y0);
 std::vector<Vec2> circle_path(double r, double x0, double y0, bool left);
 /// The forward gear that puts the engine near the middle of its range at road speed v [m/s].
 int cruise_gear(const CarParams& car, double v);
+/// The lowest forward gear that reaches v [m/s] below 95 % of the redline (the top gear if none does).
+int lowest_gear_to(const CarParams& car, double v);
 
 }  // namespace apex

@@ -3,7 +3,9 @@
 // acceleration, braking, coast-down, top speed) and maneuvers_handling.cpp (circle, step and sine steer, lane
 // change, lift-off, flying lap). sim/maneuver.h is the public interface; run_maneuver dispatches here.
 #pragma once
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <string>
 #include <vector>
 
@@ -101,15 +103,28 @@ class CircleDriver {
   PathHold hold_;
 };
 
-inline /// Rolls the car at v along +x in a cruise gear and holds that speed straight for t seconds (suspension settled).
-bool roll_in(Runner& run, DriverModel& speed, double v, double t) {
+/// Rolls the car at v along +x in a cruise gear and holds that speed straight for at least t seconds (suspension
+/// settled, the speed steady); false with the result's message when the speed does not settle.
+inline bool roll_in(Runner& run, DriverModel& speed, double v, double t) {
   run.sim().set_initial_speed(v, cruise_gear(run.sim().car(), v));
-  const long n = std::lround(t / run.dt());
-  for (long i = 0; i < n; ++i) {
+  // At least t, then until the speed holds: within 0.05 m/s of v and changing by less than 0.01 m/s over half a
+  // second, so that the throttle the maneuver then freezes is the one that holds v (ISO 7401's constant speed).
+  const long n = std::lround(t / run.dt()), half = std::max(1L, std::lround(0.5 / run.dt()));
+  double v_half_ago = run.s().speed;
+  for (long i = 0;; ++i) {
     DriverInputs in = speed.update(run.s(), v, run.dt());
     if (!run.step(in)) return false;
+    if (i % half) continue;
+    const double now = run.s().speed;
+    if (i >= n && std::fabs(now - v) < 0.05 && std::fabs(now - v_half_ago) < 0.01) return true;
+    v_half_ago = now;
+    if (run.s().time > t + 60.0) {
+      char b[96];
+      std::snprintf(b, sizeof b, "the speed did not settle at %.1f km/h in %.0f s", units::m_per_s_to_kmh(v), t + 60.0);
+      run.result().message = b;
+      return false;
+    }
   }
-  return true;
 }
 
 bool do_inputs(Runner& run, const ManeuverSpec& m);

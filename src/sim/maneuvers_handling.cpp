@@ -19,8 +19,13 @@ bool do_circle(Runner& run, const ManeuverSpec& m) {
   CircleDriver driver(run.sim(), m.radius, m.left);
   const double v0 = std::max(m.initial_speed, 3.0);
   const double v_end = m.final_speed > 0 ? m.final_speed : 40.0;
+  // One gear throughout (ISO 4138): the lowest that reaches the circle's limit speed (1.2 g on this radius, at
+  // most the end speed). An automatic upshift inside the fit's 0.1-0.4 g band opened the clutch for a quarter of
+  // a second there and put a kink in the understeer curve.
+  const int gear = lowest_gear_to(run.sim().car(), std::min(v_end, std::sqrt(1.2 * kG * m.radius)));
   DriverInputs in;
-  in.gear = 1;
+  in.gear = gear;
+  in.automatic = false;
   if (!run.hold(in, 0.5)) return false;
   // Run-in: up to the start speed and half a lap at it.
   double t_start = -1.0, max_dev = 0.0, max_ay = 0.0, ay_f = 0.0;
@@ -37,6 +42,8 @@ bool do_circle(Runner& run, const ManeuverSpec& m) {
     const double target = t_start < 0 ? v0 : v0 + m.speed_ramp * (t - t_start);
     if (target > v_end) break;
     in = driver.update(s, target, run.dt());
+    in.gear = gear;
+    in.automatic = false;
     if (!run.step(in)) return false;
     const SimSnapshot& n = run.s();
     if (t_start < 0) {
@@ -58,7 +65,7 @@ bool do_circle(Runner& run, const ManeuverSpec& m) {
       }
       front_share = fy_all != 0.0 ? fy_front / fy_all : 0.0;
       front_alpha = 0.5 * std::fabs(n.wheels[kFrontLeft].slip_angle + n.wheels[kFrontRight].slip_angle);
-      front_camber = 0.5 * (n.wheels[kFrontLeft].camber + n.wheels[kFrontRight].camber);
+      front_camber = n.wheels[m.left ? kFrontRight : kFrontLeft].camber;  // the outer (loaded) wheel
     }
     if (n.time - last_sample >= 0.1) {
       last_sample = n.time;
@@ -84,7 +91,8 @@ bool do_circle(Runner& run, const ManeuverSpec& m) {
   run.add("max lateral accel", max_ay / kG, "g");
   run.add("front share of lateral force at the limit", front_share, "-");
   run.add("front slip angle at the limit", units::rad_to_deg(front_alpha), "deg");
-  run.add("front camber at the limit (outward, mean)", units::rad_to_deg(front_camber), "deg");
+  run.add("outer front wheel's camber at the limit (outward)", units::rad_to_deg(front_camber), "deg");
+  run.add("gear held", gear, "-");
   run.add("max path deviation", max_dev, "m");
   run.add("end speed", units::m_per_s_to_kmh(run.s().speed), "km/h");
   return true;
@@ -102,28 +110,38 @@ bool do_step_steer(Runner& run, const ManeuverSpec& m) {
   const double delta = m.steer != 0.0 ? m.steer : steer_for(run.sim().car(), m.initial_speed, 4.0);
   const double sign = m.left ? 1.0 : -1.0;
   const double t0 = run.s().time;
+  const double v_step = run.s().speed;
   std::vector<std::pair<double, double>> yaw;  // (t since step start, yaw rate)
-  std::vector<double> ay;
+  std::vector<double> ay, speed_at;
   while (run.s().time - t0 < m.steer_time + m.duration) {
     const double t = run.s().time - t0;
     in.steer_angle = sign * delta * std::min(1.0, t / m.steer_time);
     if (!run.step(in)) return false;
     yaw.emplace_back(run.s().time - t0, sign * run.s().angular_velocity_body.z());
     ay.push_back(sign * run.s().accel_body.y());
+    speed_at.push_back(run.s().speed);
   }
-  // Steady state: the mean over the last second.
-  const size_t last = std::min(yaw.size(), static_cast<size_t>(std::lround(1.0 / run.dt())));
-  double r_ss = 0.0, ay_ss = 0.0;
-  for (size_t i = yaw.size() - last; i < yaw.size(); ++i) { r_ss += yaw[i].second; ay_ss += ay[i]; }
-  r_ss /= last;
-  ay_ss /= last;
+  // Steady state: the mean over the second that ends 3 s after the step starts (or at the run's end, if sooner).
+  // The throttle is held, so the speed falls slowly with the cornering drag; a window fixed in time makes the
+  // result the same whatever duration_s the telemetry runs for.
+  const double window_end = std::min(m.steer_time + m.duration, 3.0);
+  double r_ss = 0.0, ay_ss = 0.0, v_ss = 0.0;
+  int count = 0;
+  for (size_t i = 0; i < yaw.size(); ++i) {
+    if (yaw[i].first <= window_end - 1.0 || yaw[i].first > window_end + 1e-9) continue;
+    r_ss += yaw[i].second, ay_ss += ay[i], v_ss += speed_at[i], ++count;
+  }
+  if (count == 0) { run.result().message = "no samples in the steady-state window"; return false; }
+  r_ss /= count, ay_ss /= count, v_ss /= count;
   const double t50 = 0.5 * m.steer_time;  // ISO 7401: times from 50 % of the steering input
   double t90 = -1, r_peak = 0, t_peak = 0;
   for (auto [t, r] : yaw) {
+    if (t > window_end) break;
     if (t90 < 0 && r >= 0.9 * r_ss) t90 = t;
     if (r > r_peak) { r_peak = r; t_peak = t; }
   }
-  run.add("speed", units::m_per_s_to_kmh(m.initial_speed), "km/h");
+  run.add("speed at the step", units::m_per_s_to_kmh(v_step), "km/h");
+  run.add("speed in the steady state (2-3 s after the step)", units::m_per_s_to_kmh(v_ss), "km/h");
   run.add("steer step (road wheel)", units::rad_to_deg(delta), "deg");
   run.add("steady yaw rate", units::rad_to_deg(r_ss), "deg/s");
   run.add("steady lateral accel", ay_ss / kG, "g");
