@@ -54,6 +54,7 @@ expect 2 '--slip-angle-deg: Value -inf not in range' tire "$src/params/tires/c5_
 
 # Gears the car does not have, on the command line and in a keyframe.
 expect 2 "--gear: gear 9, but" run --gear 9
+expect 2 "--gear: expected N, R or 1..6, got \"0\"" run --gear 0
 printf '[[keyframe]]\ntime_s = 0\nthrottle = 0.5\n\n[[keyframe]]\ntime_s = 1\ngear = "7"\n' > "$dir/inputs.toml"
 expect 2 "$dir/inputs.toml:7: keyframe" run --inputs "$dir/inputs.toml"
 expect 2 "gear 7, but the car has 6 forward gears" run --inputs "$dir/inputs.toml"

@@ -249,6 +249,13 @@ TEST(Scenario, BadFilesGiveFileLineKeyMessage) {
   EXPECT_EQ(error_of(p), p + ":4: maneuver.final_speed_km_per_h: must be below the initial speed");
   p = write_tmp("apex_sc7.toml", "plots = [\"gg\", \"pie\"]\n[maneuver]\ntype = \"top_speed\"\n");
   EXPECT_EQ(error_of(p), p + ":1: plots[1]: must be \"gg\", \"wheel-load\", \"understeer\" or \"time:CHANNEL,...\"");
+  // A car file that is not there is the scenario's error at the line naming it (relative to the scenario's folder).
+  p = write_tmp("apex_sc8.toml", "car = \"nope.toml\"\n[maneuver]\ntype = \"top_speed\"\n");
+  const std::string nope = (std::filesystem::path(p).parent_path() / "nope.toml").string();
+  EXPECT_EQ(error_of(p), p + ":1: car: file not found: " + nope);
+  // Speeds within a road car's 500 km/h, below the watchdog's runaway bound (1000 km/h started and was stopped).
+  p = write_tmp("apex_sc9.toml", "[maneuver]\ntype = \"braking\"\ninitial_speed_km_per_h = 1000\n");
+  EXPECT_EQ(error_of(p), p + ":3: maneuver.initial_speed_km_per_h: must be in (0, 500]");
 }
 
 }  // namespace
@@ -257,8 +264,8 @@ TEST(Scenario, BadFilesGiveFileLineKeyMessage) {
 namespace apex {
 namespace {
 
-// apex sweep's overrides: a value replaces the file's, a key not in the file or a value of another type is an
-// error naming the option.
+// apex sweep's overrides: a value replaces the file's; a key not in the file, a value of another type or out of
+// its range is an error naming the option.
 TEST(Scenario, CarOverridesReplaceValuesAndRejectUnknownKeys) {
   const std::string car = test::source_path("params/cars/corvette_c5.toml");
   EXPECT_DOUBLE_EQ(load_car(car, {{"chassis.cg_height_m", "0.5"}}).chassis.cg_height, 0.5);
@@ -274,8 +281,13 @@ TEST(Scenario, CarOverridesReplaceValuesAndRejectUnknownKeys) {
   };
   EXPECT_EQ(err("chassis.cg_hieght_m", "0.5"), "--set: chassis.cg_hieght_m: not a key of " + car);
   EXPECT_EQ(err("chassis.cg_height_m", "\"high\""), "--set: chassis.cg_height_m: value \"\"high\"\" is not of the file's type");
-  // An overridden value out of range is reported at the key's line in the file.
-  EXPECT_EQ(err("chassis.cg_height_m", "-1"), car + ":8: chassis.cg_height_m: must be in (0, 5]");
+  // An overridden value out of range is the option's error, with the line of the file's value it replaced (the
+  // file itself is fine); a value with its unit written on it says where the unit goes.
+  EXPECT_EQ(err("chassis.cg_height_m", "-1"),
+            "--set: chassis.cg_height_m=-1: must be in (0, 5] (in place of " + car + ":8)");
+  EXPECT_EQ(err("chassis.cg_height_m", "40cm"),
+            "--set: chassis.cg_height_m: bad value \"40cm\": not a number (the unit is in the key's name: give the number "
+            "alone)");
 }
 
 // apex sweep --plan's case car: the file written by resolved_car_toml, in a folder of its own, loads to the very

@@ -47,15 +47,21 @@ struct RunOptions {
   SessionOptions session;  ///< --driver lap: a time trial unless --session says otherwise
 };
 
-int parse_gear(const std::string& g) {
+// --gear: N, R or one of the car's forward gears.
+int parse_gear(const std::string& g, int forward_gears, const std::string& car_file) {
   if (g == "R") return kGearReverse;
   if (g == "N") return kGearNeutral;
+  int n = 0;
   try {
-    const int n = std::stoi(g);
-    if (n >= 1 && n <= 9 && std::to_string(n) == g) return n;
+    n = std::stoi(g);
   } catch (...) {
   }
-  throw InputError(Error{"", 0, "--gear", "expected N, R or 1..9, got \"" + g + "\""});
+  if (std::to_string(n) != g || n < 1)
+    throw InputError(Error{"", 0, "--gear", "expected N, R or 1.." + std::to_string(forward_gears) + ", got \"" + g + "\""});
+  if (n > forward_gears)
+    throw InputError(Error{"", 0, "--gear", "gear " + g + ", but " + car_file + " has " +
+                                                std::to_string(forward_gears) + " forward gears"});
+  return n;
 }
 
 // `apex run SCENARIO.toml`: the scenario's maneuver, its headline results and telemetry.
@@ -310,11 +316,8 @@ int run(const RunOptions& o) {
     constant.automatic = !o.manual;
     schedule = InputSchedule::constant(constant);
   }
-  const int start_gear = parse_gear(o.gear);
   const int forward_gears = static_cast<int>(car.driveline.gear_ratios.size());
-  if (start_gear > forward_gears)
-    throw InputError(Error{"", 0, "--gear", "gear " + o.gear + ", but " + o.sim.car + " has " +
-                                                std::to_string(forward_gears) + " forward gears"});
+  const int start_gear = parse_gear(o.gear, forward_gears, o.sim.car);
   schedule.check_gears(forward_gears);
   Simulation sim(car, rg.ground, o.sim.settings(), std::move(rg.index));
   if (o.speed_kmh != 0.0) sim.set_initial_speed(units::kmh_to_m_per_s(o.speed_kmh), start_gear);
@@ -412,7 +415,7 @@ Command add_run_command(CLI::App& app) {
   cmd->add_flag("--manual", o->manual, "no automatic shifting");
   cmd->add_option("--speed-kmh", o->speed_kmh,
                  "start rolling at this speed [km/h], wheels spinning to match, in --gear with the clutch closed")
-      ->check(CLI::Range(-150.0, 600.0));
+      ->check(CLI::Range(-150.0, 500.0));  // below the watchdog's runaway speed (540 km/h)
   cmd->add_option("--driver", o->driver,
                   "lap: the driver model laps the track's centreline (sidecar or extracted), timed at its "
                   "start/finish gate; an open centreline (a hill climb) is driven once, start to end")

@@ -20,13 +20,13 @@ std::string relative_to(const std::string& file, const std::string& p) {
 
 /// A speed given in exactly one of KEY_km_per_h or KEY_mph, converted to m/s; `required` or 0 when absent.
 double speed(const TomlTable& t, const std::string& key, bool required) {
-  const Range r = Range::greater_than(0.0);
-  const auto kmh = t.optional_number(key + "_km_per_h", r);
-  const auto mph = t.optional_number(key + "_mph", r);
+  // Up to 500 km/h (310 mph): a road car's range, below the watchdog's runaway speed (540 km/h).
+  const auto kmh = t.optional_number(key + "_km_per_h", Range::left_open(0.0, 500.0));
+  const auto mph = t.optional_number(key + "_mph", Range::left_open(0.0, 310.0));
   if (kmh && mph) t.fail(key + "_mph", "give either " + key + "_km_per_h or " + key + "_mph, not both");
   if (kmh) return units::kmh_to_m_per_s(*kmh);
   if (mph) return *mph * 0.44704;
-  if (required) return units::kmh_to_m_per_s(t.number(key + "_km_per_h", r));  // records it as missing
+  if (required) return units::kmh_to_m_per_s(t.number(key + "_km_per_h", Range::left_open(0.0, 500.0)));  // missing
   return 0.0;
 }
 
@@ -52,7 +52,14 @@ Scenario load_scenario(const std::string& path) {
   sc.file = path;
   sc.name = fs::path(path).stem().string();
   if (auto n = root.has("name") ? root.string("name") : std::string(); !n.empty()) sc.name = n;
-  if (root.has("car")) sc.car = relative_to(path, root.string("car"));
+  // The files a scenario names must exist: their errors are the scenario's, at the line naming them.
+  const auto existing = [&](const char* key) {
+    const std::string f = relative_to(path, root.string(key));
+    std::error_code ec;
+    if (!fs::is_regular_file(f, ec)) root.fail(key, "file not found: " + f);
+    return f;
+  };
+  if (root.has("car")) sc.car = existing("car");
   if (root.has("ground")) {
     std::vector<std::string> names = ground_names();
     sc.ground = root.string("ground");
@@ -64,7 +71,7 @@ Scenario load_scenario(const std::string& path) {
       root.fail("ground", "must be one of " + list);
     }
   }
-  if (root.has("track")) sc.track = relative_to(path, root.string("track"));
+  if (root.has("track")) sc.track = existing("track");
   if (root.has("area")) sc.area = root.string("area");
   if (!sc.ground.empty() && !sc.track.empty()) root.fail("track", "give either ground or track, not both");
   if (!sc.area.empty() && sc.track.empty()) root.fail("area", "is a test area of a track: needs track");

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <charconv>
+#include <cstring>
 #include <deque>
 #include <cmath>
 #include <filesystem>
@@ -35,6 +36,7 @@ struct TomlTable::Doc {
   std::deque<Table> tables;  // indexed by TomlTable::id_; a deque, so that entry() references stay valid
   std::unordered_set<const toml::node*> read;  // every node a getter has returned
   std::vector<Missing> missing;                // in the order the loader asked
+  std::vector<TomlOverride> overrides;         // values set in place of the file's: their errors name the option
 };
 
 namespace {
@@ -121,6 +123,12 @@ struct TomlTable::Impl {
   }
 
   [[noreturn]] static void raise(const TomlTable& t, int line, std::string key, std::string message) {
+    // A value an option set is that option's error (`--set chassis.cg_height_m=45: must be in (0, 5]`), with the
+    // file's line it replaced.
+    for (const TomlOverride& o : t.doc_->overrides)
+      if (o.key == key)
+        throw InputError(Error{o.origin, 0, o.key + "=" + o.value,
+                               message + " (in place of " + t.doc_->file + ":" + std::to_string(line) + ")"});
     throw InputError(Error{t.doc_->file, line, std::move(key), std::move(message)});
   }
 
@@ -262,7 +270,10 @@ TomlTable TomlTable::load(const std::string& path, const std::vector<TomlOverrid
     try {
       parsed = toml::parse("v = " + o.value);
     } catch (const toml::parse_error& e) {
-      fail("bad value \"" + o.value + "\": " + std::string(e.description()));
+      const bool numeric = !o.value.empty() && std::strchr("+-.0123456789", o.value[0]) != nullptr;
+      fail("bad value \"" + o.value + "\": " +
+           (numeric ? "not a number (the unit is in the key's name: give the number alone)"
+                    : "not a TOML value (a string needs quotes: --set " + o.key + "='\"" + o.value + "\"')"));
     }
     toml::table* table = &t.doc_->root;
     std::string_view rest = o.key;
@@ -278,6 +289,7 @@ TomlTable TomlTable::load(const std::string& path, const std::vector<TomlOverrid
     if (!both_numbers && old->type() != v->type()) fail("value \"" + o.value + "\" is not of the file's type");
     // Keep the file's line for messages about the new value; integer overrides of a float key stay numbers.
     table->insert_or_assign(rest, std::move(*v));
+    t.doc_->overrides.push_back(o);
   }
   return t;
 }
