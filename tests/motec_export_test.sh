@@ -59,4 +59,10 @@ echo "the previous file" > "$dir/old.ld"
 grep -qF "$dir/old.ld: write failed: File too large" "$dir/err.txt" || fail "size limit: $(cat "$dir/err.txt")"
 [ "$(cat "$dir/old.ld")" = "the previous file" ] || fail "size limit: the previous file was changed"
 ! ls "$dir" | grep -q '\.tmp\.' || fail "size limit: a temporary left behind: $(ls "$dir")"
+# A text field longer than the .ld holds is the option's error, before anything is written.
+long=$(printf 'v%.0s' $(seq 1 80))
+"$apex" telemetry "$dir/even.csv" --to "$dir/long.ld" --vehicle "$long" >"$dir/out.txt" 2>"$dir/err.txt"; rc=$?
+[ "$rc" -eq 2 ] || fail "long --vehicle: exit $rc, expected 2"
+grep -q "^--vehicle: \"v*\" is 80 characters; the .ld field holds 63" "$dir/err.txt" || fail "long --vehicle: $(cat "$dir/err.txt")"
+[ ! -e "$dir/long.ld" ] || fail "long --vehicle: a file was written"
 exit 0

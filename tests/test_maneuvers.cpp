@@ -256,6 +256,10 @@ TEST(Scenario, BadFilesGiveFileLineKeyMessage) {
   // Speeds within a road car's 500 km/h, below the watchdog's runaway bound (1000 km/h started and was stopped).
   p = write_tmp("apex_sc9.toml", "[maneuver]\ntype = \"braking\"\ninitial_speed_km_per_h = 1000\n");
   EXPECT_EQ(error_of(p), p + ":3: maneuver.initial_speed_km_per_h: must be in (0, 500]");
+  // Telemetry channels are checked when the run opens its file; their errors name the key's line.
+  p = write_tmp("apex_sc10.toml",
+                "[maneuver]\ntype = \"braking\"\ninitial_speed_km_per_h = 100\n[telemetry]\nchannels = [\"nope\"]\n");
+  EXPECT_EQ(load_scenario(p).channels_origin, p + ":5: telemetry.channels");
 }
 
 }  // namespace

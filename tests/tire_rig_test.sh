@@ -31,6 +31,8 @@ echo "$out" | grep -q "note: load 20000 N is outside the file's fit range \[0, 1
   || fail "load beyond FZMAX: $out"
 "$apex" tire "$tir" --sweep slip-ratio --camber-deg 20 2> /tmp/apex_rig_$$.txt | head -1 | grep -q "^fz_N," || fail "sweep CSV"
 grep -q "note: inclination (the file's ISO-W) -20 deg is outside" /tmp/apex_rig_$$.txt || fail "sweep's note on stderr"
+if "$apex" tire "$tir" --info --combined 2> /tmp/apex_rig_$$.txt; then fail "--info with --combined accepted"; fi
+grep -q "excludes" /tmp/apex_rig_$$.txt || fail "--info --combined message: $(cat /tmp/apex_rig_$$.txt)"
 rm -f /tmp/apex_rig_$$.txt
 "$apex" tire "$src/params/tires/report_2010.toml" --load-N 6000 --slip-angle-deg -8 --camber-deg 2 | grep -q "Fy -8664.96 N" \
   || fail "'89 pure curve with camber"

@@ -67,7 +67,10 @@ int parse_gear(const std::string& g, int forward_gears, const std::string& car_f
 // `apex run SCENARIO.toml`: the scenario's maneuver, its headline results and telemetry.
 int run_scenario_file(const RunOptions& o) {
   Scenario sc = load_scenario(o.scenario);
-  if (!o.telemetry.channels.empty()) sc.channels = o.telemetry.channels;  // the command line wins
+  if (!o.telemetry.channels.empty()) {  // the command line wins
+    sc.channels = o.telemetry.channels;
+    sc.channels_origin = "--channels";
+  }
   if (o.telemetry.rate_hz > 0.0) sc.telemetry_rate = o.telemetry.rate_hz;
   const CarParams car = load_car(scenario_car_path(sc));
   sc.inputs.check_gears(static_cast<int>(car.driveline.gear_ratios.size()));

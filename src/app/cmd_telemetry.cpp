@@ -160,12 +160,24 @@ Command add_telemetry_command(CLI::App& app) {
       ->check(CLI::Range(1, 65535))->needs(to);
   o->session.driver = "apex";
   o->session.event = "apex";
-  cmd->add_option("--driver", o->session.driver, "the log's driver")->capture_default_str()->needs(to);
-  cmd->add_option("--vehicle", o->session.vehicle, "the log's vehicle (the car, say corvette_c5)")->needs(to);
-  cmd->add_option("--venue", o->session.venue, "the log's venue (the track)")->needs(to);
-  cmd->add_option("--event", o->session.event, "the log's event")->capture_default_str()->needs(to);
-  cmd->add_option("--session", o->session.session, "the log's session (default the file's name)")->needs(to);
-  cmd->add_option("--comment", o->session.short_comment, "the log's short comment (default the file's name)")->needs(to);
+  // The .ld's text fields hold 63 characters (and the terminating zero): said against the option's name.
+  const auto fits = [](size_t width) {
+    return CLI::Validator(
+        [width](std::string& v) {
+          return v.size() < width ? std::string() : "\"" + v + "\" is " + std::to_string(v.size()) +
+                                                      " characters; the .ld field holds " + std::to_string(width - 1);
+        },
+        "");
+  };
+  cmd->add_option("--driver", o->session.driver, "the log's driver")->capture_default_str()->needs(to)->check(fits(64));
+  cmd->add_option("--vehicle", o->session.vehicle, "the log's vehicle (the car, say corvette_c5)")->needs(to)
+      ->check(fits(64));
+  cmd->add_option("--venue", o->session.venue, "the log's venue (the track)")->needs(to)->check(fits(64));
+  cmd->add_option("--event", o->session.event, "the log's event")->capture_default_str()->needs(to)->check(fits(64));
+  cmd->add_option("--session", o->session.session, "the log's session (default the file's name)")->needs(to)
+      ->check(fits(64));
+  cmd->add_option("--comment", o->session.short_comment, "the log's short comment (default the file's name)")
+      ->needs(to)->check(fits(64));
   return [o] { return telemetry(*o); };
 }
 

@@ -188,11 +188,15 @@ Command add_tire_command(CLI::App& app) {
       ->capture_default_str()->check(CLI::Range(-500.0, 500.0));
   cmd->add_option("--pressure-kPa", o->pressure_kPa, "inflation pressure [kPa] (Magic Formula; default the file's)")
       ->check(CLI::Range(1.0, 1e4));
-  cmd->add_option("--sweep", o->sweep, "print a CSV curve over slip-ratio (-1..1) or slip-angle (-20..20 deg)")
-      ->check(CLI::IsMember({"slip-ratio", "slip-angle"}));
-  cmd->add_flag("--combined", o->combined, "print the combined-slip envelope: CSV of slip ratio -1..1 at slip angles 0, "
-                                           "1, 2, 4, 6, 8, 12 deg");
-  cmd->add_flag("--info", o->info, "what the file holds: version, size, stiffnesses, peak friction, defaulted keys");
+  CLI::Option* sweep =
+      cmd->add_option("--sweep", o->sweep, "print a CSV curve over slip-ratio (-1..1) or slip-angle (-20..20 deg)")
+          ->check(CLI::IsMember({"slip-ratio", "slip-angle"}));
+  CLI::Option* combined =
+      cmd->add_flag("--combined", o->combined,
+                    "print the combined-slip envelope: CSV of slip ratio -1..1 at slip angles 0, 1, 2, 4, 6, 8, 12 deg")
+          ->excludes(sweep);
+  cmd->add_flag("--info", o->info, "what the file holds: version, size, stiffnesses, peak friction, defaulted keys")
+      ->excludes(sweep)->excludes(combined);
   cmd->add_option("--side", o->side, "left, or right (mirrored mounting)")->capture_default_str()
       ->check(CLI::IsMember({"left", "right"}));
   return [o] { return run(*o); };

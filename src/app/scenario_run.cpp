@@ -49,7 +49,7 @@ ScenarioRun run_scenario(const Scenario& sc, const CarParams& car, const std::st
     TelemetrySelection sel;
     sel.channels = sc.channels;
     sel.rate_hz = sc.telemetry_rate;
-    sel.origin = sc.file + ": telemetry.channels";
+    sel.origin = sc.channels_origin.empty() ? sc.file + ": telemetry.channels" : sc.channels_origin;
     csv = open_telemetry(csv_path, sel);
   }
   const StepObserver observe = [&](const SimSnapshot& s) {

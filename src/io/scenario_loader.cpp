@@ -165,7 +165,10 @@ Scenario load_scenario(const std::string& path) {
     const TomlTable tel = root.sub("telemetry");
     if (tel.has("csv")) sc.telemetry_csv = tel.string("csv");
     sc.telemetry_rate = tel.optional_number("rate_hz", Range::greater_than(0.0)).value_or(0.0);
-    if (tel.has("channels")) sc.channels = tel.string_array("channels", 1);
+    if (tel.has("channels")) {
+      sc.channels = tel.string_array("channels", 1);
+      sc.channels_origin = path + ":" + std::to_string(tel.line_of("channels")) + ": telemetry.channels";
+    }
   }
   if (root.has("plots")) {
     sc.plots = root.string_array("plots", 1);

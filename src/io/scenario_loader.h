@@ -27,6 +27,7 @@ struct Scenario {
   std::string telemetry_csv;  ///< "" = SCENARIO_STEM.csv in the current directory
   double telemetry_rate = 0;  ///< [Hz] 0 = every step
   std::vector<std::string> channels;  ///< telemetry channel selection (column names or prefixes); empty = all
+  std::string channels_origin;        ///< what errors about `channels` name: "FILE:LINE: telemetry.channels"
   /// Plots drawn after the run next to the telemetry (STEM_KIND.png): "gg", "wheel-load", "understeer",
   /// "time:CHANNEL,..." (app/plot.h).
   std::vector<std::string> plots;
