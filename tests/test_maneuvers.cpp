@@ -207,6 +207,21 @@ TEST(Maneuver, LiftOffStartsFromTheAskedSteadyState) {
   for (int i = last; i > last - static_cast<int>(2.0 * 250) + 5; --i) ASSERT_EQ(r.snaps[i].inputs.throttle, 0.0);
 }
 
+// A lateral acceleration beyond the car's limit never becomes steady: the run fails saying what the car held on the
+// circle (the C5 about 0.9 g on 40 m), not only that it found no steady state.
+TEST(Maneuver, LiftOffBeyondTheLimitSaysWhatTheCarHeld) {
+  ManeuverSpec m = spec(ManeuverKind::kLiftOff);
+  m.radius = 40.0;
+  m.lateral_accel = 1.5 * g0;
+  GroundMesh g = make_ground(default_ground_for(m.kind));
+  place_for_maneuver(m.kind, g);
+  Simulation sim(test::c5(), g, test::at_rate(250.0));
+  const ManeuverResult r = run_maneuver(sim, m, {});
+  EXPECT_FALSE(r.ok);
+  const std::string want = "no steady state at 1.50 g on the 40 m circle in 180 s: the car held at most 0.";
+  EXPECT_EQ(r.message.substr(0, want.size()), want) << r.message;
+}
+
 // Every shipped scenario file loads.
 TEST(Scenario, ShippedFilesLoad) {
   int n = 0;

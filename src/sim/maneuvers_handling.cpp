@@ -285,7 +285,7 @@ bool do_lift_off(Runner& run, const ManeuverSpec& m) {
   DriverInputs in;
   in.gear = 1;
   if (!run.hold(in, 0.5)) return false;
-  double steady_since = -1.0;
+  double steady_since = -1.0, ay_f = 0.0, ay_held = 0.0;  // the most lateral acceleration held on the circle
   while (true) {
     const SimSnapshot& s = run.s();
     const double dev = driver.deviation(s);
@@ -295,7 +295,17 @@ bool do_lift_off(Runner& run, const ManeuverSpec& m) {
     if (steady_since >= 0 && s.time - steady_since > 3.0) break;
     in = driver.update(s, v, run.dt());
     if (!run.step(in)) return false;
-    if (run.s().time > 180.0) { run.result().message = "no steady state on the circle in 180 s"; return false; }
+    ay_f += (sign * run.s().accel_body.y() - ay_f) * std::min(1.0, run.dt() / 0.5);  // 0.5 s low-pass
+    if (std::fabs(driver.deviation(run.s())) < 0.3) ay_held = std::max(ay_held, ay_f);
+    if (run.s().time > 180.0) {
+      char b[160];
+      std::snprintf(b, sizeof b,
+                    "no steady state at %.2f g on the %.0f m circle in 180 s: the car held at most %.2f g there "
+                    "(lateral_accel_g beyond its limit?)",
+                    m.lateral_accel / kG, m.radius, ay_held / kG);
+      run.result().message = b;
+      return false;
+    }
   }
   const SimSnapshot s0 = run.s();
   const double r0 = sign * s0.angular_velocity_body.z(), ay0 = sign * s0.accel_body.y(), psi0 = s0.yaw;
