@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 #include <imgui.h>
 #include <stb_image.h>
+#include <sys/wait.h>
 
 #include <cmath>
 #include <cstdlib>
@@ -416,6 +417,33 @@ TEST(Hud, DriveRaceShowsTheStartLightsAndAJumpStart) {
   std::ifstream in(dir + "/jump.txt");
   const std::string jlog((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   EXPECT_NE(jlog.find("apex drive: JUMP START"), std::string::npos) << jlog;
+}
+
+// apex drive --opponent-car: the opponents race in the listed car files (named after them), the driver in --car;
+// the recording names each car's own file (so the replay and the lap database are of the right cars), and a car
+// file without --opponents is an error.
+TEST(Hud, DriveRaceOfSeveralCarFiles) {
+  const std::string dir = test::temp_dir("drive_mixed");
+  const std::string other = std::string(APEX_SOURCE_DIR) + "/params/cars/report_2010.toml";
+  const std::string cmd = std::string("SDL_VIDEODRIVER=offscreen ") + APEX_BINARY +
+                          " drive --offscreen --slow --width 320 --height 180 --frames 30 --opponents 2 --laps 1"
+                          " --opponent-car " + other + " --database " + dir + "/laps.sqlite --record " + dir +
+                          "/r.apexreplay > " + dir + "/log.txt 2>&1";
+  ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
+  const std::string info = std::string(APEX_BINARY) + " replay " + dir + "/r.apexreplay > " + dir + "/info.txt 2>&1";
+  ASSERT_EQ(std::system(info.c_str()), 0) << info;
+  std::ifstream in(dir + "/info.txt");
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_NE(text.find("car 0 report_2010-1: " + other), std::string::npos) << text;
+  EXPECT_NE(text.find("car 1 report_2010-2: " + other), std::string::npos) << text;
+  EXPECT_NE(text.find("car 2 you: "), std::string::npos) << text;
+  EXPECT_NE(text.find("params/cars/corvette_c5.toml, driven by a person"), std::string::npos) << text;
+  const std::string alone = std::string(APEX_BINARY) + " drive --offscreen --frames 1 --opponent-car " + other +
+                            " > " + dir + "/alone.txt 2>&1";
+  EXPECT_EQ(WEXITSTATUS(std::system(alone.c_str())), 2);
+  std::ifstream a(dir + "/alone.txt");
+  const std::string atext((std::istreambuf_iterator<char>(a)), std::istreambuf_iterator<char>());
+  EXPECT_NE(atext.find("--opponent-car: needs --opponents N"), std::string::npos) << atext;
 }
 
 }  // namespace

@@ -64,6 +64,7 @@ struct DriveOptions {
   int replay_car = 0;  ///< the car the camera follows in it
   PlaybackOptions playback;  ///< --from, --lap
   int frames = 0, every = 0, width = 1280, height = 720, opponents = 0, laps = 3;
+  std::vector<std::string> opponent_cars;  ///< the opponents' car files, taken in turn (none: --car)
   double time_of_day = -1, day_speed = -1000, throttle = 0, speed_kmh = 0, steer_deg = 0;
   LiveOptions live;  ///< sends the driver's car
   DatabaseOptions database;  ///< the driver's laps
@@ -79,6 +80,8 @@ int drive(const DriveOptions& o) {
   }
   if (o.offscreen && o.frames <= 0)
     throw InputError(Error{"", 0, "--frames", "--offscreen needs --frames N (N > 0)"});
+  if (!o.opponent_cars.empty() && o.opponents == 0)
+    throw InputError(Error{"", 0, "--opponent-car", "needs --opponents N (the cars it gives race you)"});
   // Everything that can fail on input is loaded before the window opens.
   // --replay: the recorded session's track and cars, stepped with its inputs (app/drive_playback), nothing recorded.
   std::unique_ptr<DrivePlayback> playback;
@@ -116,7 +119,9 @@ int drive(const DriveOptions& o) {
     playback->start(ground, std::move(track.index), track.track);  // at --from / --lap
     me_id = playback->followed();
   } else if (o.opponents > 0) {
-    race = make_drive_race(car, o.opponents, o.laps, o.session, topt.file, track, ground, o.sim.settings());
+    std::vector<FieldCar> others;
+    for (const std::string& f : o.opponent_cars) others.push_back({load_car(f), std::filesystem::path(f).stem().string()});
+    race = make_drive_race(car, others, o.opponents, o.laps, o.session, topt.file, track, ground, o.sim.settings());
     me_id = o.opponents;
   } else {
     solo = std::make_unique<Simulation>(car, ground, o.sim.settings(), std::move(track.index));
@@ -145,6 +150,10 @@ int drive(const DriveOptions& o) {
                                              250);
     laps_car = laps_db->car(car);
   }
+  // A race's classification names each car's own file: the handle of car id k's.
+  std::vector<int> laps_car_of;
+  if (race && laps_db)
+    for (CarId k = 0; k < world.car_count(); ++k) laps_car_of.push_back(laps_db->car(world.car(k).params()));
   // The best lap on this car and track as a ghost, in practice and time trial (app/drive_ghost.h).
   std::unique_ptr<DriveGhost> ghost;
   if (lap_session && o.session.type(SessionType::kPractice) != SessionType::kRace) {
@@ -172,6 +181,9 @@ int drive(const DriveOptions& o) {
                 "quality)\n", gl_renderer.c_str());
   }
   Renderer renderer(rs, data_path("shaders"), track.mesh, body, wheel, car_model_placement(car));
+  // Each car's model on its own chassis and wheels (an opponent of another car file sits differently).
+  std::vector<CarModelPlacement> placement_of;
+  for (CarId k = 0; k < world.car_count(); ++k) placement_of.push_back(car_model_placement(world.car(k).params()));
   if (ground->terrain) renderer.set_terrain(*ground->terrain);
 
   ImGuiLayer ui(window);
@@ -388,7 +400,10 @@ int drive(const DriveOptions& o) {
     FrameView view;
     view.car = interpolate_pose(prev, cur, alpha, spin);
     for (size_t k = 0; k < cur_o.size(); ++k)
-      if (static_cast<CarId>(k) != me_id) view.others.push_back(interpolate_pose(prev_o[k], cur_o[k], alpha, spin_o[k]));
+      if (static_cast<CarId>(k) != me_id) {
+        view.others.push_back(interpolate_pose(prev_o[k], cur_o[k], alpha, spin_o[k]));
+        if (k < placement_of.size()) view.others.back().placement = placement_of[k];
+      }
     if (ghost)
       if (const auto g = ghost->at(prev.time + alpha * (cur.time - prev.time))) view.ghost = ghost_pose(*g);
     view.time_of_day = static_cast<float>(time_of_day);
@@ -445,7 +460,7 @@ int drive(const DriveOptions& o) {
     if (telemetry) draw_telemetry_overlay(cur, car, hi);
     if (playback) playback->draw_bar(rig.mode_name(), static_cast<float>(window.width()), static_cast<float>(window.height()));
     if (race && race_screens.frame(*race, me_id, static_cast<float>(window.width()), static_cast<float>(window.height()),
-                                   laps_db.get(), laps_car))
+                                   laps_db.get(), laps_car_of))
       running = false;  // Quit on the results screen
     if (paused) {
       ImGuiIO& io = ImGui::GetIO();
@@ -562,6 +577,10 @@ Command add_drive_command(CLI::App& app) {
   cmd->add_option("--throttle", o->throttle, "constant throttle 0..1 (offscreen runs)")->check(CLI::Range(0.0, 1.0));
   cmd->add_option("--opponents", o->opponents, "race N AI cars from a standing start (you start at the back)")
       ->capture_default_str()->check(CLI::Range(0, 39));
+  cmd->add_option("--opponent-car", o->opponent_cars,
+                  "with --opponents: car file(s) for the opponents, taken in turn (repeat it, or separate with commas; "
+                  "default --car)")
+      ->delimiter(',');
   cmd->add_option("--laps", o->laps, "with --opponents: race distance in laps")->capture_default_str()
       ->check(CLI::Range(1, 1000));
   cmd->add_option("--steer-deg", o->steer_deg, "constant road-wheel steer [deg] added (offscreen runs)")

@@ -1,5 +1,6 @@
 #include "app/drive_race.h"
 
+#include <algorithm>
 #include <cstdio>
 
 #include "core/error.h"
@@ -9,13 +10,19 @@
 
 namespace apex {
 
-std::unique_ptr<Race> make_drive_race(const CarParams& car, int opponents, int laps, const SessionOptions& session,
-                                      const std::string& track_file, LoadedTrack& track,
-                                      std::shared_ptr<const GroundMesh> ground, const SimSettings& settings) {
-  std::vector<RaceEntry> field = make_field(car, "ai", opponents, 1, GridOrder::kFastestFirst);
+std::unique_ptr<Race> make_drive_race(const CarParams& car, const std::vector<FieldCar>& opponent_cars, int opponents,
+                                      int laps, const SessionOptions& session, const std::string& track_file,
+                                      LoadedTrack& track, std::shared_ptr<const GroundMesh> ground,
+                                      const SimSettings& settings) {
+  std::vector<FieldCar> cars;
+  double margin = racing_line_margin(car);  // the racing line keeps the widest car's margin from the edges
+  for (int k = 0; k < opponents; ++k) {
+    cars.push_back(opponent_cars.empty() ? FieldCar{car, "ai"} : opponent_cars[k % opponent_cars.size()]);
+    margin = std::max(margin, racing_line_margin(cars.back().car));
+  }
+  std::vector<RaceEntry> field = make_field(cars, 1, GridOrder::kFastestFirst);
   field.push_back(RaceEntry{"you", car, AiSkill{}, true});
-  auto line = std::make_shared<const RacingLine>(
-      cached_racing_line(track_file, track_corridor(track.track), racing_line_margin(car)));
+  auto line = std::make_shared<const RacingLine>(cached_racing_line(track_file, track_corridor(track.track), margin));
   const RulesBook rules = session.book();
   RaceSettings rs;
   rs.laps = laps;
@@ -34,7 +41,8 @@ bool time_trial_spawn(Track& track) {
   return true;
 }
 
-bool DriveRaceScreens::frame(const Race& race, CarId me, float w, float h, LapRecorder* db, int db_car) {
+bool DriveRaceScreens::frame(const Race& race, CarId me, float w, float h, LapRecorder* db,
+                             const std::vector<int>& car_of) {
   const double t = race.race_time();
   const std::vector<RaceStanding> st = race.standings();
   RaceView v;
@@ -72,7 +80,7 @@ bool DriveRaceScreens::frame(const Race& race, CarId me, float w, float h, LapRe
       std::printf("P%s %s %s %s %s%s%s\n", r.position.c_str(), r.name.c_str(), r.time.c_str(), r.laps.c_str(),
                   r.best.c_str(), r.penalty.empty() ? "" : " ", r.penalty.c_str());
     std::fflush(stdout);
-    if (db) db->results(std::vector<int>(st.size(), db_car), st);  // the field is one car file
+    if (db) db->results(car_of, st);
   }
   if (!results) return false;
   const ResultsChoice c =

@@ -86,7 +86,8 @@ void Renderer::ensure_targets(int w, int h) {
 
 std::array<Eigen::Matrix4f, 5> Renderer::car_matrices(const CarPose& c) const {
   std::array<Eigen::Matrix4f, 5> m;
-  m[0] = translate(c.position) * rotate(c.orientation) * translate(placement_.body_offset);
+  const CarModelPlacement& placement = c.placement ? *c.placement : placement_;
+  m[0] = translate(c.position) * rotate(c.orientation) * translate(placement.body_offset);
   for (int i = 0; i < 4; ++i) {
     const WheelPose& w = c.wheels[i];
     Eigen::Quaternionf q = c.orientation * Eigen::Quaternionf(Eigen::AngleAxisf(w.steer, Eigen::Vector3f::UnitZ()));
@@ -94,7 +95,7 @@ std::array<Eigen::Matrix4f, 5> Renderer::car_matrices(const CarPose& c) const {
     if (!w.left) q = q * Eigen::Quaternionf(Eigen::AngleAxisf(3.14159265f, Eigen::Vector3f::UnitZ()));
     q = q * Eigen::Quaternionf(Eigen::AngleAxisf(w.left ? w.spin_angle : -w.spin_angle, Eigen::Vector3f::UnitY()));
     Eigen::Matrix4f s = Eigen::Matrix4f::Identity();
-    s.block<3, 3>(0, 0) *= placement_.wheel_scale;
+    s.block<3, 3>(0, 0) *= placement.wheel_scale;
     m[1 + i] = translate(w.center) * rotate(q) * s;
   }
   return m;

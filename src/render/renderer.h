@@ -41,6 +41,8 @@ struct CarPose {
   Eigen::Quaternionf orientation = Eigen::Quaternionf::Identity();
   std::array<WheelPose, 4> wheels;
   bool braking = false;
+  /// Where the model sits on this car (another car file than the renderer's own); none: the renderer's.
+  std::optional<CarModelPlacement> placement;
 };
 
 struct FrameView {
