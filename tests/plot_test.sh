@@ -45,3 +45,8 @@ rc=$?
 [ "$rc" -eq 2 ] || { echo "missing folder: exit code $rc, expected 2"; exit 1; }
 grep -q "^--out: nodir/gg.png: cannot write it: its folder nodir does not exist" err.txt || { echo "missing folder message: $(cat err.txt)"; exit 1; }
 [ ! -s out.bin ] || { echo "missing folder: $(wc -c < out.bin) bytes on stdout"; exit 1; }
+
+# Two units on a time plot (yaw rate in rad/s, speed in m/s): the second on the right-hand axis, each axis labelled
+# with its channel (two rotated axis labels; a single unit has one).
+[ "$(grep -c 'rotate(270)' t.svg)" -eq 2 ] || { echo "t.svg: expected a left and a right axis label"; exit 1; }
+grep -A1 'rotate(270)' t.svg | grep -q "<text>speed \[m/s\]</text>" || { echo "t.svg: the right axis is not speed's"; exit 1; }

@@ -35,7 +35,14 @@ struct PlotOptions {
 struct Series {
   std::string title;
   std::vector<double> x, y;
+  bool y2 = false;  ///< on the right-hand axis (a time plot's second unit)
 };
+
+/// "speed [m/s]" -> "m/s"; "" for a channel without a unit.
+std::string unit_of(const std::string& label) {
+  const size_t a = label.rfind(" ["), b = label.rfind(']');
+  return a != std::string::npos && b == label.size() - 1 ? label.substr(a + 2, b - a - 2) : "";
+}
 
 bool ends_with(const std::string& s, const char* e) {
   const std::string t(e);
@@ -75,7 +82,7 @@ void draw_plot(const std::string& telemetry, const std::string& kind, const std:
   const std::string origin = "--channels";
   const double g = units::kStandardGravity;
   std::vector<Series> series;
-  std::string xlabel, ylabel, style = "lines lw 1.5";
+  std::string xlabel, ylabel, y2label, style = "lines lw 1.5";
   std::vector<std::string> styles;  // per series, when they differ
   bool square = false;
   if (kind == "time") {
@@ -92,6 +99,21 @@ void draw_plot(const std::string& telemetry, const std::string& kind, const std:
     }
     xlabel = "time [s]";
     ylabel = series.size() == 1 ? series[0].title : "value (units in the legend)";
+    // Two units (speed and engine speed, say): the second on its own axis at the right, each axis labelled with
+    // its channels; more than two share one axis, their units in the legend.
+    std::vector<std::string> units;
+    for (const Series& c : series)
+      if (std::find(units.begin(), units.end(), unit_of(c.title)) == units.end()) units.push_back(unit_of(c.title));
+    if (units.size() == 2) {
+      std::string left, right;
+      for (Series& c : series) {
+        c.y2 = unit_of(c.title) == units[1];
+        std::string& l = c.y2 ? right : left;
+        l += (l.empty() ? "" : ", ") + c.title;
+      }
+      ylabel = left;
+      y2label = right;
+    }
   } else if (kind == "wheel-load") {
     const auto& time = t.column("time_s", telemetry);
     for (const char* w : {"fl", "fr", "rl", "rr"})
@@ -185,12 +207,13 @@ void draw_plot(const std::string& telemetry, const std::string& kind, const std:
   std::string script = "set terminal " + term + "\nset output " + quote(out) + "\n";
   script += "set title " + quote(title.empty() ? telemetry : title) + " noenhanced\n";
   script += "set xlabel " + quote(xlabel) + " noenhanced\nset ylabel " + quote(ylabel) + " noenhanced\n";
+  if (!y2label.empty()) script += "set y2label " + quote(y2label) + " noenhanced\nset y2tics\nset ytics nomirror\n";
   script += "set grid\nset key outside right top noenhanced\n";
   if (square) script += "set size ratio -1\nset xzeroaxis\nset yzeroaxis\n";
   script += "plot ";
   for (size_t i = 0; i < series.size(); ++i)
     script += (i ? ", " : "") + quote(data) + " index " + std::to_string(i) + " using 1:2 with " +
-              (i < styles.size() ? styles[i] : style) +
+              (i < styles.size() ? styles[i] : style) + (series[i].y2 ? " axes x1y2" : "") +
               " title " + quote(series[i].title);
   script += "\nset output\n";
   std::FILE* gp = popen("gnuplot > /dev/null", "w");  // its output is the file; errors stay on stderr
