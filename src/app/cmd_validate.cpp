@@ -33,7 +33,7 @@ namespace {
 
 struct ValidateOptions {
   SimOptions sim;
-  std::string out = "docs/validation.md";
+  std::string out;  ///< the Markdown file (and its plots beside it); empty: print only
   bool check = false;  ///< exit 1 when a row misses its target band
 };
 
@@ -127,6 +127,10 @@ int validate(const ValidateOptions& o) {
       {0, "time", {"speed", "gear"}, "_acceleration.png", "Acceleration from rest: speed and gear"},
       {4, "wheel-load", {}, "_braking_loads.png", "Braking from 100 km/h: tire loads"},
       {3, "understeer", {}, "_understeer.png", "ISO 4138 understeer curve on the 45.7 m circle"}};
+  // Where the report goes, known writable before the maneuvers run (the plots go beside it).
+  if (!o.out.empty())
+    if (const std::string why = file_unwritable(o.out); !why.empty())
+      throw InputError(Error{"", 0, "--out", o.out + ": cannot write it: " + why});
   const std::string stem = o.out.empty() ? std::string() : std::filesystem::path(o.out).stem().string();
   const std::filesystem::path dir = o.out.empty() ? std::filesystem::path() : std::filesystem::path(o.out).parent_path();
   if (!o.out.empty())
@@ -320,7 +324,9 @@ Command add_validate_command(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand(
       "validate", "standard maneuvers vs the published C5 figures and closed forms; writes a Markdown table");
   o->sim.add_to(*cmd);
-  cmd->add_option("--out", o->out, "Markdown file to write (\"\" = print only)")->capture_default_str();
+  cmd->add_option("--out", o->out,
+                  "Markdown file to write, its plots beside it (default: print only; the project's own is "
+                  "docs/validation.md)");
   cmd->add_flag("--check", o->check, "exit 1 when a published figure is outside its target band (+-5 % at 250 Hz "
                                      "and above, +-7 % below)");
   return [o] { return validate(*o); };
