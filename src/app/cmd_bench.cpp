@@ -103,7 +103,8 @@ void bench_ground(const BenchOptions& o, const CarParams& car, const GroundMesh&
 }
 
 // N AI cars racing from the grid: the cost of a whole step (drivers, every car's forces, one world step), timed from
-// 10 s after the start (the field strung out, racing) for `steps` steps.
+// 10 s after the lights go out (the field strung out, racing) for `steps` steps. (Until 2026-12-18 the clock
+// started 10 s after the countdown began, 2-4 s into the race, while the back of a long grid was still launching.)
 void bench_race(const BenchOptions& o, const CarParams& car, const LoadedTrack& t, int cars) {
   const SimSettings s = o.sim.settings();
   const double margin = racing_line_margin(car);
@@ -112,7 +113,7 @@ void bench_race(const BenchOptions& o, const CarParams& car, const LoadedTrack& 
   rs.laps = 1000;
   Race race(std::make_shared<const GroundMesh>(t.track.ground), nullptr, t.track, line, s,
             make_field(car, "car", cars, 1, GridOrder::kFastestFirst), rs);
-  while (race.time() < 10.0) race.step();
+  while (!race.started() || race.race_time() < 10.0) race.step();
   PhysicsWorld& w = race.world().physics();
   w.finish_ground();
   const auto c = time_steps([&] { race.step(); }, [&] { return w.timing(); }, [&] { w.reset_timing(); }, o.steps);
@@ -129,7 +130,7 @@ int run(const BenchOptions& o) {
     TrackOptions to = o.track;
     if (to.file.empty()) to.file = default_track_path();
     const LoadedTrack t = to.load();
-    std::printf("step cost at %.0f Hz x %d substeps, %s, AI cars racing on %s from 10 s after the start (%d steps "
+    std::printf("step cost at %.0f Hz x %d substeps, %s, AI cars racing on %s from 10 s after the lights go out (%d steps "
                 "each)\n", o.sim.hz, o.sim.substeps, o.sim.solver.c_str(), t.track.ground.name.c_str(), o.steps);
     for (int n : o.cars) bench_race(o, car, t, n);
     return 0;
