@@ -19,4 +19,23 @@ for bad in "$d" "$d/none/r.csv"; do
   grep -q -- "--results: cannot write it: " "$d/e2" || fail "--results $bad: $(cat "$d/e2")"
   ! grep -q "^P1 " "$d/o2" || fail "--results $bad: the race was run before the path was checked"
 done
+# Races one after the other in the same second (or side by side) each keep their own file: the name is claimed by
+# creating it, the next takes race-DATE-TIME-2.csv. Two short races in parallel and one after: three files.
+for s in 1 2; do
+  HOME="$d/home2" XDG_DATA_HOME="" "$apex" race --opponents 0 --laps 1 --hz 30 --seed $s --database "$d/laps.sqlite" \
+    > "$d/p$s" 2>&1 &
+done
+wait
+HOME="$d/home2" XDG_DATA_HOME="" "$apex" race --opponents 0 --laps 1 --hz 30 --seed 3 --database "$d/laps.sqlite" > "$d/p3" 2>&1
+n=$(ls "$d"/home2/.local/share/apex/results/ | wc -l)
+[ "$n" -eq 3 ] || fail "three races, $n results files: $(ls "$d"/home2/.local/share/apex/results/)"
+for f in "$d"/home2/.local/share/apex/results/*; do [ -s "$f" ] || fail "$f is empty"; done
+# A telemetry folder that cannot be made (its parent is a file): exit 2 with the reason, no crash, and no empty
+# results file left behind.
+touch "$d/afile"
+HOME="$d/home3" XDG_DATA_HOME="" "$apex" race --opponents 0 --laps 1 --hz 30 --out "$d/afile/tel" \
+  --database "$d/laps.sqlite" > "$d/o3" 2> "$d/e3"; rc=$?
+[ $rc -eq 2 ] || fail "--out under a file: exit $rc ($(cat "$d/e3"))"
+grep -q -- "--out: $d/afile/tel: cannot make the folder: Not a directory" "$d/e3" || fail "--out message: $(cat "$d/e3")"
+[ -z "$(ls -A "$d"/home3/.local/share/apex/results/ 2>/dev/null)" ] || fail "an empty results file was left behind"
 echo "ok: $csv"

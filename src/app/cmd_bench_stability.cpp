@@ -20,6 +20,7 @@
 #include "app/sim_options.h"
 #include "app/track_options.h"
 #include "core/error.h"
+#include "io/atomic_file.h"
 #include "io/car_loader.h"
 #include "io/stability_thresholds.h"
 
@@ -87,7 +88,8 @@ void print_table(const std::vector<Row>& rows) {
 
 void write_csv(const std::string& dir, const std::vector<Row>& rows,
                const std::map<std::string, std::optional<double>>& verdicts, const std::string& command) {
-  std::filesystem::create_directories(dir);
+  if (const std::string why = make_folder(dir); !why.empty())
+    throw InputError(Error{"", 0, "--out", dir + ": cannot make the folder: " + why});
   std::ofstream f(dir + "/stability.csv");
   if (!f) throw InputError(Error{dir + "/stability.csv", 0, "--out", "cannot write file"});
   f << "car,solver,substeps,rate_hz";

@@ -33,6 +33,7 @@
 #include "input/haptic.h"
 #include "input/joystick_set.h"
 #include "input/sdl_wheel.h"
+#include "io/atomic_file.h"
 #include "io/car_loader.h"
 #include "io/keyboard_loader.h"
 #include "io/wheel_loader.h"
@@ -102,7 +103,9 @@ int drive(const DriveOptions& o) {
   if (o.day_speed > -1000) rs.day_speed = static_cast<float>(o.day_speed);
   if (o.no_vsync) rs.vsync = false;
   if (!o.mirror) rs.mirror = false;
-  if (!o.screenshot_dir.empty()) std::filesystem::create_directories(o.screenshot_dir);
+  if (!o.screenshot_dir.empty())
+    if (const std::string why = make_folder(o.screenshot_dir); !why.empty())
+      throw InputError(Error{"", 0, "--screenshot", o.screenshot_dir + ": cannot make the folder: " + why});
 
   // The ground's arrays once, shared by the simulation and its physics (its name stays for the title). Alone, a
   // Simulation; with --opponents, a Race: the AI field on the grid, the driver at the back (checked before the
@@ -486,7 +489,7 @@ int drive(const DriveOptions& o) {
     ui.end_frame();
     if (want_shot || (!o.screenshot_dir.empty() && (last_frame || (o.every > 0 && frame % o.every == 0)))) {
       const std::string dir = o.screenshot_dir.empty() ? "screenshots" : o.screenshot_dir;
-      std::filesystem::create_directories(dir);
+      make_folder(dir);  // a failure shows as save_png's error below: a screenshot never stops the drive
       const std::string path = o.offscreen ? dir + "/frame_" + std::to_string(frame) + ".png" : timestamp_name(dir, shots++);
       std::string err;
       if (window.save_png(path, err)) std::printf("apex drive: wrote %s\n", path.c_str());

@@ -70,6 +70,7 @@ int race(const RaceOptions& o) {
   const CarParams car = load_car(o.sim.car);
   // Where the results go, known writable before the race is run (it is written whole at the end).
   const std::string results = o.results.empty() ? new_data_file("results", "race", "csv", "--results") : o.results;
+  const ClaimedFile claimed(o.results.empty() ? results : std::string());  // not left empty if the race fails
   if (const std::string why = file_unwritable(results); !why.empty())
     throw InputError(Error{results, 0, "--results", "cannot write it: " + why});
   const std::unique_ptr<LiveTelemetry> live = o.live.open(car, "apex race");  // a bad destination before the track
@@ -121,7 +122,8 @@ int race(const RaceOptions& o) {
               rs.procedure.jump_start_distance, rs.procedure.jump_start_penalty);
   std::vector<std::unique_ptr<TelemetryWriter>> telemetry;
   if (!o.out.empty()) {
-    std::filesystem::create_directories(o.out);
+    if (const std::string why = make_folder(o.out); !why.empty())
+      throw InputError(Error{"", 0, "--out", o.out + ": cannot make the folder: " + why});
     for (const RaceEntry& e : field) telemetry.push_back(open_telemetry(o.out + "/" + e.name + ".csv"));
   }
   std::unique_ptr<ReplayRecorder> replay;

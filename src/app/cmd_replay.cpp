@@ -16,6 +16,7 @@
 #include "app/replay_setup.h"
 #include "core/error.h"
 #include "core/units.h"
+#include "io/atomic_file.h"
 #include "io/replay_codec.h"
 #include "io/telemetry_csv.h"
 
@@ -89,7 +90,8 @@ int replay(const ReplayOptions& o) {
   std::fflush(stdout);
   std::vector<std::unique_ptr<TelemetryWriter>> telemetry;
   if (!o.out.empty()) {
-    std::filesystem::create_directories(o.out);
+    if (const std::string why = make_folder(o.out); !why.empty())
+      throw InputError(Error{"", 0, "--out", o.out + ": cannot make the folder: " + why});
     for (const ReplayCar& c : d.header.cars) telemetry.push_back(open_telemetry(o.out + "/" + c.name + ".csv"));
   }
   Progress progress("verify", static_cast<double>(d.keyframes.size() - 1 - from));

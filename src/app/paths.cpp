@@ -1,6 +1,11 @@
 #include "app/paths.h"
 
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <cerrno>
 #include <cstdlib>
+#include <cstring>
 #include <ctime>
 #include <filesystem>
 #include <system_error>
@@ -62,7 +67,26 @@ std::string new_data_file(const std::string& folder, const std::string& verb, co
   std::tm tm{};
   localtime_r(&now, &tm);
   std::strftime(stamp, sizeof stamp, "%Y%m%d-%H%M%S", &tm);
-  return (dir / (verb + "-" + stamp + "." + ext)).string();
+  // Claimed by creating it (O_EXCL): two runs in the same second, one after the other or side by side, each get a
+  // file of their own (VERB-STAMP-2.EXT, ...) instead of the later overwriting the earlier. The writer then
+  // replaces the empty file.
+  for (int n = 1; n < 1000; ++n) {
+    const std::string name = verb + "-" + stamp + (n > 1 ? "-" + std::to_string(n) : "") + "." + ext;
+    const std::string path = (dir / name).string();
+    const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0644);
+    if (fd >= 0) {
+      ::close(fd);
+      return path;
+    }
+    if (errno != EEXIST)
+      throw InputError(Error{path, 0, option, std::string("cannot create it: ") + std::strerror(errno)});
+  }
+  throw InputError(Error{dir.string(), 0, option, "999 files of " + verb + " in one second: give a file"});
+}
+
+ClaimedFile::~ClaimedFile() {
+  std::error_code ec;
+  if (!path_.empty() && fs::is_regular_file(path_, ec) && fs::file_size(path_, ec) == 0 && !ec) fs::remove(path_, ec);
 }
 
 }  // namespace apex

@@ -19,6 +19,10 @@ bool write_all(int fd, const char* p, size_t n);
 /// Nothing is created.
 std::string file_unwritable(const std::string& path);
 
+/// Makes the folder `dir` and its parents: "" when it exists afterwards, else the reason ("Not a directory", ...).
+/// Never throws (std::filesystem::create_directories does, and ended `apex race --out FILE/x` in terminate).
+std::string make_folder(const std::string& dir);
+
 /// Throws InputError{path, 0, key, "cannot write it: REASON"} when try_write_file_atomically fails.
 void write_file_atomically(const std::string& path, const std::string& text, const std::string& key = "");
 
