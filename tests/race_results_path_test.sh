@@ -1,7 +1,8 @@
 #!/bin/sh
 # apex race without --results keeps its results CSV in the user's data folder ($HOME/.local/share/apex/results,
 # a new race-DATE-TIME.csv), writing nothing into the current folder; a --results it cannot write (a directory,
-# a missing folder) is refused before the race is run (exit 2, no classification printed).
+# a missing folder) is refused before the race is run (exit 2, no classification printed); a car that does not
+# finish has no time in the results.
 apex="$1"
 d=$(mktemp -d); trap 'rm -rf "$d"' EXIT
 fail() { echo "FAIL: $*"; exit 1; }
@@ -38,4 +39,14 @@ HOME="$d/home3" XDG_DATA_HOME="" "$apex" race --opponents 0 --laps 1 --hz 30 --o
 [ $rc -eq 2 ] || fail "--out under a file: exit $rc ($(cat "$d/e3"))"
 grep -q -- "--out: $d/afile/tel: cannot make the folder: Not a directory" "$d/e3" || fail "--out message: $(cat "$d/e3")"
 [ -z "$(ls -A "$d"/home3/.local/share/apex/results/ 2>/dev/null)" ] || fail "an empty results file was left behind"
+# Cars that do not take the flag (a 2 s finish window in a copy of the rules): DNF and - on stdout, empty time,
+# best lap and gap in the CSV (a 0.000 read as the fastest lap or a DNF ahead on time), DNF in apex laps.
+src=$(cd "$(dirname "$0")/.." && pwd)
+sed 's/^finish_window_s = .*/finish_window_s = 2/' "$src/params/rules/default.toml" > "$d/rules.toml"
+"$apex" race --laps 1 --opponents 4 --seed 2 --hz 60 --rules "$d/rules.toml" --results "$d/dnf.csv" \
+  --database "$d/dnf.sqlite" > "$d/dnf.out" 2>&1 || fail "the DNF race: $(cat "$d/dnf.out")"
+grep -Eq "^P[0-9]+ corvette_c5-[0-9]+ DNF - 0 0\.0$" "$d/dnf.out" || fail "no DNF line: $(cat "$d/dnf.out")"
+grep -Eq "^[0-9]+,corvette_c5-[0-9]+,0,0,,,,[0-9.]+," "$d/dnf.csv" || fail "a DNF's CSV row: $(cat "$d/dnf.csv")"
+! grep -q ",0\.000,0\.000,0\.000," "$d/dnf.csv" || fail "zeros for a DNF: $(cat "$d/dnf.csv")"
+"$apex" laps --database "$d/dnf.sqlite" --session 1 | grep -Eq "^P[0-9]+ .* DNF$" || fail "apex laps: no DNF status"
 echo "ok: $csv"

@@ -91,9 +91,11 @@ int print_results(const LapDatabase& db, int64_t session) {
   for (const RaceResultRow& r : rows) {
     char distance[32];
     std::snprintf(distance, sizeof distance, "%.0f", r.distance_m);
+    // A car that did not take the flag: no time, no gap, DNF (the results are kept when the race ends).
     t.push_back({"P" + std::to_string(r.position), r.driver, r.car_name, std::to_string(r.laps),
-                 seconds(r.total_time_s), r.position == 1 ? "-" : seconds(r.gap_s), seconds(r.best_lap_s),
-                 seconds(r.penalty_s), std::to_string(r.resets), distance, r.finished ? "finished" : "running"});
+                 r.finished ? seconds(r.total_time_s) : "-",
+                 r.position == 1 || !r.finished ? "-" : seconds(r.gap_s), seconds(r.best_lap_s),
+                 seconds(r.penalty_s), std::to_string(r.resets), distance, r.finished ? "finished" : "DNF"});
   }
   std::printf("\nrace results of session %lld:\n", static_cast<long long>(session));
   print_table(t);

@@ -51,10 +51,18 @@ void write_results(const std::string& path, const std::vector<RaceStanding>& st)
   std::string text = "position,name,finished,laps,total_time_s,best_lap_s,gap_s,distance_m,resets,longest_off_road_s,"
                      "laps_down,penalty_s,penalties\n";
   char b[512];
+  // A car that did not finish has no total time and no gap, and one without a valid lap no best lap: those fields
+  // are empty (a 0.000 there read as the fastest lap, or a DNF ahead on time).
+  const auto field = [](bool has, double v) {
+    char f[32] = "";
+    if (has) std::snprintf(f, sizeof f, "%.3f", v);
+    return std::string(f);
+  };
   for (const RaceStanding& s : st) {
-    std::snprintf(b, sizeof b, "%d,%s,%d,%d,%.3f,%.3f,%.3f,%.1f,%d,%.3f,%d,%.3f,%s\n", s.position, s.name.c_str(),
-                  s.finished ? 1 : 0, s.laps, s.total_time, s.best_lap.value_or(0.0), s.gap, s.distance, s.resets,
-                  s.longest_off, s.laps_down, s.penalty, s.jump_start ? "jump start" : "");
+    std::snprintf(b, sizeof b, "%d,%s,%d,%d,%s,%s,%s,%.1f,%d,%.3f,%d,%.3f,%s\n", s.position, s.name.c_str(),
+                  s.finished ? 1 : 0, s.laps, field(s.finished, s.total_time).c_str(),
+                  field(s.best_lap.has_value(), s.best_lap.value_or(0.0)).c_str(), field(s.finished, s.gap).c_str(),
+                  s.distance, s.resets, s.longest_off, s.laps_down, s.penalty, s.jump_start ? "jump start" : "");
     text += b;
   }
   write_file_atomically(path, text, "--results");
@@ -202,10 +210,14 @@ int race(const RaceOptions& o) {
   const std::vector<RaceStanding> st = race.standings();
   std::printf("%s after %s\n", InterruptScope::requested() ? "interrupted" : race.end_reason().c_str(),
               clock_text(std::max(race.race_time(), 0.0)).c_str());
-  // TOTAL with the penalty in it, and the penalty last (0.0 for none): the order is the classification.
-  for (const RaceStanding& s : st)
-    std::printf("P%d %s %.3f %.3f %d %.1f\n", s.position, s.name.c_str(), s.total_time, s.best_lap.value_or(0.0),
-                s.laps, s.penalty);
+  // TOTAL with the penalty in it, and the penalty last (0.0 for none): the order is the classification. DNF for a
+  // car that did not take the flag, - for no valid lap (as apex drive's results).
+  for (const RaceStanding& s : st) {
+    char total[32] = "DNF", best[32] = "-";
+    if (s.finished) std::snprintf(total, sizeof total, "%.3f", s.total_time);
+    if (s.best_lap) std::snprintf(best, sizeof best, "%.3f", *s.best_lap);
+    std::printf("P%d %s %s %s %d %.1f\n", s.position, s.name.c_str(), total, best, s.laps, s.penalty);
+  }
   for (const RaceStanding& s : st)
     if (s.jump_start) std::printf("penalty: %s jump start +%.1f s\n", s.name.c_str(), s.penalty);
   write_results(results, st);
