@@ -63,6 +63,10 @@ expect 2 "gear 7, but the car has 6 forward gears" run --inputs "$dir/inputs.tom
 expect 2 "--area: needs --track" run --area skidpad
 expect 2 "--scale: needs --track" run --scale 2
 
+# A race seed that is not a whole number in range (-1 and 2^64 were both taken as 2^64 - 1).
+expect 2 "--seed: must be a whole number from 0 to 999999999999999999, got -1" race --seed -1
+expect 2 "--seed: must be a whole number" race --seed 18446744073709551616
+
 # A constant steer past the car's lock (the C5's 30 deg) would be clipped by the rack without a word.
 expect 2 "--steer-deg: 45 deg is beyond the steering lock of" run --steer-deg 45 --duration 1
 

@@ -4,7 +4,7 @@
 # telemetry of the re-simulation, identical row for row to what the race itself wrote (plus the last step, which
 # the race does not write); `apex drive --replay F` plays it back offscreen (when built with the window);
 # `apex replay F` describes it; a copy cut short is still read, says where it was cut,
-# and verifies up to there; a file that is not a replay, or a directory, exits 2.
+# and verifies up to there (exit 1: the file is not whole); a file that is not a replay, or a directory, exits 2.
 set -u
 apex="$1"
 dir=$(mktemp -d)
@@ -37,7 +37,8 @@ done
 
 size=$(stat -c %s "$dir/r.apexreplay")
 head -c $((size / 3)) "$dir/r.apexreplay" >"$dir/cut.apexreplay"
-"$apex" replay "$dir/cut.apexreplay" --verify >"$dir/out.txt" 2>&1 || fail "verify of a cut file exited $?"
+"$apex" replay "$dir/cut.apexreplay" --verify >"$dir/out.txt" 2>&1; rc=$?
+[ "$rc" -eq 1 ] || fail "verify of a cut file exited $rc, expected 1 (what was read matched, the file is not whole)"
 grep -q "cut.apexreplay: cut at byte [0-9]* (chunk [0-9]*): read up to [0-9.]* s" "$dir/out.txt" ||
   fail "a cut file does not say where it ends"
 grep -q "^verify: no divergence" "$dir/out.txt" || fail "a cut file did not verify"

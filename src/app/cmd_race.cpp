@@ -249,7 +249,13 @@ Command add_race_command(CLI::App& app) {
   cmd->add_option("--laps", o->laps, "race distance in laps")->capture_default_str()->check(CLI::Range(1, 1000));
   cmd->add_option("--grid", o->grid, "grid order by driver skill: fastest-first (as after qualifying) or fastest-last")
       ->capture_default_str()->check(CLI::IsMember({"fastest-first", "fastest-last"}));
-  cmd->add_option("--seed", o->seed, "the field's skills (same seed, same field)")->capture_default_str();
+  cmd->add_option("--seed", o->seed, "the field's skills (same seed, same field)")->capture_default_str()
+      ->check(CLI::Validator(
+          [](std::string& v) {  // -1 and 2^64 were taken as 2^64 - 1
+            const bool digits = !v.empty() && v.size() <= 18 && v.find_first_not_of("0123456789") == std::string::npos;
+            return digits ? std::string() : "must be a whole number from 0 to 999999999999999999, got " + v;
+          },
+          ""));
   cmd->add_option("--results", o->results,
                   "results CSV to write (default: a new race-DATE-TIME.csv in ~/.local/share/apex/results)");
   cmd->add_option("--out", o->out, "folder for one telemetry CSV per car (NAME.csv)");

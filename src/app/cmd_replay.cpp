@@ -119,13 +119,20 @@ int replay(const ReplayOptions& o) {
     const std::string who = x.car < 0 ? "the world" : "car " + std::to_string(x.car) + " (" + x.car_name + ")";
     std::printf("verify: DIVERGED at %.3f s (step %" PRIu64 "): %s: %s recorded %s, replayed %s\n", x.time, x.step,
                 who.c_str(), x.difference.field.c_str(), x.difference.a.c_str(), x.difference.b.c_str());
-    std::printf("verify: the %zu keyframe%s before it matched bit for bit\n", v.keyframes_compared - 1,
-                v.keyframes_compared == 2 ? "" : "s");
+    if (v.keyframes_compared <= 1) std::printf("verify: it diverged before the first keyframe after the start\n");
+    else
+      std::printf("verify: the %zu keyframe%s before it matched bit for bit\n", v.keyframes_compared - 1,
+                  v.keyframes_compared == 2 ? "" : "s");
     return 1;  // the telemetry written holds the session up to the divergence
   }
   std::printf("verify: no divergence: %zu keyframe%s bit-identical from %.3f s to %.3f s (%" PRIu64 " steps)\n",
               v.keyframes_compared, v.keyframes_compared == 1 ? "" : "s", v.from_time, v.to_time, v.steps);
-  if (!r.stopped.empty()) std::printf("verify: the file was cut: verified up to where it is readable\n");
+  // A cut or damaged file: what could be read matched, but the recording is not whole; exit 1 so that a script
+  // checking a replay tells it from a complete one.
+  if (!r.stopped.empty()) {
+    std::printf("verify: the file was cut or damaged: verified up to where it is readable, not the whole session\n");
+    return 1;
+  }
   return telemetry_failed ? 1 : 0;
 }
 
