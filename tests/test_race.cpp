@@ -254,6 +254,45 @@ TEST(Race, ACarTurnedAroundRejoinsAndFinishes) {
   }
 }
 
+// Racecraft: a car stopped on the racing line in the tightest bend of the lap (a spun car, a player who stopped)
+// is passed, not waited behind for good: the AI car coming up behind goes round it and finishes the lap in about a
+// lap's time (105-110 s from the grid; 130 s allows the slow pass). On a short oval an AI car once stopped 4.3 m
+// behind such a car and never moved again: its pass asked for 150 m of room beside the other car, which a bend
+// does not give, and a car held up by another is not "stuck".
+TEST(Race, AnAiCarPassesACarStoppedInABend) {
+  std::vector<RaceEntry> f = field(1);
+  RaceEntry parked = f.front();
+  parked.name = "parked";
+  parked.human = true;
+  f.push_back(parked);
+  Race race = make_race(f, 60.0, 1);
+  const RacingLine& L = *park_line();
+  double s_bend = 0.0, k_max = 0.0;
+  for (double s = 400.0; s < 3000.0; s += 5.0)
+    if (std::fabs(L.path.curvature(s)) > k_max) k_max = std::fabs(L.path.curvature(s)), s_bend = s;
+  ASSERT_GT(k_max, 1.0 / 80.0) << "no bend tighter than 80 m";
+  const Vec2 p = L.path.point(s_bend), t = L.path.tangent(s_bend);
+  race.world().car(1).reset(SpawnPose{Vec3(p.x(), p.y(), 0.0), std::atan2(t.y(), t.x())});
+  DriverInputs held;
+  held.brake = 1.0;
+  held.handbrake = 1.0;
+  while (!race.standings().empty() && race.time() < 400.0) {
+    race.set_inputs(1, held);
+    if (!race.step()) break;
+    bool done = false;
+    for (const RaceStanding& st : race.standings()) done = done || (st.car == 0 && st.finished);
+    if (done) break;
+  }
+  RaceStanding ai;
+  for (const RaceStanding& st : race.standings())
+    if (st.car == 0) ai = st;
+  EXPECT_TRUE(ai.finished) << "held up behind the car in the bend at s = " << s_bend << " m (" << race.end_reason()
+                           << ")";
+  EXPECT_EQ(ai.resets, 0);
+  EXPECT_LT(ai.total_time, 130.0);
+  RecordProperty("lap_time_with_the_pass_s", std::to_string(ai.total_time));
+}
+
 // The grid: every slot behind the start/finish line on the road, the rows `grid_row` apart, the columns on
 // either side of the centreline.
 TEST(Race, GridSlotsBehindTheLineOnTheRoad) {

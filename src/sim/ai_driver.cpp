@@ -104,12 +104,18 @@ double AiDriver::target_speed(const SimSnapshot& self, std::span<const Traffic> 
     vt = std::min(vt, std::max(0.0, ahead->speed + std::max(0.8 * (ahead_gap - desired), -5.0)));
     // A faster car pulls out to pass, to the side with more room, but never into a braking zone: only where the
     // plan holds its speed over the next 3 s.
+    // A car stopped or crawling (a spin's end, a car in trouble) is gone round wherever it is, braking zone or not.
+    const bool obstacle = ahead->speed < 5.0;
     bool clear_road = true;
     for (double t = 0.5; t <= 3.0; t += 0.5) clear_road = clear_road && profile_.at(pos_.s + v * t) > v - 1.0;
-    if (pass_timer_ <= 0.0 && planned > ahead->speed + 1.0 && ahead_gap < 30.0 && clear_road) {
-      // The room beside it over the next 150 m (the pass), the less of it at each side.
+    if (pass_timer_ <= 0.0 && planned > ahead->speed + 1.0 && ahead_gap < 30.0 && (clear_road || obstacle)) {
+      // The room beside it over the pass, the less of it at each side. The pass is as long as the road the other
+      // car covers while this one gains some 20 m on it, at most 150 m: beside a car stopped in a bend, a car's
+      // length of room is the pass (150 m there, which a bend does not give, kept it waiting behind for good).
+      const double gain = std::max(planned - ahead->speed, 0.1);
+      const double pass = std::min(150.0, 20.0 + ahead->speed * 20.0 / gain);
       double left = 1e9, right = 1e9;
-      for (double x = 0.0; x <= 150.0; x += 10.0) {
+      for (double x = 0.0; x <= pass; x += 5.0) {
         left = std::min(left, L.room(ahead->s + x, +1) - ahead->lateral);
         right = std::min(right, L.room(ahead->s + x, -1) + ahead->lateral);
       }
@@ -119,6 +125,9 @@ double AiDriver::target_speed(const SimSnapshot& self, std::span<const Traffic> 
         pass_timer_ = 4.0;  // committed for 4 s (renewed while the car is still ahead)
       }
     }
+    // Going round an obstacle it has come up to: it creeps on while it moves across (held at the gap behind a car
+    // that does not move, it would wait there for good).
+    if (obstacle && pass_timer_ > 0.0 && ahead_gap > 0.3) vt = std::max(vt, std::min(planned, 3.0));
   }
   // Its goal: the racing line, or the passing line while committed to a pass.
   double goal = pass_timer_ > 0.0 ? pass_lateral_ : 0.0;
