@@ -172,13 +172,15 @@ add_test(NAME LapDatabase.CliBestLapAcrossRunsAndChangedCar
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/lap_database_test.sh $<TARGET_FILE:apex> ${PROJECT_SOURCE_DIR})
 set_tests_properties(LapDatabase.CliBestLapAcrossRunsAndChangedCar PROPERTIES LABELS unit TIMEOUT 180)
 # A race's classification back from the lap database: `apex laps --session N` lists the three cars by position,
-# the winner without a gap; a session without results says so.
+# the winner without a gap, then the session's laps; a session that is not there is --session's error (exit 2).
 add_test(NAME LapDatabase.CliRaceResultsOfASession
          COMMAND sh -c "d=$(mktemp -d) && \"$1\" race --opponents 2 --laps 1 --hz 60 --results \"$d/r.csv\" --database \"$d/db\" > /dev/null &&
                         \"$1\" laps --database \"$d/db\" --session 1 > \"$d/out\" && cat \"$d/out\" &&
                         grep -Eq '^P1 +corvette_c5-[1-3] +Chevrolet Corvette C5 +1 +[0-9]+\\.[0-9]{3} +- +[0-9]+\\.[0-9]{3} ' \"$d/out\" &&
                         grep -Eq '^P3 +corvette_c5-[1-3] +Chevrolet Corvette C5 +1 +[0-9]+\\.[0-9]{3} +[0-9]+\\.[0-9]{3} ' \"$d/out\" &&
-                        \"$1\" laps --database \"$d/db\" --session 2 | grep -q '^session 2 has no race results' && rm -r \"$d\"" _ $<TARGET_FILE:apex>)
+                        grep -q '^laps of session 1, oldest first:' \"$d/out\" &&
+                        ! \"$1\" laps --database \"$d/db\" --session 2 > /dev/null 2> \"$d/err\" &&
+                        grep -q -- '^--session: no session 2 in ' \"$d/err\" && rm -r \"$d\"" _ $<TARGET_FILE:apex>)
 set_tests_properties(LapDatabase.CliRaceResultsOfASession PROPERTIES LABELS scenario TIMEOUT 120)
 
 # Render tests: real frames under SDL's offscreen driver (EGL + llvmpipe), no display or GPU needed.

@@ -1,6 +1,7 @@
 // apex laps: what the lap database holds. The best lap of each car (with its tyres) on each track and the newest
-// sessions, with --all every lap, with --session N a race's classification; --car and --track narrow the lists to
-// one car file or track as they are now (by content hash: a changed file is another car). docs/database.md.
+// sessions, with --all every lap, with --session N that session (a race's classification and its laps); --car and
+// --track narrow the lists to one car file or track as they are now (by content hash: a changed file is another
+// car). docs/database.md.
 #include <CLI/CLI.hpp>
 
 #include <algorithm>
@@ -79,26 +80,46 @@ std::string track_hash(const std::string& track) {
   }
 }
 
-// --session N: the race's classification as the race printed it, and where its cars were when it ended.
-int print_results(const LapDatabase& db, int64_t session) {
-  const std::vector<RaceResultRow> rows = db.results(session);
-  if (rows.empty()) {
-    std::printf("session %lld has no race results (`apex laps` lists the sessions)\n", static_cast<long long>(session));
-    return 0;
-  }
-  Table t{{"POS", "DRIVER", "CAR", "LAPS", "TIME [s]", "GAP [s]", "BEST [s]", "PENALTY [s]", "RESETS", "DISTANCE [m]",
-           "STATUS"}};
-  for (const RaceResultRow& r : rows) {
-    char distance[32];
-    std::snprintf(distance, sizeof distance, "%.0f", r.distance_m);
-    // A car that did not take the flag: no time, no gap, DNF (the results are kept when the race ends).
-    t.push_back({"P" + std::to_string(r.position), r.driver, r.car_name, std::to_string(r.laps),
-                 r.finished ? seconds(r.total_time_s) : "-",
-                 r.position == 1 || !r.finished ? "-" : seconds(r.gap_s), seconds(r.best_lap_s),
-                 seconds(r.penalty_s), std::to_string(r.resets), distance, r.finished ? "finished" : "DNF"});
-  }
-  std::printf("\nrace results of session %lld:\n", static_cast<long long>(session));
+// Laps as a table, oldest first (--all, and a session's own under --session).
+void print_laps(const std::vector<LapRow>& rows) {
+  Table t{{"SESSION", "DATE (UTC)", "KIND", "TRACK", "TRACK#", "CAR", "CAR#", "DRIVER", "LAP", "TIME [s]", "VALID",
+           "SECTORS [s]"}};
+  for (const LapRow& r : rows)
+    t.push_back({std::to_string(r.session), r.recorded_at, r.kind, r.track_name, short_hash(r.track_hash), r.car_name,
+                 short_hash(r.car_hash), r.driver, std::to_string(r.number), seconds(r.time_s),
+                 r.valid ? "yes" : "no", sector_list(r.sectors)});
   print_table(t);
+}
+
+// --session N: a race's classification as the race printed it and where its cars were when it ended, then the
+// session's laps (a practice, time trial or run session has only those).
+int print_session(const LapDatabase& db, int64_t session) {
+  const std::vector<RaceResultRow> rows = db.results(session);
+  std::vector<LapRow> laps;
+  for (LapRow& r : db.laps({}))
+    if (r.session == session) laps.push_back(std::move(r));
+  if (rows.empty() && laps.empty())
+    throw InputError(Error{"", 0, "--session", "no session " + std::to_string(session) + " in " + db.path() +
+                                                   " (`apex laps` lists the sessions)"});
+  if (!rows.empty()) {
+    Table t{{"POS", "DRIVER", "CAR", "LAPS", "TIME [s]", "GAP [s]", "BEST [s]", "PENALTY [s]", "RESETS",
+             "DISTANCE [m]", "STATUS"}};
+    for (const RaceResultRow& r : rows) {
+      char distance[32];
+      std::snprintf(distance, sizeof distance, "%.0f", r.distance_m);
+      // A car that did not take the flag: no time, no gap, DNF (the results are kept when the race ends).
+      t.push_back({"P" + std::to_string(r.position), r.driver, r.car_name, std::to_string(r.laps),
+                   r.finished ? seconds(r.total_time_s) : "-",
+                   r.position == 1 || !r.finished ? "-" : seconds(r.gap_s), seconds(r.best_lap_s),
+                   seconds(r.penalty_s), std::to_string(r.resets), distance, r.finished ? "finished" : "DNF"});
+    }
+    std::printf("\nrace results of session %lld:\n", static_cast<long long>(session));
+    print_table(t);
+  }
+  if (!laps.empty()) {
+    std::printf("\nlaps of session %lld, oldest first:\n", static_cast<long long>(session));
+    print_laps(laps);
+  }
   return 0;
 }
 
@@ -145,21 +166,15 @@ int laps(const LapsOptions& o) {
   const LapDatabase& db = *opened;
   try {
     std::printf("lap database %s (schema version %d)\n", path.c_str(), db.schema_version());
-    if (o.session > 0) return print_results(db, o.session);
+    if (o.session > 0) return print_session(db, o.session);
     if (o.all) {
       const std::vector<LapRow> rows = db.laps(f);
       if (rows.empty()) {
         std::printf("no laps recorded yet%s\n", narrowed.c_str());
         return 0;
       }
-      Table t{{"SESSION", "DATE (UTC)", "KIND", "TRACK", "TRACK#", "CAR", "CAR#", "DRIVER", "LAP", "TIME [s]",
-               "VALID", "SECTORS [s]"}};
-      for (const LapRow& r : rows)
-        t.push_back({std::to_string(r.session), r.recorded_at, r.kind, r.track_name, short_hash(r.track_hash),
-                     r.car_name, short_hash(r.car_hash), r.driver, std::to_string(r.number), seconds(r.time_s),
-                     r.valid ? "yes" : "no", sector_list(r.sectors)});
       std::printf("\nevery lap%s, oldest first:\n", narrowed.c_str());
-      print_table(t);
+      print_laps(rows);
       return 0;
     }
     const std::vector<BestLapRow> best = db.best_laps(f);
@@ -203,11 +218,12 @@ Command add_laps_command(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand("laps", "best laps, sessions and every lap from the lap database (SQLite)");
   cmd->add_option("--car", o->car, "only this car file (as it is now, with its tyre files)");
   cmd->add_option("--track", o->track, "only this track (mesh file as it is now, or a built-in ground's name)");
-  cmd->add_flag("--all", o->all, "every lap, oldest first, instead of the best laps and sessions");
-  cmd->add_option("--session", o->session, "the race classification of this session (its number in the list)")
+  CLI::Option* all = cmd->add_flag("--all", o->all, "every lap, oldest first, instead of the best laps and sessions");
+  cmd->add_option("--session", o->session,
+                  "this session (its number in the list): a race's classification, and its laps")
       ->check(CLI::Range(int64_t{1}, std::numeric_limits<int64_t>::max()));
   cmd->add_option("--sessions", o->sessions, "how many of the newest sessions to list")->capture_default_str()
-      ->check(CLI::Range(0, 1000000));
+      ->check(CLI::Range(0, 1000000))->excludes(all);
   o->database.add_to(*cmd);
   return [o, cmd] {
     // One session's classification is the whole of it: the lists' filters would be ignored without a word.
