@@ -120,9 +120,15 @@ int race(const RaceOptions& o) {
   rs.seed = o.seed;
   std::shared_ptr<const GroundMesh> ground = std::make_shared<const GroundMesh>(std::move(lt.track.ground));
   Race race(ground, std::move(lt.index), lt.track, line, o.sim.settings(), field, rs);
-  std::printf("race: %d car%s (%s), %d lap%s of %s (%.0f m), %.0f Hz x %d substeps, %s; racing line %s\n",
+  // The lap's length is the centreline's (as apex track info gives it); the racing line, cutting the corners, is
+  // shorter.
+  double lap_length = 0.0;
+  for (size_t i = 0; i < ground->path.size(); ++i)
+    lap_length += (ground->path[(i + 1) % ground->path.size()] - ground->path[i]).norm();
+  std::printf("race: %d car%s (%s), %d lap%s of %s (%.0f m; the racing line %.0f m), %.0f Hz x %d substeps, %s; "
+              "racing line %s\n",
               race.world().car_count(), race.world().car_count() == 1 ? "" : "s", models.c_str(), o.laps,
-              o.laps == 1 ? "" : "s", ground->name.c_str(),
+              o.laps == 1 ? "" : "s", ground->name.c_str(), lap_length,
               line->path.length(), o.sim.hz, o.sim.substeps, o.sim.solver.c_str(),
               cache.empty() ? "computed (no folder to cache it in)" : cache.c_str());
   std::printf("start: five red lights one a second, out at %.3f s (a hold of %.3f s); a jump start (more than "
