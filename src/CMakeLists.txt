@@ -35,6 +35,7 @@ add_library(apex_sim STATIC
   sim/racing_line.cpp
   sim/ai_driver.cpp
   sim/race.cpp
+  sim/race_gaps.cpp
   sim/race_start.cpp
   sim/watchdog.cpp
   sim/driver_model.cpp

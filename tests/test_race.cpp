@@ -9,6 +9,7 @@
 #include "assets/track_loader.h"
 #include "io/racing_line_file.h"
 #include "sim/race.h"
+#include "sim/race_gaps.h"
 #include "sim/race_start.h"
 #include "default_track.h"
 #include "support.h"
@@ -291,6 +292,23 @@ TEST(Race, AnAiCarPassesACarStoppedInABend) {
   EXPECT_EQ(ai.resets, 0);
   EXPECT_LT(ai.total_time, 130.0);
   RecordProperty("lap_time_with_the_pass_s", std::to_string(ai.total_time));
+}
+
+// Gaps as a timing screen gives them: how long ago the car ahead was where the car behind is now. Car 0 drives at
+// 20 m/s; car 1 reaches 50 m at 2.5 s and stops there. At 10 s car 0 passed 50 m 7.5 s ago: the gap is 7.5 s (the
+// HUD used the distance over the driver's speed, floored at 10 m/s: 15 s, growing while the car stood), within the
+// 2 m sampling's 0.1 s. Nobody has been past where nobody went: no gap.
+TEST(RaceGaps, TimeSinceTheCarAheadWasHere) {
+  RaceGaps g;
+  for (int k = 0; k <= 1000; ++k) {
+    const double t = 0.01 * k;
+    g.update(t, {20.0 * t, std::min(20.0 * t, 50.0)});
+  }
+  ASSERT_TRUE(g.since(0, 50.0).has_value());
+  EXPECT_NEAR(*g.since(0, 50.0), 7.5, 0.1);
+  EXPECT_NEAR(*g.since(1, 40.0), 10.0 - 2.0, 0.1);  // car 1 was at 40 m at 2.0 s
+  EXPECT_FALSE(g.since(1, 60.0).has_value());
+  EXPECT_FALSE(g.since(2, 10.0).has_value());
 }
 
 // The grid: every slot behind the start/finish line on the road, the rows `grid_row` apart, the columns on

@@ -230,6 +230,7 @@ int drive(const DriveOptions& o) {
   int frame = 0, shots = 0, rc = 0;
   CameraControls cc;
   DriveRaceScreens race_screens;  // lights, JUMP START, the flag, the results
+  RaceGaps race_gaps;             // the HUD's gaps to the cars ahead and behind, timed at distance marks
   auto last = std::chrono::steady_clock::now();
   double frame_ms_avg = 0, bench_total_ms = 0;
   std::vector<double> bench_ms;
@@ -454,7 +455,7 @@ int drive(const DriveOptions& o) {
     hi.physics_hz = 1.0 / dt;
     hi.step_us = step_us;
     if (session) fill_lap_info(*session, cur.time, hi);
-    if (race) race_hud(*race, me_id, o.laps, hi);
+    if (race) race_hud(*race, me_id, o.laps, race_gaps, hi);
     if (hud && renderer.settings().mirror)
       draw_mirror(renderer.mirror_texture(), renderer.settings().mirror_width, static_cast<float>(window.width()),
                   static_cast<float>(window.height()));

@@ -26,18 +26,26 @@ std::vector<Eigen::Vector3f> trackside_line(const Track& track, const GroundMesh
   return line;
 }
 
-// Position, laps and the gaps to the cars just ahead and behind (their race distance apart over the driver's
-// speed, at least 10 m/s) for the HUD.
-void race_hud(const Race& race, CarId me, int laps, HudInfo& hi) {
+void race_hud(const Race& race, CarId me, int laps, RaceGaps& gaps, HudInfo& hi) {
   const std::vector<RaceStanding> st = race.standings();
+  std::vector<double> distance(st.size(), 0.0);
+  for (const RaceStanding& s : st) distance.at(static_cast<size_t>(s.car)) = s.distance;
+  gaps.update(race.race_time(), distance);
   const auto it = std::find_if(st.begin(), st.end(), [me](const RaceStanding& s) { return s.car == me; });
   const size_t i = static_cast<size_t>(it - st.begin());
-  const double v = std::max(race.world().car(me).snapshot().speed, 10.0);
   hi.race_cars = static_cast<int>(st.size());
   hi.race_position = it->position;
   hi.race_laps = laps;
-  hi.gap_ahead = i > 0 ? (st[i - 1].distance - it->distance) / v : -1.0;
-  hi.gap_behind = i + 1 < st.size() ? (it->distance - st[i + 1].distance) / v : -1.0;
+  // [s] how long ago `from` was at distance d; within a car's length, side by side: 0. Before a car has been
+  // anywhere (the grid), the distance over 10 m/s.
+  constexpr double kAlongside = 5.0;  // [m]
+  const auto gap = [&](const RaceStanding& ahead, const RaceStanding& behind) {
+    const double d = ahead.distance - behind.distance;
+    if (d < kAlongside) return 0.0;
+    return gaps.since(ahead.car, behind.distance).value_or(d / 10.0);
+  };
+  hi.gap_ahead = i > 0 ? gap(st[i - 1], *it) : -1.0;
+  hi.gap_behind = i + 1 < st.size() ? gap(*it, st[i + 1]) : -1.0;
   hi.race_over = race.over();
 }
 

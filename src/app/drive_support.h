@@ -12,6 +12,7 @@
 #include "render/settings.h"
 #include "sim/race.h"
 #include "track/track.h"
+#include "sim/race_gaps.h"
 #include "ui/hud.h"
 
 namespace apex {
@@ -21,9 +22,10 @@ CameraRig::Mode camera_mode(const std::string& name);
 /// The line the trackside cameras stand along: the track's 3D centreline, else the ground's path at the spawn's
 /// height; empty (no trackside camera) when neither has three points.
 std::vector<Eigen::Vector3f> trackside_line(const Track& track, const GroundMesh& ground);
-/// Position, laps and the gaps to the cars just ahead and behind (their race distance apart over the driver's
-/// speed, at least 10 m/s) for the HUD.
-void race_hud(const Race& race, CarId me, int laps, HudInfo& hi);
+/// Position, laps and the gaps to the cars just ahead and behind for the HUD: how long ago the car ahead was where
+/// the driver is, and the driver where the car behind is (`gaps`, updated here each call with every car's
+/// distance). Side by side (within a car's length) the gap is 0.
+void race_hud(const Race& race, CarId me, int laps, RaceGaps& gaps, HudInfo& hi);
 /// DIR/apex_YYYYmmdd_HHMMSS_N.png
 std::string timestamp_name(const std::string& dir, int n);
 /// SDL keycodes per action from keyboard.toml; an unknown name is an error at its line.
