@@ -183,8 +183,9 @@ int race(const RaceOptions& o) {
       const RaceStanding lead = race.standings().front();
       leader_laps = static_cast<int>(most);
       progress.clear();
+      // At the leader's own crossing of the line (interpolated, as the classification times it), not this step's.
       std::printf("lap %d/%d: %s leads at %s\n", leader_laps, o.laps, lead.name.c_str(),
-                  clock_text(race.race_time()).c_str());
+                  clock_text(lead.laps > 0 ? lead.total_time - lead.penalty : race.race_time()).c_str());
       std::fflush(stdout);
     }
     if (progress.shown()) {
