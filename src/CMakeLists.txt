@@ -233,8 +233,8 @@ if(APEX_BUILD_APP)
   target_include_directories(apex_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
   target_link_libraries(apex_ui PUBLIC apex_platform apex_input apex_sim imgui_backends)
 
-  target_sources(apex PRIVATE app/cmd_drive.cpp app/drive_race.cpp app/drive_support.cpp app/drive_playback.cpp
-                 app/cmd_calibrate.cpp app/cmd_sound.cpp)
+  target_sources(apex PRIVATE app/cmd_drive.cpp app/drive_options.cpp app/drive_race.cpp app/drive_support.cpp
+                 app/drive_playback.cpp app/cmd_calibrate.cpp app/cmd_sound.cpp)
   target_link_libraries(apex PRIVATE apex_ui apex_render apex_platform apex_input apex_audio SDL2::SDL2)
   target_compile_definitions(apex PRIVATE APEX_HAVE_DRIVE=1)
 endif()
