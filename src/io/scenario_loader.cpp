@@ -21,12 +21,13 @@ std::string relative_to(const std::string& file, const std::string& p) {
 /// A speed given in exactly one of KEY_km_per_h or KEY_mph, converted to m/s; `required` or 0 when absent.
 double speed(const TomlTable& t, const std::string& key, bool required) {
   // Up to 500 km/h (310 mph): a road car's range, below the watchdog's runaway speed (540 km/h).
-  const auto kmh = t.optional_number(key + "_km_per_h", Range::left_open(0.0, 500.0));
+  const Range kmh_range = Range::left_open(0.0, 500.0);
+  const auto kmh = t.optional_number(key + "_km_per_h", kmh_range);
   const auto mph = t.optional_number(key + "_mph", Range::left_open(0.0, 310.0));
   if (kmh && mph) t.fail(key + "_mph", "give either " + key + "_km_per_h or " + key + "_mph, not both");
   if (kmh) return units::kmh_to_m_per_s(*kmh);
   if (mph) return *mph * 0.44704;
-  if (required) return units::kmh_to_m_per_s(t.number(key + "_km_per_h", Range::left_open(0.0, 500.0)));  // missing
+  if (required) return units::kmh_to_m_per_s(t.number(key + "_km_per_h", kmh_range));  // records it as missing
   return 0.0;
 }
 
